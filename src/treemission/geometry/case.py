@@ -1,0 +1,162 @@
+"""The open-top case: as one boolean-built mesh, and as disjoint convex pieces.
+
+:func:`case_mesh` builds the five plates and cuts the bearing holes (inscribed
+polygons) and the PTO windows with manifold3d; FCL collides against it.
+:func:`case_pieces` splits the same solid into convex pieces built from the same
+parameters (a fan of prisms around each inscribed hole polygon, plus boxes), for
+physics engines that collide meshes as convex hulls. The two describe one solid;
+the tests compare them. All lengths mm, world frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from .polygons import Array, inscribed_polygon
+from .solids import box, prism, to_trimesh, union
+from .spec import CaseSpec, Tessellation
+
+Box3 = tuple[tuple[float, float, float], tuple[float, float, float]]
+
+
+@dataclass(frozen=True)
+class ConvexPiece:
+    """One convex piece of the case: a name and its closed convex mesh (mm, world)."""
+
+    name: str
+    mesh: trimesh.Trimesh
+    is_box: bool
+
+    @property
+    def box_bounds(self) -> Box3:
+        """``(lo, hi)`` corners; meaningful for box pieces."""
+        lo, hi = self.mesh.bounds
+        return (tuple(lo), tuple(hi))  # type: ignore[return-value]
+
+
+def _plates(c: CaseSpec) -> dict[str, Box3]:
+    """The five plates as boxes, before any holes are cut."""
+    ix, ox, iy, oy = c.inner_half_x, c.outer_half_x, c.inner_half_y, c.half_y
+    return {
+        "base": ((-ix, -oy, c.bottom), (ix, oy, c.base_top)),
+        "end_px": ((ix, -oy, c.bottom), (ox, oy, c.top)),
+        "end_nx": ((-ox, -oy, c.bottom), (-ix, oy, c.top)),
+        "side_ny": ((-ix, -oy, c.base_top), (ix, -iy, c.top)),
+        "side_py": ((-ix, iy, c.base_top), (ix, oy, c.top)),
+    }
+
+
+def _hole_polygon(c: CaseSpec, tess: Tessellation, z_centre: float) -> Array:
+    """Bearing hole outline in the (y, z) plane, inscribed in the true circle; (n, 2)."""
+    return inscribed_polygon(c.bearing_radius, tess.hole_segments) + np.array([0.0, z_centre])
+
+
+def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
+    """The case as one watertight mesh: plates minus bearing holes minus PTO windows."""
+    plates = union([box(lo, hi) for lo, hi in _plates(c).values()])
+    ox = c.outer_half_x + 1.0
+    cutters = []
+    for zc in c.bearing_centres_z:
+        # prism() extrudes along z; map local (u, v, w) -> world (w, u, v) so the hole
+        # polygon lies in (y, z) and the extrusion runs along x.
+        hole = prism(_hole_polygon(c, tess, zc), -ox, ox)
+        cutters.append(hole.transform(_ZXY))
+    wy = c.half_y + 1.0  # one window cutter goes through both side walls
+    (x0, x1), (z0, z1) = c.pto_x, c.pto_z
+    cutters.append(box((x0, -wy, z0), (x1, wy, z1)))
+    return to_trimesh(plates - union(cutters))
+
+
+# Row-major 3x4 affine: world = M @ [u, v, w, 1]; sends local (u, v, w) to (w, u, v).
+_ZXY = np.array([[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]])
+
+
+def _fan_pieces(poly: Array, square: tuple[float, float, float, float]) -> list[Array]:
+    """Split ``square`` minus the convex polygon ``poly`` (inside it) into convex parts.
+
+    ``square`` is (u0, v0, u1, v1). Piece k is the square cut by the two rays from the
+    polygon's centroid through vertices k and k+1, beyond edge k: convex as the
+    intersection of a wedge, the square and a half-plane. Returns (m, 2) outlines.
+    """
+    u0, v0, u1, v1 = square
+    centre = poly.mean(axis=0)
+    corners = np.array([[u0, v0], [u1, v0], [u1, v1], [u0, v1]])
+    corner_ang = np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0])
+    n = poly.shape[0]
+    vert_ang = np.arctan2(poly[:, 1] - centre[1], poly[:, 0] - centre[0])
+    pieces = []
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        pa, pb = _ray_to_box(centre, a, square), _ray_to_box(centre, b, square)
+        lo, span = vert_ang[k], (vert_ang[(k + 1) % n] - vert_ang[k]) % (2 * np.pi)
+        inside = ((corner_ang - lo) % (2 * np.pi)) < span
+        pieces.append(np.vstack([a, b, pb, pa, corners[inside]]))
+    return pieces
+
+
+def _ray_to_box(centre: Array, through: Array, square: tuple[float, float, float, float]) -> Array:
+    """Where the ray from ``centre`` through ``through`` leaves the square."""
+    u0, v0, u1, v1 = square
+    d = through - centre
+    ts = []
+    for lo, hi, o, dd in ((u0, u1, centre[0], d[0]), (v0, v1, centre[1], d[1])):
+        if dd > 0:
+            ts.append((hi - o) / dd)
+        elif dd < 0:
+            ts.append((lo - o) / dd)
+    return centre + min(ts) * d
+
+
+def _extrude_x(outline: Array, x0: float, x1: float) -> trimesh.Trimesh:
+    """Convex hull of a (y, z) outline swept from x0 to x1."""
+    m = outline.shape[0]
+    pts = np.vstack([
+        np.column_stack([np.full(m, x0), outline]),
+        np.column_stack([np.full(m, x1), outline]),
+    ])
+    return trimesh.convex.convex_hull(pts)
+
+
+def _box_mesh(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
+    lo_a, hi_a = np.asarray(lo), np.asarray(hi)
+    return trimesh.creation.box(extents=hi_a - lo_a, transform=trimesh.transformations.translation_matrix((lo_a + hi_a) / 2))
+
+
+def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
+    """The case as disjoint convex pieces covering exactly the :func:`case_mesh` solid."""
+    plates = _plates(c)
+    pieces = [ConvexPiece("base", _box_mesh(*plates["base"]), True)]
+    # End walls: a square around each bearing hole, split into a fan; boxes around them.
+    zc, zm = c.bearing_centres_z
+    half = (zm - zc) / 2.0  # the two squares meet halfway between the holes
+    squares = [(-half, zc - half, half, zc + half), (-half, zm - half, half, zm + half)]
+    if half < c.bearing_radius or zc - half < c.bottom or zm + half > c.top:
+        raise ValueError("bearing holes too close to each other or to the wall edge")
+    polys = [_hole_polygon(c, tess, z) for z in (zc, zm)]
+    for wall, (x0, x1) in (("end_px", (c.inner_half_x, c.outer_half_x)), ("end_nx", (-c.outer_half_x, -c.inner_half_x))):
+        for hole, poly, sq in zip(("counter", "main"), polys, squares, strict=True):
+            for k, outline in enumerate(_fan_pieces(poly, sq)):
+                pieces.append(ConvexPiece(f"{wall}_{hole}_{k:02d}", _extrude_x(outline, x0, x1), False))
+        oy = c.half_y
+        frame = {
+            "ny": ((x0, -oy, c.bottom), (x1, -half, c.top)),
+            "py": ((x0, half, c.bottom), (x1, oy, c.top)),
+            "low": ((x0, -half, c.bottom), (x1, half, zc - half)),
+            "high": ((x0, -half, zm + half), (x1, half, c.top)),
+        }
+        pieces += [ConvexPiece(f"{wall}_{k}", _box_mesh(*b), True) for k, b in frame.items()]
+    # Side walls: four boxes around the PTO window.
+    (wx0, wx1), (wz0, wz1) = c.pto_x, c.pto_z
+    for wall in ("side_ny", "side_py"):
+        (x0, y0, z0), (x1, y1, z1) = plates[wall]
+        frame = {
+            "front": ((x0, y0, z0), (wx0, y1, z1)),
+            "rear": ((wx1, y0, z0), (x1, y1, z1)),
+            "sill": ((wx0, y0, z0), (wx1, y1, wz0)),
+            "lintel": ((wx0, y0, wz1), (wx1, y1, z1)),
+        }
+        pieces += [ConvexPiece(f"{wall}_{k}", _box_mesh(*b), True) for k, b in frame.items()]
+    return pieces

@@ -1,0 +1,125 @@
+"""Bidirectional RRT (RRT-Connect; Kuffner & LaValle, ICRA 2000).
+
+Two trees grow from start and goal. On even iterations the start tree EXTENDs towards a
+random sample and the goal tree CONNECTs greedily towards the new node; on odd
+iterations the roles swap. The path is assembled start to goal.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .interfaces import Array, StateSpace, ValidityChecker
+from .tree import Tree
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """``max_iterations``: EXTEND attempts at most; ``connect_radius``: distance (in the
+    space's metric) within which CONNECT tries a direct edge."""
+
+    max_iterations: int = 30_000
+    connect_radius: float = 30.0
+
+    def __post_init__(self) -> None:
+        if self.max_iterations < 1:
+            raise ValueError(f"max_iterations must be >= 1, got {self.max_iterations}")
+        if not self.connect_radius >= 0:
+            raise ValueError(f"connect_radius must be >= 0, got {self.connect_radius}")
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """The outcome of one search.
+
+    ``path`` is (k, dim) from start to goal, or None when the budget ran out.
+    ``start_tree`` / ``goal_tree`` are (nodes (n, dim), parents (n,)) for figures.
+    """
+
+    path: Array | None
+    iterations: int
+    start_tree: tuple[Array, np.ndarray]
+    goal_tree: tuple[Array, np.ndarray]
+    seconds: float
+
+    @property
+    def success(self) -> bool:
+        """True when start and goal were connected."""
+        return self.path is not None
+
+
+ProgressFn = Callable[[int, int, int], None]
+"""Called as progress(iteration, start_tree_size, goal_tree_size)."""
+
+
+class RRTConnect:
+    """RRT-Connect over any :class:`StateSpace` and :class:`ValidityChecker`."""
+
+    def __init__(self, space: StateSpace, checker: ValidityChecker,
+                 settings: PlannerSettings | None = None) -> None:
+        self.space = space
+        self.checker = checker
+        self.settings = settings or PlannerSettings()
+
+    def _extend_from(self, tree: Tree, i: int, target: Array) -> int:
+        """One step from node ``i`` of ``tree`` towards ``target``: the new node's index,
+        or -1 when the step or its motion is blocked."""
+        q_near = tree.nodes[i]
+        q_new = self.space.steer(q_near, target)
+        if not self.checker.is_valid(q_new) or not self.checker.is_motion_valid(q_near, q_new):
+            return -1
+        return tree.add(q_new, i)
+
+    def _connect(self, tree: Tree, target: Array) -> int:
+        """Extend ``tree`` greedily towards ``target`` until it is blocked (-1) or a node
+        within ``connect_radius`` has a free direct edge to it (that node's index)."""
+        radius = self.settings.connect_radius
+        i, d = tree.nearest(self.space, target)
+        while True:
+            if d <= radius and self.checker.is_motion_valid(tree.nodes[i], target):
+                return i
+            i = self._extend_from(tree, i, target)
+            if i < 0:
+                return -1
+            d = float(self.space.distances(tree.nodes[i : i + 1], target)[0])
+
+    def plan(self, start: Array, goal: Array, rng: np.random.Generator,
+             progress: ProgressFn | None = None, progress_every: int = 250) -> PlanResult:
+        """Search for a free path from ``start`` to ``goal`` (both must be valid)."""
+        t0 = time.perf_counter()
+        start_tree, goal_tree = Tree(np.asarray(start)), Tree(np.asarray(goal))
+        path = None
+        k = 0
+        for k in range(1, self.settings.max_iterations + 1):
+            active, other = (start_tree, goal_tree) if k % 2 == 0 else (goal_tree, start_tree)
+            q_rand = self.space.sample(rng)
+            new = self._extend_from(active, active.nearest(self.space, q_rand)[0], q_rand)
+            if new >= 0:
+                q_new = active.nodes[new]
+                joint = self._connect(other, q_new)
+                if joint >= 0:
+                    path = self._assemble(active, new, other, joint, start_tree)
+                    break
+            if progress is not None and k % progress_every == 0:
+                progress(k, start_tree.size, goal_tree.size)
+        if progress is not None:
+            progress(k, start_tree.size, goal_tree.size)
+        return PlanResult(
+            path=path,
+            iterations=k,
+            start_tree=(start_tree.nodes.copy(), start_tree.parents.copy()),
+            goal_tree=(goal_tree.nodes.copy(), goal_tree.parents.copy()),
+            seconds=time.perf_counter() - t0,
+        )
+
+    @staticmethod
+    def _assemble(active: Tree, new: int, other: Tree, joint: int, start_tree: Tree) -> Array:
+        """Join root->new in ``active`` with joint->root in ``other``, start first."""
+        a = active.path_to_root(new)[::-1]  # active root ... new
+        b = other.path_to_root(joint)  # joint ... other root
+        path = np.vstack([a, b])
+        return path if active is start_tree else path[::-1].copy()
