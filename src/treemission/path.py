@@ -13,6 +13,7 @@ linear in position and SLERP on the axis (:func:`treemission.pose.interpolate`).
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import os
@@ -144,7 +145,7 @@ def densify(poses: Array, resolution: float, reach: float) -> Array:
         raise ValueError(f"resolution must be > 0 mm, got {resolution}")
     q = to_axis_form(np.asarray(poses, dtype=np.float64))
     out = [q[:1]]
-    for a, b in zip(q[:-1], q[1:], strict=True):
+    for a, b in itertools.pairwise(q):
         n = max(1, math.ceil(sweep_bound(a, b, reach) / resolution))
         out.append(interpolate(a, b, np.arange(1, n + 1) / n))
     return np.vstack(out)

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 import trimesh
 
-from .case import ConvexPiece, case_mesh, case_pieces
+from .case import PLATE_LABELS, ConvexPiece, case_mesh, case_pieces, plate_boxes
 from .shafts import detailed_shaft, planning_shaft
 from .spec import (
     COUNTERSHAFT,
@@ -24,6 +24,7 @@ from .spec import (
 __all__ = [
     "COUNTERSHAFT",
     "MAINSHAFT",
+    "PLATE_LABELS",
     "CaseSpec",
     "ConvexPiece",
     "PartKind",
@@ -36,6 +37,7 @@ __all__ = [
     "case_pieces",
     "detailed_shaft",
     "planning_shaft",
+    "plate_boxes",
 ]
 
 
@@ -48,7 +50,7 @@ class Transmission:
     ``spec.countershaft_pose``. All mm.
     """
 
-    spec: TransmissionSpec = TransmissionSpec()
+    spec: TransmissionSpec = field(default_factory=TransmissionSpec)
 
     @cached_property
     def case(self) -> trimesh.Trimesh:

@@ -37,8 +37,18 @@ class ConvexPiece:
         return (tuple(lo), tuple(hi))  # type: ignore[return-value]
 
 
-def _plates(c: CaseSpec) -> dict[str, Box3]:
-    """The five plates as boxes, before any holes are cut."""
+PLATE_LABELS = {
+    "base": "base plate",
+    "end_px": "end wall +x",
+    "end_nx": "end wall -x",
+    "side_ny": "side wall -y",
+    "side_py": "side wall +y",
+}
+"""Readable names of the plates, keyed as in :func:`plate_boxes`."""
+
+
+def plate_boxes(c: CaseSpec) -> dict[str, Box3]:
+    """The five plates as ``(lo, hi)`` boxes (mm), before any holes are cut."""
     ix, ox, iy, oy = c.inner_half_x, c.outer_half_x, c.inner_half_y, c.half_y
     return {
         "base": ((-ix, -oy, c.bottom), (ix, oy, c.base_top)),
@@ -56,7 +66,7 @@ def _hole_polygon(c: CaseSpec, tess: Tessellation, z_centre: float) -> Array:
 
 def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
     """The case as one watertight mesh: plates minus bearing holes minus PTO windows."""
-    plates = union([box(lo, hi) for lo, hi in _plates(c).values()])
+    plates = union([box(lo, hi) for lo, hi in plate_boxes(c).values()])
     ox = c.outer_half_x + 1.0
     cutters = []
     for zc in c.bearing_centres_z:
@@ -122,12 +132,13 @@ def _extrude_x(outline: Array, x0: float, x1: float) -> trimesh.Trimesh:
 
 def _box_mesh(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
     lo_a, hi_a = np.asarray(lo), np.asarray(hi)
-    return trimesh.creation.box(extents=hi_a - lo_a, transform=trimesh.transformations.translation_matrix((lo_a + hi_a) / 2))
+    centre = trimesh.transformations.translation_matrix((lo_a + hi_a) / 2)
+    return trimesh.creation.box(extents=hi_a - lo_a, transform=centre)
 
 
 def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
     """The case as disjoint convex pieces covering exactly the :func:`case_mesh` solid."""
-    plates = _plates(c)
+    plates = plate_boxes(c)
     pieces = [ConvexPiece("base", _box_mesh(*plates["base"]), True)]
     # End walls: a square around each bearing hole, split into a fan; boxes around them.
     zc, zm = c.bearing_centres_z
@@ -136,7 +147,8 @@ def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
     if half < c.bearing_radius or zc - half < c.bottom or zm + half > c.top:
         raise ValueError("bearing holes too close to each other or to the wall edge")
     polys = [_hole_polygon(c, tess, z) for z in (zc, zm)]
-    for wall, (x0, x1) in (("end_px", (c.inner_half_x, c.outer_half_x)), ("end_nx", (-c.outer_half_x, -c.inner_half_x))):
+    walls = (("end_px", (c.inner_half_x, c.outer_half_x)), ("end_nx", (-c.outer_half_x, -c.inner_half_x)))
+    for wall, (x0, x1) in walls:
         for hole, poly, sq in zip(("counter", "main"), polys, squares, strict=True):
             for k, outline in enumerate(_fan_pieces(poly, sq)):
                 pieces.append(ConvexPiece(f"{wall}_{hole}_{k:02d}", _extrude_x(outline, x0, x1), False))

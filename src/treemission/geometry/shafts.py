@@ -30,14 +30,22 @@ def _axial(shaft: ShaftSpec, s: float) -> float:
     return s - shaft.half_length
 
 
-def planning_shaft(shaft: ShaftSpec, tess: Tessellation) -> trimesh.Trimesh:
-    """Cylinder model: the core and every part as circumscribing prisms, unioned."""
-    z0, z1 = _axial(shaft, 0.0), _axial(shaft, shaft.length)
+def planning_shaft(shaft: ShaftSpec, tess: Tessellation, inflate: float = 0.0) -> trimesh.Trimesh:
+    """Cylinder model: the core and every part as circumscribing prisms, unioned.
+
+    ``inflate`` (mm) grows every cylinder by that much in radius and at both ends: the
+    result contains every point within ``inflate`` of the cylinder model, which lets a
+    sampled motion check certify the motion between its samples.
+    """
+    if inflate < 0:
+        raise ValueError(f"inflate must be >= 0 mm, got {inflate}")
+    d = inflate
+    z0, z1 = _axial(shaft, 0.0) - d, _axial(shaft, shaft.length) + d
     n = tess.shaft_segments
-    solids = [prism(circumscribed_polygon(shaft.core_radius, n), z0, z1)]
+    solids = [prism(circumscribed_polygon(shaft.core_radius + d, n), z0, z1)]
     for part in shaft.parts:
-        poly = circumscribed_polygon(part.radius, n)
-        solids.append(prism(poly, _axial(shaft, part.start), _axial(shaft, part.end)))
+        poly = circumscribed_polygon(part.radius + d, n)
+        solids.append(prism(poly, _axial(shaft, part.start) - d, _axial(shaft, part.end) + d))
     return to_trimesh(union(solids))
 
 

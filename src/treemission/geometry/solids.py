@@ -39,7 +39,7 @@ def union(solids: list[mf.Manifold]) -> mf.Manifold:
 
 def to_trimesh(solid: mf.Manifold) -> trimesh.Trimesh:
     """Convert a manifold solid to a watertight :class:`trimesh.Trimesh` (mm)."""
-    mesh = solid.to_mesh()
+    mesh = solid.to_mesh64()
     verts = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3]
     faces = np.asarray(mesh.tri_verts, dtype=np.int64)
     return trimesh.Trimesh(vertices=verts, faces=faces, process=False)

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 
-class PartKind(str, Enum):
+class PartKind(StrEnum):
     """What a shaft part looks like in the detailed model."""
 
     HELICAL = "helical"

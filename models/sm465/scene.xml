@@ -1,0 +1,27 @@
+<mujoco model="sm465 scene">
+  <include file="sm465.xml"/>
+
+  <statistic center="0 0 0.2" extent="0.5"/>
+
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+    <rgba haze="0.15 0.25 0.35 1"/>
+    <global azimuth="-50" elevation="-25"/>
+    <quality shadowsize="4096"/>
+  </visual>
+
+  <asset>
+    <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512" height="3072"/>
+    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
+      rgb2="0.1 0.2 0.3" markrgb="0.8 0.8 0.8" width="300" height="300"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0.05"/>
+  </asset>
+
+  <worldbody>
+    <light pos="0.3 -0.5 1.5" dir="-0.2 0.33 -1" directional="true"/>
+    <light pos="-0.6 0.6 1" dir="0.5 -0.5 -0.7" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="floor" pos="0 0 -0.0125" size="0 0 0.05" type="plane" material="groundplane"/>
+    <camera name="overview" pos="0.5 -0.62 0.5" xyaxes="0.7784 0.6278 0 -0.2403 0.2979 0.9238" fovy="45"/>
+    <camera name="side" pos="0 -1.1 0.32" xyaxes="1 0 0 0 0.0182 0.9998" fovy="45"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,26 @@
+"""Report figures: matplotlib (Agg canvases, no pyplot) PNGs of the transmission, the
+planning models, the raw and smoothed path, the RRT-Connect trees and a removal
+sequence. All geometry in mm; see :func:`draw_figures`."""
+
+from .draw import (
+    TreePair,
+    draw_figures,
+    draw_models,
+    draw_overview,
+    draw_path,
+    draw_sequence,
+    draw_trees,
+)
+from .settings import FigureSettings, Palette
+
+__all__ = [
+    "FigureSettings",
+    "Palette",
+    "TreePair",
+    "draw_figures",
+    "draw_models",
+    "draw_overview",
+    "draw_path",
+    "draw_sequence",
+    "draw_trees",
+]

@@ -1,0 +1,51 @@
+"""Figures without pyplot: an Agg canvas per figure, and atomic PNG writing."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from .settings import FigureSettings
+
+Panels = tuple[float, float]
+"""A figure's (width, height) in units of ``FigureSettings.panel_inches``."""
+
+
+def size_inches(panels: Panels, settings: FigureSettings) -> tuple[float, float]:
+    """(width, height) in inches of a figure ``panels`` panels in size."""
+    return (panels[0] * settings.panel_inches, panels[1] * settings.panel_inches)
+
+
+def pixel_size(panels: Panels, settings: FigureSettings) -> tuple[int, int]:
+    """(width, height) in pixels of the PNG of a figure ``panels`` panels in size
+    (Agg truncates fractional pixels)."""
+    w, h = size_inches(panels, settings)
+    return (int(w * settings.dpi), int(h * settings.dpi))
+
+
+def new_figure(panels: Panels, settings: FigureSettings) -> Figure:
+    """An empty figure ``panels`` panels in size, attached to its own Agg canvas (no
+    pyplot, so no global figure registry and no backend switch)."""
+    fig = Figure(figsize=size_inches(panels, settings), dpi=settings.dpi)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def save_png(fig: Figure, target: Path) -> Path:
+    """Write ``fig`` as a PNG to ``target`` via a temporary file in the same directory
+    and a rename, so a reader never sees half an image. Returns ``target``."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=".png", dir=target.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fig.savefig(fh, format="png", dpi=fig.dpi)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target

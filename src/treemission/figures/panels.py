@@ -1,0 +1,109 @@
+"""One 3-D panel: the transmission as context plus any shaft layers, framed and lit."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
+from mpl_toolkits.mplot3d import Axes3D
+
+from ..pose import Array
+from .display import DisplayModels
+from .scene import Layer, Lines, draw_layers, draw_overlay, frame_axes, view_direction
+from .settings import RGB, FigureSettings
+
+CREASE = (0.1, 0.2, 0.45)
+"""Colour of the case's plate edges and hole rims."""
+
+
+def rgba(rgb: RGB, alpha: float) -> tuple[float, float, float, float]:
+    """An RGB triple with an alpha."""
+    return (rgb[0], rgb[1], rgb[2], alpha)
+
+
+def context_layers(models: DisplayModels, settings: FigureSettings, faint: bool = False) -> list[Layer]:
+    """The case and the countershaft as see-through layers (fainter when ``faint``)."""
+    pal = settings.palette
+    case_a = settings.context_alpha if faint else settings.case_alpha
+    counter_a = settings.context_alpha * 2 if faint else settings.countershaft_alpha
+    return [Layer(models.case, rgba(pal.case, case_a)),
+            Layer(models.countershaft, rgba(pal.countershaft, counter_a))]
+
+
+def content_points(layers: Sequence[Layer], lines: Sequence[Lines] = ()) -> Array:
+    """All vertices (n, 3) of some layers and lines, for framing a view."""
+    pts = [lay.triangles.reshape(-1, 3) for lay in layers]
+    pts += [ln.segments.reshape(-1, 3) for ln in lines]
+    return np.concatenate(pts) if pts else np.empty((0, 3))
+
+
+def polyline(points: Array) -> Array:
+    """Segments (k-1, 2, 3) joining consecutive points (k, 3)."""
+    p = np.asarray(points, dtype=np.float64)
+    return np.stack([p[:-1], p[1:]], axis=1)
+
+
+def light_direction(settings: FigureSettings) -> Array:
+    """Light from above and to the left of the camera, unit (3,)."""
+    return view_direction(settings.elev_deg + 35.0, settings.azim_deg - 40.0)
+
+
+def square_cell(fig: Figure, rows: int, cols: int, k: int, top: float = 1.0,
+                bottom: float = 0.0) -> tuple[float, float, float, float]:
+    """Figure-fraction rect of a square axes for grid cell ``k`` (row-major) of the band
+    ``bottom..top``: as tall as the cell and centred in it, overhanging the sides of a
+    narrow cell (3-D axes draw into a square; tall scenes leave its sides empty)."""
+    w_in, h_in = fig.get_size_inches()
+    cell_h = (top - bottom) / rows
+    side_w = cell_h * h_in / w_in
+    row, col = divmod(k, cols)
+    x_centre = (col + 0.5) / cols
+    return (x_centre - side_w / 2.0, top - (row + 1) * cell_h, side_w, cell_h)
+
+
+def scene_panel(fig: Figure, where: int | tuple[int, int, int] | tuple[float, float, float, float],
+                models: DisplayModels,
+                layers: Sequence[Layer], settings: FigureSettings, *, faint: bool = False,
+                lines: Sequence[Lines] = (), overlay: Sequence[Lines] = (),
+                frame: Array | None = None, axes_visible: bool = True,
+                zoom: float = 1.0) -> Axes3D:
+    """A 3-D axes at ``where`` (a subplot position or a figure-fraction rect) with the transmission, ``layers`` and
+    ``lines``, all depth-sorted together, and ``overlay`` lines drawn on top.
+
+    The view covers the case and ``frame`` (n, 3) points at equal scale; ``frame``
+    defaults to all layers and lines (pass a common one to make panels comparable).
+    """
+    if isinstance(where, tuple) and len(where) == 4:
+        ax = fig.add_axes(where, projection="3d")
+        ax.patch.set_alpha(0.0)
+    else:
+        ax = fig.add_subplot(*((where,) if isinstance(where, int) else where), projection="3d")
+    ax.view_init(elev=settings.elev_deg, azim=settings.azim_deg)
+    ax.set_proj_type("persp", focal_length=1.0)
+    all_layers = [*context_layers(models, settings, faint), *layers]
+    edge_a = settings.edge_alpha * (0.5 if faint else 1.0)
+    creases = Lines(models.case_edges, rgba(CREASE, edge_a))
+    draw_layers(ax, all_layers, light_direction(settings), settings.ambient, [creases, *lines])
+    if overlay:
+        draw_overlay(ax, overlay)
+    if frame is None:
+        frame = content_points(layers, [*lines, *overlay])
+    frame_axes(ax, np.concatenate([models.bounds, frame]), zoom=zoom)
+    style_axes(ax, axes_visible)
+    return ax
+
+
+def style_axes(ax: Axes3D, visible: bool) -> None:
+    """Light panes and mm labels, or no axes at all."""
+    if not visible:
+        ax.set_axis_off()
+        return
+    for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
+        axis.set_pane_color((0.96, 0.96, 0.97, 1.0))
+        axis.label.set_text(f"{name} (mm)")
+        axis.label.set_fontsize(8)
+    ax.tick_params(labelsize=7, pad=0)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(nbins=4))

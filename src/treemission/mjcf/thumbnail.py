@@ -1,0 +1,38 @@
+"""Offscreen render of the model folder's ``thumbnail.png``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import imageio.v3 as iio
+import mujoco
+
+from ..errors import RenderBackendError
+from .spec import KEY_ASSEMBLED
+
+THUMBNAIL_FILE = "thumbnail.png"
+THUMBNAIL_SIZE = (640, 480)
+"""Width and height in pixels."""
+THUMBNAIL_CAMERA = "overview"
+
+
+def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str = THUMBNAIL_CAMERA) -> Path:
+    """Render the ``assembled`` keyframe from ``camera`` and write a PNG to ``target``.
+
+    Raises :class:`RenderBackendError` when no offscreen OpenGL context can be made.
+    """
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(KEY_ASSEMBLED).id)
+    mujoco.mj_forward(model, data)
+    width, height = THUMBNAIL_SIZE
+    try:
+        renderer = mujoco.Renderer(model, height=height, width=width)
+    except Exception as exc:  # the GL backends raise ImportError, RuntimeError or FatalError
+        raise RenderBackendError(
+            f"cannot open an offscreen OpenGL context for the thumbnail ({exc}); set MUJOCO_GL=egl "
+            "(or osmesa) before mujoco is imported, or export with thumbnail=False") from exc
+    with renderer:
+        renderer.update_scene(data, camera=camera)
+        image = renderer.render()
+    iio.imwrite(target, image)
+    return Path(target)

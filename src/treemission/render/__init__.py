@@ -1,0 +1,12 @@
+"""Offscreen rendering of a planned path to MP4 (MuJoCo renderer, H.264 via imageio).
+
+Call :func:`treemission.glbackend.choose_gl_backend` before this package (which
+imports mujoco) is imported.
+"""
+
+from __future__ import annotations
+
+from .settings import RenderResult, RenderSettings
+from .video import render_video, still_path
+
+__all__ = ["RenderResult", "RenderSettings", "render_video", "still_path"]

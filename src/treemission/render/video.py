@@ -1,0 +1,138 @@
+"""Render a planned path to an MP4 with MuJoCo's offscreen renderer.
+
+The GL backend must be chosen before mujoco is imported:
+call :func:`treemission.glbackend.choose_gl_backend` first thing in the process.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..errors import RenderBackendError
+from ..path import PathFile
+from ..pose import to_axis_form
+from .encode import Frame, mp4_writer, write_png
+from .scene import (
+    SHAFT_BODY,
+    add_polyline,
+    body_reach_mm,
+    camera_id,
+    check_image_size,
+    free_joint_qpos,
+    free_joint_qposadr,
+)
+from .settings import RenderResult, RenderSettings
+from .trajectory import constant_speed_states, frame_schedule, shaft_frames
+
+Progress = Callable[[int, int], None]
+"""Called as progress(frames_done, frames_total) after each frame."""
+
+VISIBLE_GROUPS = (0, 1, 2)
+"""Geom groups drawn: the model's visual geoms live in group 2, collision in 3."""
+
+
+def still_path(out_mp4: Path) -> Path:
+    """Where the still of the middle frame goes: ``<stem>_still.png`` next to the MP4."""
+    out_mp4 = Path(out_mp4)
+    return out_mp4.with_name(f"{out_mp4.stem}_still.png")
+
+
+def _default_model() -> mujoco.MjModel:
+    from ..mjcf import build_model
+
+    return build_model()
+
+
+def _open_renderer(model: mujoco.MjModel, settings: RenderSettings) -> mujoco.Renderer:
+    try:
+        return mujoco.Renderer(model, height=settings.height, width=settings.width)
+    except (RuntimeError, ImportError, OSError, mujoco.FatalError) as exc:
+        raise RenderBackendError(
+            f"cannot open MuJoCo's offscreen renderer ({exc}); call choose_gl_backend() "
+            "before importing mujoco, or set MUJOCO_GL=egl"
+        ) from exc
+
+
+def _scene_option() -> mujoco.MjvOption:
+    option = mujoco.MjvOption()
+    option.geomgroup[:] = [int(g in VISIBLE_GROUPS) for g in range(len(option.geomgroup))]
+    return option
+
+
+class _FrameSource:
+    """Renders the shaft at a given qpos, with the path line drawn in."""
+
+    def __init__(self, renderer: mujoco.Renderer, settings: RenderSettings,
+                 qposadr: int, line_mm: np.ndarray) -> None:
+        self._renderer, self._settings = renderer, settings
+        self._model = renderer.model
+        self._data = mujoco.MjData(self._model)
+        self._adr, self._line = qposadr, line_mm
+        self._camera = camera_id(self._model, settings.camera)
+        self._option = _scene_option()
+
+    def render(self, qpos: np.ndarray) -> Frame:
+        self._data.qpos[self._adr : self._adr + 7] = qpos
+        mujoco.mj_kinematics(self._model, self._data)
+        mujoco.mj_camlight(self._model, self._data)
+        self._renderer.update_scene(self._data, self._camera, self._option)
+        add_polyline(self._renderer.scene, self._line, self._settings.path_width_px,
+                     self._settings.path_rgba)
+        return self._renderer.render()
+
+
+def render_video(
+    path: PathFile,
+    out_mp4: Path,
+    settings: RenderSettings | None = None,
+    model: mujoco.MjModel | None = None,
+    progress: Progress | None = None,
+) -> RenderResult:
+    """Render the smoothed path of ``path`` to an H.264 MP4 at ``out_mp4``.
+
+    The mainshaft body moves along the path at ``settings.speed`` (mm/s of the
+    fastest shaft point), held still for ``settings.hold_seconds`` at both ends; the
+    trajectory of its axis midpoint is drawn as a line. ``model`` defaults to
+    :func:`treemission.mjcf.build_model`. Also writes the middle frame as a PNG
+    (:func:`still_path`). Raises InputError for a camera the model lacks or a size
+    beyond its offscreen buffer, RenderBackendError if no GL context can be made.
+    """
+    settings = RenderSettings() if settings is None else settings
+    model = _default_model() if model is None else model
+    check_image_size(model, settings.width, settings.height)
+    camera_id(model, settings.camera)
+    adr = free_joint_qposadr(model)
+    reach = body_reach_mm(model, SHAFT_BODY)
+    states = constant_speed_states(path.smoothed, settings.step_mm, reach)
+    qpos = free_joint_qpos(*shaft_frames(states))
+    schedule = frame_schedule(len(qpos), settings.hold_frames)
+    line = to_axis_form(path.smoothed)[:, :3]
+    total, middle = len(schedule), len(schedule) // 2
+    out_mp4, still = Path(out_mp4), still_path(out_mp4)
+    started = time.perf_counter()
+    renderer = _open_renderer(model, settings)
+    try:
+        source = _FrameSource(renderer, settings, adr, line)
+        with mp4_writer(out_mp4, settings.fps, settings.crf) as append:
+            shown, image, middle_image = -1, None, None
+            for done, index in enumerate(schedule, start=1):
+                if index != shown:
+                    image, shown = source.render(qpos[index]), int(index)
+                append(image)
+                if done - 1 == middle:
+                    middle_image = image.copy()
+                if progress is not None:
+                    progress(done, total)
+    finally:
+        renderer.close()
+    write_png(middle_image, still)
+    wall = time.perf_counter() - started
+    return RenderResult(
+        mp4=out_mp4, still=still, frames=total, seconds=total / settings.fps,
+        wall_seconds=wall, fps_achieved=total / wall, size_bytes=out_mp4.stat().st_size,
+    )

@@ -1,0 +1,96 @@
+"""Probabilistic shortcutting (Geraerts & Overmars, IJRR 2007).
+
+Repeatedly pick two random points on the path (anywhere along it, by arc length in the
+planner's metric); when the direct motion between them is free and shorter, it replaces
+the stretch of path between them. Works on any state space and validity check.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .planner.interfaces import Array, StateSpace, ValidityChecker
+
+
+@dataclass(frozen=True)
+class SmoothingSettings:
+    """``attempts``: shortcut attempts (each costs at most a few motion checks)."""
+
+    attempts: int = 200
+
+    def __post_init__(self) -> None:
+        if self.attempts < 0:
+            raise ValueError(f"smoothing attempts must be >= 0, got {self.attempts}")
+
+
+@dataclass(frozen=True)
+class SmoothingResult:
+    """The shortened path (k, dim), how many shortcuts were taken, and the time (s)."""
+
+    path: Array
+    shortcuts: int
+    seconds: float
+
+
+def _dist(space: StateSpace, a: Array, b: Array) -> float:
+    return float(space.distances(a[None, :], b)[0])
+
+
+def _point_at(space: StateSpace, path: Array, cum: Array, s: float) -> tuple[int, Array]:
+    """Segment index and state at arc length ``s`` (0 <= s <= cum[-1])."""
+    i = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(path) - 2))
+    seg = cum[i + 1] - cum[i]
+    t = 0.0 if seg <= 0 else float(np.clip((s - cum[i]) / seg, 0.0, 1.0))
+    return i, space.interpolate(path[i], path[i + 1], t)
+
+
+def shortcut(space: StateSpace, checker: ValidityChecker, path: Array, rng: np.random.Generator,
+             settings: SmoothingSettings | None = None) -> SmoothingResult:
+    """Shorten ``path`` (k, dim), which must be free, by random shortcuts.
+
+    The result is never longer than the input, starts and ends at the same states, and
+    every edge it adds has passed ``checker.is_motion_valid``.
+    """
+    settings = settings or SmoothingSettings()
+    t0 = time.perf_counter()
+    path = np.array(path, dtype=np.float64)
+    taken = 0
+    lengths = np.array([_dist(space, p, q) for p, q in itertools.pairwise(path)])
+    for _ in range(settings.attempts):
+        if len(path) < 3:
+            break
+        cum = np.concatenate([[0.0], np.cumsum(lengths)])
+        s1, s2 = np.sort(rng.random(2) * cum[-1])
+        i, a = _point_at(space, path, cum, s1)
+        j, b = _point_at(space, path, cum, s2)
+        if j <= i:
+            continue  # both points on one segment: already straight there
+        old = (cum[i + 1] - s1) + (cum[j] - cum[i + 1]) + (s2 - cum[j])
+        new = _dist(space, a, b)
+        if not new < old - 1e-9:
+            continue
+        if not checker.is_motion_valid(a, b):
+            continue
+        # The edges to and from the cut points lie on checked edges, but are checked
+        # again at their own sampling: every edge of the result has been checked.
+        if not (checker.is_motion_valid(path[i], a) and checker.is_motion_valid(b, path[j + 1])):
+            continue
+        keep_a = not np.array_equal(a, path[i])
+        keep_b = not np.array_equal(b, path[j + 1])
+        parts, seg = [path[: i + 1]], [lengths[:i]]
+        if keep_a:
+            parts.append(a[None, :])
+            seg.append([s1 - cum[i]])
+        seg.append([new])
+        if keep_b:
+            parts.append(b[None, :])
+            seg.append([cum[j + 1] - s2])
+        parts.append(path[j + 1 :])
+        seg.append(lengths[j + 1 :])
+        path, lengths = np.vstack(parts), np.concatenate(seg)
+        taken += 1
+    return SmoothingResult(path=path, shortcuts=taken, seconds=time.perf_counter() - t0)

@@ -1,0 +1,218 @@
+"""Offscreen rendering: real MuJoCo frames, real H.264 MP4s decoded back."""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import imageio.v3 as iio
+import mujoco
+import numpy as np
+import pytest
+
+from treemission import glbackend
+from treemission.errors import InputError, RenderBackendError
+from treemission.path import PathFile
+from treemission.pose import to_axis_form
+from treemission.render import RenderResult, RenderSettings, render_video, still_path
+from treemission.render.scene import free_joint_qpos, free_joint_qposadr
+from treemission.render.trajectory import (
+    constant_speed_states,
+    frame_schedule,
+    segment_lengths,
+    shaft_frames,
+)
+
+TOY = """
+<mujoco model="toy">
+  <visual><global offwidth="640" offheight="480"/></visual>
+  <worldbody>
+    <light pos="0 0 1.5" dir="0 0 -1"/>
+    <camera name="overview" pos="0.9 -0.9 0.8" xyaxes="1 1 0 -0.4 0.4 0.8"/>
+    <camera name="side" pos="0 -1.3 0.25" xyaxes="1 0 0 0 0 1"/>
+    <body name="case">
+      <geom type="box" size="0.165 0.105 0.0125" rgba="0.6 0.6 0.7 0.3"/>
+    </body>
+    <body name="mainshaft">
+      <freejoint/>
+      <geom type="cylinder" size="0.018 0.165" rgba="0.8 0.6 0.2 1"/>
+      <geom type="box" pos="0 0 0.03" size="0.065 0.01 0.0125" rgba="0.8 0.3 0.2 1"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+START = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
+WAYPOINTS = np.array([START, (40.0, 0.0, 300.0, 1.2, 0.0), (0.0, 0.0, 400.0, 0.3, 0.5)])
+SMALL = RenderSettings(width=320, height=240, fps=10, speed=400.0, hold_seconds=0.3)
+
+
+def _path(poses: np.ndarray) -> PathFile:
+    return PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses,
+                    smoothed=poses)
+
+
+@pytest.fixture(scope="module")
+def model() -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_string(TOY)
+
+
+@pytest.fixture(scope="module")
+def rendered(model: mujoco.MjModel, tmp_path_factory: pytest.TempPathFactory):
+    out = tmp_path_factory.mktemp("video") / "removal.mp4"
+    calls: list[tuple[int, int]] = []
+    result = render_video(_path(WAYPOINTS), out, SMALL, model=model,
+                          progress=lambda i, n: calls.append((i, n)))
+    return result, calls
+
+
+def test_video_decodes_with_the_reported_frames(rendered: tuple[RenderResult, list]) -> None:
+    result, _ = rendered
+    frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG")))
+    assert frames.shape == (result.frames, SMALL.height, SMALL.width, 3)
+    assert result.seconds == pytest.approx(result.frames / SMALL.fps)
+    assert result.size_bytes == result.mp4.stat().st_size > 0
+    assert result.fps_achieved > 0
+
+
+def test_shaft_moves_between_frames_and_holds_at_the_ends(
+    rendered: tuple[RenderResult, list],
+) -> None:
+    result, _ = rendered
+    frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG"))).astype(np.float64)
+    diffs = np.abs(np.diff(frames, axis=0)).mean(axis=(1, 2, 3))
+    hold = SMALL.hold_frames
+    assert hold >= 2
+    held = np.concatenate([diffs[: hold], diffs[-hold:]])
+    moving = diffs[hold : -hold]
+    assert held.max() < 0.5, f"hold frames differ by {held.max():.2f} grey levels"
+    assert moving.min() > 5 * max(held.max(), 0.05), f"frames {moving.argmin()} do not move"
+
+
+def test_still_is_the_middle_frame(rendered: tuple[RenderResult, list]) -> None:
+    result, _ = rendered
+    assert result.still == still_path(result.mp4) == result.mp4.with_name("removal_still.png")
+    still = iio.imread(result.still)
+    assert still.shape == (SMALL.height, SMALL.width, 3)
+    middle = iio.imread(result.mp4, index=result.frames // 2, plugin="FFMPEG")
+    assert np.abs(still.astype(float) - middle).mean() < 3.0
+    assert still.std() > 10, "the still is blank"
+
+
+def test_progress_counts_every_frame_and_no_temporaries_remain(
+    rendered: tuple[RenderResult, list],
+) -> None:
+    result, calls = rendered
+    assert calls == [(i, result.frames) for i in range(1, result.frames + 1)]
+    assert sorted(p.name for p in result.mp4.parent.iterdir()) == [
+        "removal.mp4", "removal_still.png"]
+
+
+def test_interrupted_render_leaves_no_file(model: mujoco.MjModel, tmp_path: Path) -> None:
+    def stop(done: int, total: int) -> None:
+        if done == 3:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        render_video(_path(WAYPOINTS), tmp_path / "cut.mp4", SMALL, model=model, progress=stop)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("bad", [
+    {"width": 321}, {"height": 0}, {"width": 2.5}, {"fps": 0}, {"speed": -1.0},
+    {"speed": math.inf}, {"hold_seconds": -0.1}, {"crf": 52}, {"camera": ""},
+    {"path_rgba": (1.0, 0.0, 0.0)},
+])
+def test_bad_settings_are_input_errors(bad: dict) -> None:
+    with pytest.raises(InputError, match=next(iter(bad))):
+        RenderSettings(**bad)
+
+
+def test_unknown_camera_lists_the_cameras(model: mujoco.MjModel, tmp_path: Path) -> None:
+    names = [model.camera(i).name for i in range(model.ncam)]
+    with pytest.raises(InputError, match="unknown camera 'nope'") as info:
+        render_video(_path(WAYPOINTS), tmp_path / "x.mp4",
+                     RenderSettings(width=320, height=240, camera="nope"), model=model)
+    assert all(name in str(info.value) for name in names)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_size_beyond_the_offscreen_buffer_names_the_maximum(
+    model: mujoco.MjModel, tmp_path: Path,
+) -> None:
+    w, h = int(model.vis.global_.offwidth), int(model.vis.global_.offheight)
+    with pytest.raises(InputError, match=f"maximum is {w}x{h}"):
+        render_video(_path(WAYPOINTS), tmp_path / "x.mp4",
+                     RenderSettings(width=w + 2, height=h), model=model)
+
+
+def test_states_are_evenly_spaced_in_shaft_travel() -> None:
+    reach = 170.0
+    states = constant_speed_states(WAYPOINTS, 7.0, reach)
+    steps = segment_lengths(states, reach)
+    assert np.allclose(states[[0, -1]], to_axis_form(WAYPOINTS[[0, -1]]))
+    assert steps.max() <= 7.0 + 1e-9
+    # Equal spacing, up to the chord/arc difference where a frame straddles a waypoint.
+    assert np.ptp(steps) < 0.05 * steps.mean()
+    total = segment_lengths(to_axis_form(WAYPOINTS), reach).sum()
+    assert len(states) == math.ceil(total / 7.0) + 1
+
+
+def test_a_pure_turn_takes_time() -> None:
+    turn = np.array([START, (*START[:3], 0.0, 0.0)])
+    states = constant_speed_states(turn, 10.0, 170.0)
+    assert len(states) == math.ceil(170.0 * math.pi / 2 / 10.0) + 1
+    assert constant_speed_states(turn[:1], 10.0, 170.0).shape == (1, 6)
+
+
+def test_rotations_follow_the_axis_without_spin_at_the_pole() -> None:
+    # Through the upright pole: the axis passes +z; the frame must not flip about it.
+    through = np.array([(0, 0, 0, 0.3, 0.0), (0, 0, 0, 0.3, math.pi)])
+    states = constant_speed_states(through, 2.0, 170.0)
+    _, rots = shaft_frames(states)
+    assert np.allclose(rots[:, :, 2], states[:, 3:6], atol=1e-9)
+    turn_per_frame = np.arccos(np.clip((np.einsum("nij,nij->n", rots[1:], rots[:-1]) - 1) / 2,
+                                       -1, 1))
+    axis_turn = np.arccos(np.clip(np.sum(states[1:, 3:6] * states[:-1, 3:6], axis=1), -1, 1))
+    assert np.allclose(turn_per_frame, axis_turn, atol=1e-6)
+
+
+def test_frame_schedule_holds_both_ends() -> None:
+    assert frame_schedule(3, 2).tolist() == [0, 0, 0, 1, 2, 2, 2]
+
+
+def test_qpos_puts_the_body_where_the_pose_says(model: mujoco.MjModel) -> None:
+    states = constant_speed_states(WAYPOINTS, 20.0, 170.0)
+    pos, rots = shaft_frames(states)
+    qpos = free_joint_qpos(pos, rots)
+    data = mujoco.MjData(model)
+    adr = free_joint_qposadr(model)
+    bid = model.body("mainshaft").id
+    for q, p, r in zip(qpos[::5], pos[::5], rots[::5], strict=True):
+        data.qpos[adr : adr + 7] = q
+        mujoco.mj_kinematics(model, data)
+        assert np.allclose(data.xpos[bid] * 1e3, p, atol=1e-9)
+        assert np.allclose(data.xmat[bid].reshape(3, 3), r, atol=1e-9)
+
+
+def test_gl_backend_kept_when_set(monkeypatch: pytest.MonkeyPatch) -> None:
+    assert os.environ["MUJOCO_GL"] == glbackend.loaded_backend()
+    monkeypatch.setattr(glbackend, "probe_backend", lambda name: pytest.fail("probed"))
+    assert glbackend.choose_gl_backend() == os.environ["MUJOCO_GL"]
+
+
+def test_gl_backend_mismatch_with_loaded_mujoco(monkeypatch: pytest.MonkeyPatch) -> None:
+    other = "osmesa" if glbackend.loaded_backend() == "egl" else "egl"
+    monkeypatch.setenv("MUJOCO_GL", other)
+    with pytest.raises(RenderBackendError, match="before anything imports mujoco"):
+        glbackend.choose_gl_backend()
+    monkeypatch.delenv("MUJOCO_GL")
+    with pytest.raises(RenderBackendError, match="imported before choose_gl_backend"):
+        glbackend.choose_gl_backend()
+
+
+def test_probe_reports_a_broken_backend() -> None:
+    assert glbackend.probe_backend(os.environ["MUJOCO_GL"]) is None
+    reason = glbackend.probe_backend("no-such-backend")
+    assert reason is not None and "no-such-backend" in reason
