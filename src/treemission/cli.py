@@ -22,7 +22,7 @@ import numpy as np
 
 from .errors import InputError, TreemissionError, VerificationFailedError
 
-SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export")
+SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -139,6 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
     export = sub.add_parser("export", help="write the MJCF model folder (Menagerie layout)")
     export.add_argument("--out-dir", type=Path, default=Path("models/sm465"), help="folder (default models/sm465)")
     export.add_argument("--no-thumbnail", action="store_true", help="do not render thumbnail.png")
+    bench = sub.add_parser("bench", help="plan seeds 1..N and print success rate, times and checks")
+    bench.add_argument("--seeds", type=_count, default=20, help="how many seeds, from 1 (default 20)")
+    bench.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most")
     return parser
 
 
@@ -309,8 +312,23 @@ def _cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import run_bench, summary
+    from .pipeline import PlanSettings
+    from .planner import PlannerSettings
+
+    settings = PlanSettings(planner=PlannerSettings(max_iterations=args.iterations))
+    rows = run_bench(range(1, args.seeds + 1), settings, report=lambda r: print(
+        f"seed {r.seed:3d}: {'ok    ' if r.success else 'FAILED'} plan {r.plan_seconds * 1e3:7.1f} ms, "
+        f"smooth {r.smooth_seconds * 1e3:7.1f} ms, {r.checks:5d} checks, {r.fcl_queries:5d} FCL queries, "
+        f"{r.smoothed_length:6.0f} mm", flush=True))
+    print(summary(rows))
+    return 0
+
+
 _COMMANDS = {"run": _cmd_run, "plan": _cmd_plan, "verify": _cmd_verify, "render": _cmd_render,
-             "figures": _cmd_figures, "export": _cmd_export}
+             "figures": _cmd_figures, "export": _cmd_export,
+             "bench": _cmd_bench}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -15,8 +15,8 @@ class ShaftSpaceSettings:
     (``step_size`` mm of travel, ``step_size_rot`` rad of axis turn) and the metric's
     rotation weight ``w_rot`` (mm/rad)."""
 
-    lower: tuple[float, float, float] = (-330.0, -260.0, 0.0)
-    upper: tuple[float, float, float] = (330.0, 260.0, 640.0)
+    lower: tuple[float, float, float] = (-250.0, -200.0, 50.0)
+    upper: tuple[float, float, float] = (250.0, 200.0, 560.0)
     step_size: float = 20.0
     step_size_rot: float = 0.15
     w_rot: float = W_ROT

@@ -1,0 +1,71 @@
+"""Benchmark of the planner over many seeds: prints figures, asserts nothing.
+
+Run as ``treemission bench``. Times are wall-clock on this machine and noisy on a
+shared one: quote medians, and compare variants only within one run.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .collision import TransmissionCollisionChecker
+from .errors import PlanningFailedError
+from .pipeline import PlanSettings, plan_removal
+from .problem import RemovalProblem, default_goal, default_start
+
+
+@dataclass(frozen=True)
+class BenchRow:
+    """One seed's figures (times in s, lengths in mm)."""
+
+    seed: int
+    success: bool
+    plan_seconds: float
+    smooth_seconds: float
+    checks: int
+    fcl_queries: int
+    smoothed_length: float
+
+
+def run_bench(seeds: range, settings: PlanSettings | None = None,
+              report: Callable[[BenchRow], None] | None = None) -> list[BenchRow]:
+    """Plan the built-in problem once per seed, reusing one collision checker."""
+    settings = settings or PlanSettings()
+    checker = TransmissionCollisionChecker(settings=settings.collision)
+    problem = RemovalProblem(default_start(), default_goal())
+    rows = []
+    for seed in seeds:
+        t0 = time.perf_counter()
+        try:
+            s = plan_removal(problem, seed, settings, checker=checker).path.stats
+            row = BenchRow(seed, True, s["plan_seconds"], s["smooth_seconds"], s["plan_collision_checks"],
+                           s["plan_fcl_queries"], s["smoothed_length_mm"])
+        except PlanningFailedError:
+            row = BenchRow(seed, False, time.perf_counter() - t0, 0.0, 0, 0, float("nan"))
+        rows.append(row)
+        if report:
+            report(row)
+    return rows
+
+
+def summary(rows: list[BenchRow]) -> str:
+    """Success rate, medians and 90th percentiles as text."""
+    ok = [r for r in rows if r.success]
+    lines = [f"success {len(ok)}/{len(rows)}"]
+    if ok:
+        def stat(name: str, values: list[float], unit: str, scale: float = 1.0) -> str:
+            v = np.asarray(values) * scale
+            return f"{name}: median {np.median(v):.1f} {unit}, p90 {np.percentile(v, 90):.1f} {unit}"
+
+        lines += [
+            stat("plan time", [r.plan_seconds for r in ok], "ms", 1e3),
+            stat("smoothing time", [r.smooth_seconds for r in ok], "ms", 1e3),
+            stat("collision checks (planning)", [r.checks for r in ok], ""),
+            stat("FCL queries (planning)", [r.fcl_queries for r in ok], ""),
+            stat("smoothed path length", [r.smoothed_length for r in ok], "mm"),
+        ]
+    return "\n".join(lines)
