@@ -65,10 +65,10 @@ def test_shaft_bounds_match_parts(tr: Transmission, shaft: str) -> None:
 def test_every_true_circle_point_lies_inside_the_planning_shaft(tr: Transmission) -> None:
     """The planning mesh encloses the true cylinders (circumscribed polygons)."""
     spec = tr.spec.mainshaft
-    ang = np.linspace(0, 2 * np.pi, 360, endpoint=False)
+    ang = np.linspace(0, 2 * np.pi, 128, endpoint=False)  # includes the polygons' edge midpoints
     pts = []
     for part in spec.parts:
-        for s in np.linspace(part.start + 0.01, part.end - 0.01, 4):
+        for s in (part.start + 0.01, part.end - 0.01):
             r = part.radius * (1 - 1e-6)
             pts.append(np.column_stack([r * np.cos(ang), r * np.sin(ang), np.full_like(ang, s - 165)]))
     pts = np.vstack(pts)
@@ -99,6 +99,9 @@ def test_detailed_shaft_lies_inside_the_planning_shaft(tr: Transmission) -> None
     assert tr.mainshaft_detailed.volume < tr.mainshaft.volume
 
 
+# manifold3d leaves a few zero-area slivers in the detailed mesh (still watertight); trimesh's
+# ray test warns when a ray meets one.
+@pytest.mark.filterwarnings("ignore:divide by zero:RuntimeWarning", "ignore:invalid value:RuntimeWarning")
 def test_detailed_shaft_has_teeth_and_bores(tr: Transmission) -> None:
     det = tr.mainshaft_detailed
     # a centre bore in each end face

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 from pathlib import Path
 
@@ -67,7 +68,7 @@ def test_missing_file(tmp_path: Path) -> None:
 def test_densify_bounds_displacement_and_keeps_waypoints() -> None:
     poses = _sample().raw
     dense = densify(poses, 0.5, reach=166.0)
-    steps = [sweep_bound(a, b, 166.0) for a, b in zip(dense[:-1], dense[1:], strict=True)]
+    steps = [sweep_bound(a, b, 166.0) for a, b in itertools.pairwise(dense)]
     assert max(steps) <= 0.5 + 1e-9
     q = to_axis_form(poses)
     assert np.array_equal(dense[0], q[0]) and np.array_equal(dense[-1], q[-1])

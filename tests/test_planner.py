@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,7 +56,7 @@ START, GOAL = np.array([0.1, 0.1]), np.array([0.9, 0.1])
 
 
 def _dense_free(world: WallWorld, path: np.ndarray) -> bool:
-    return all(world.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:], strict=True))
+    return all(world.is_motion_valid(a, b) for a, b in itertools.pairwise(path))
 
 
 @pytest.mark.parametrize("seed", range(5))

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -13,35 +15,22 @@ import pytest
 
 from treemission import glbackend
 from treemission.errors import InputError, RenderBackendError
+from treemission.mjcf import build_model, pose_to_qpos
 from treemission.path import PathFile
 from treemission.pose import to_axis_form
 from treemission.render import RenderResult, RenderSettings, render_video, still_path
-from treemission.render.scene import free_joint_qpos, free_joint_qposadr
+from treemission.render.scene import (
+    add_polyline,
+    body_reach_mm,
+    free_joint_qpos,
+    free_joint_qposadr,
+)
 from treemission.render.trajectory import (
     constant_speed_states,
     frame_schedule,
     segment_lengths,
     shaft_frames,
 )
-
-TOY = """
-<mujoco model="toy">
-  <visual><global offwidth="640" offheight="480"/></visual>
-  <worldbody>
-    <light pos="0 0 1.5" dir="0 0 -1"/>
-    <camera name="overview" pos="0.9 -0.9 0.8" xyaxes="1 1 0 -0.4 0.4 0.8"/>
-    <camera name="side" pos="0 -1.3 0.25" xyaxes="1 0 0 0 0 1"/>
-    <body name="case">
-      <geom type="box" size="0.165 0.105 0.0125" rgba="0.6 0.6 0.7 0.3"/>
-    </body>
-    <body name="mainshaft">
-      <freejoint/>
-      <geom type="cylinder" size="0.018 0.165" rgba="0.8 0.6 0.2 1"/>
-      <geom type="box" pos="0 0 0.03" size="0.065 0.01 0.0125" rgba="0.8 0.3 0.2 1"/>
-    </body>
-  </worldbody>
-</mujoco>
-"""
 
 START = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
 WAYPOINTS = np.array([START, (40.0, 0.0, 300.0, 1.2, 0.0), (0.0, 0.0, 400.0, 0.3, 0.5)])
@@ -55,7 +44,7 @@ def _path(poses: np.ndarray) -> PathFile:
 
 @pytest.fixture(scope="module")
 def model() -> mujoco.MjModel:
-    return mujoco.MjModel.from_xml_string(TOY)
+    return build_model()
 
 
 @pytest.fixture(scope="module")
@@ -67,13 +56,17 @@ def rendered(model: mujoco.MjModel, tmp_path_factory: pytest.TempPathFactory):
     return result, calls
 
 
-def test_video_decodes_with_the_reported_frames(rendered: tuple[RenderResult, list]) -> None:
+def test_video_decodes_with_the_reported_frames(
+    rendered: tuple[RenderResult, list], model: mujoco.MjModel,
+) -> None:
     result, _ = rendered
     frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG")))
     assert frames.shape == (result.frames, SMALL.height, SMALL.width, 3)
     assert result.seconds == pytest.approx(result.frames / SMALL.fps)
     assert result.size_bytes == result.mp4.stat().st_size > 0
     assert result.fps_achieved > 0
+    travel = segment_lengths(to_axis_form(WAYPOINTS), body_reach_mm(model)).sum()
+    assert result.frames == math.ceil(travel / SMALL.step_mm) + 1 + 2 * SMALL.hold_frames
 
 
 def test_shaft_moves_between_frames_and_holds_at_the_ends(
@@ -147,6 +140,26 @@ def test_size_beyond_the_offscreen_buffer_names_the_maximum(
                      RenderSettings(width=w + 2, height=h), model=model)
 
 
+def _green_pixels(image: np.ndarray) -> int:
+    rgb = image.astype(int)
+    return int(((rgb[..., 1] > 180) & (rgb[..., 0] < 80) & (rgb[..., 2] < 80)).sum())
+
+
+def test_path_line_is_drawn_into_the_scene(model: mujoco.MjModel) -> None:
+    # In front of the case, in the overview camera's view; the repeated point is skipped.
+    points = np.array([(-150, -150, 20), (150, -150, 20), (150, -150, 20), (150, -150, 250)])
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    with mujoco.Renderer(model, 240, 320) as renderer:
+        renderer.update_scene(data, "overview")
+        plain = renderer.render()
+        renderer.update_scene(data, "overview")
+        assert add_polyline(renderer.scene, points, 3.0, (0.0, 1.0, 0.0, 1.0)) == 2
+        lined = renderer.render()
+    assert _green_pixels(plain) == 0
+    assert _green_pixels(lined) > 300
+
+
 def test_states_are_evenly_spaced_in_shaft_travel() -> None:
     reach = 170.0
     states = constant_speed_states(WAYPOINTS, 7.0, reach)
@@ -186,6 +199,8 @@ def test_qpos_puts_the_body_where_the_pose_says(model: mujoco.MjModel) -> None:
     states = constant_speed_states(WAYPOINTS, 20.0, 170.0)
     pos, rots = shaft_frames(states)
     qpos = free_joint_qpos(pos, rots)
+    # Same roll as the model's own conversion where the motion starts (off the pole).
+    assert np.allclose(qpos[0], pose_to_qpos(states[0]), atol=1e-12)
     data = mujoco.MjData(model)
     adr = free_joint_qposadr(model)
     bid = model.body("mainshaft").id
@@ -197,7 +212,7 @@ def test_qpos_puts_the_body_where_the_pose_says(model: mujoco.MjModel) -> None:
 
 
 def test_gl_backend_kept_when_set(monkeypatch: pytest.MonkeyPatch) -> None:
-    assert os.environ["MUJOCO_GL"] == glbackend.loaded_backend()
+    assert os.environ["MUJOCO_GL"].lower() == glbackend.loaded_backend()
     monkeypatch.setattr(glbackend, "probe_backend", lambda name: pytest.fail("probed"))
     assert glbackend.choose_gl_backend() == os.environ["MUJOCO_GL"]
 
@@ -216,3 +231,28 @@ def test_probe_reports_a_broken_backend() -> None:
     assert glbackend.probe_backend(os.environ["MUJOCO_GL"]) is None
     reason = glbackend.probe_backend("no-such-backend")
     assert reason is not None and "no-such-backend" in reason
+
+
+def _choose_in_fresh_process(**env: str) -> subprocess.CompletedProcess[str]:
+    code = ("import os, sys; from treemission.glbackend import choose_gl_backend\n"
+            "name = choose_gl_backend(); assert 'mujoco' not in sys.modules\n"
+            "print(name, os.environ['MUJOCO_GL'])")
+    clean = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
+    return subprocess.run([sys.executable, "-c", code], env={**clean, **env},
+                          capture_output=True, text=True, timeout=120, check=False)
+
+
+def test_backend_is_probed_and_exported_when_unset() -> None:
+    done = _choose_in_fresh_process()
+    assert done.returncode == 0, done.stderr
+    name, exported = done.stdout.split()
+    assert name == exported and name in glbackend.CANDIDATES
+
+
+def test_no_working_backend_names_what_to_install() -> None:
+    # PyOpenGL pinned to a platform neither backend accepts: both probes fail.
+    done = _choose_in_fresh_process(PYOPENGL_PLATFORM="nonexistent")
+    assert done.returncode != 0
+    last = done.stderr.strip().splitlines()[-1]
+    assert last.startswith("treemission.errors.RenderBackendError")
+    assert "apt-get install libegl1 libgl1" in last and "apt-get install libosmesa6" in last

@@ -14,14 +14,14 @@
     <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512" height="3072"/>
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
       rgb2="0.1 0.2 0.3" markrgb="0.8 0.8 0.8" width="300" height="300"/>
-    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0.05"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0"/>
   </asset>
 
   <worldbody>
     <light pos="0.3 -0.5 1.5" dir="-0.2 0.33 -1" directional="true"/>
     <light pos="-0.6 0.6 1" dir="0.5 -0.5 -0.7" diffuse="0.3 0.3 0.3" castshadow="false"/>
     <geom name="floor" pos="0 0 -0.0125" size="0 0 0.05" type="plane" material="groundplane"/>
-    <camera name="overview" pos="0.5 -0.62 0.5" xyaxes="0.7784 0.6278 0 -0.2403 0.2979 0.9238" fovy="45"/>
+    <camera name="overview" pos="0.62 -0.8 0.55" xyaxes="0.7809 0.6247 0 -0.1537 0.1921 0.9693" fovy="45"/>
     <camera name="side" pos="0 -1.1 0.32" xyaxes="1 0 0 0 0.0182 0.9998" fovy="45"/>
   </worldbody>
 </mujoco>

@@ -24,6 +24,9 @@ INSTALL_HINTS: dict[str, str] = {
 }
 """What to install to make each backend work (Debian/Ubuntu)."""
 
+_DISPLAY = {"egl": "EGL", "osmesa": "OSMesa"}
+_REASON_CHARS = 120
+
 PROBE_TIMEOUT_S = 60.0
 """Seconds one probe subprocess may take before the backend counts as broken."""
 
@@ -52,7 +55,8 @@ def probe_backend(name: str, timeout: float = PROBE_TIMEOUT_S) -> str | None:
     if done.returncode == 0:
         return None
     lines = [ln.strip() for ln in done.stderr.splitlines() if ln.strip()]
-    return lines[-1] if lines else f"the probe exited with code {done.returncode}"
+    reason = lines[-1] if lines else f"the probe exited with code {done.returncode}"
+    return reason if len(reason) <= _REASON_CHARS else reason[: _REASON_CHARS - 3] + "..."
 
 
 def loaded_backend() -> str | None:
@@ -106,7 +110,7 @@ def choose_gl_backend() -> str:
             os.environ["MUJOCO_GL"] = name
             return name
         reasons.append(f"{name}: {reason}")
-    hints = " or ".join(f"'{INSTALL_HINTS[n]}' for {n.upper()}" for n in CANDIDATES)
+    hints = " or ".join(f"'{INSTALL_HINTS[n]}' for {_DISPLAY[n]}" for n in CANDIDATES)
     raise RenderBackendError(
         f"no headless OpenGL backend works ({'; '.join(reasons)}); run {hints}"
     )

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from .errors import PathFileError
-from .pose import Array, great_circle_angle, interpolate, to_axis_form, to_pose
+from .pose import Array, axis_angle, great_circle_angle, interpolate, to_axis_form, to_pose
 
 FORMAT = "treemission.path/1"
 UNITS = {"length": "mm", "angle": "rad"}
@@ -63,6 +63,7 @@ def write_json_atomic(doc: dict[str, Any], target: Path) -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
     try:
+        os.fchmod(fd, 0o644)  # mkstemp makes 0600; a result file is for others to read
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             json.dump(doc, fh, indent=1, allow_nan=False)
             fh.write("\n")
@@ -132,7 +133,8 @@ def load_path(source: Path) -> PathFile:
 def sweep_bound(a: Array, b: Array, reach: float) -> float:
     """Upper bound (mm) on how far any shaft point moves on the motion a -> b (axis
     form), for a shaft whose points lie within ``reach`` mm of the axis midpoint."""
-    return float(np.linalg.norm(b[:3] - a[:3])) + reach * float(great_circle_angle(a[3:6], b[3:6]))
+    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
+    return math.sqrt(dx * dx + dy * dy + dz * dz) + reach * axis_angle(a[3:6], b[3:6])
 
 
 def densify(poses: Array, resolution: float, reach: float) -> Array:

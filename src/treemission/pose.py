@@ -12,6 +12,7 @@ length). Interpolation: linear in position, SLERP on the axis.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -66,6 +67,8 @@ def rotation_from_axis(u: ArrayLike) -> Array:
     angles: at the poles (u = +-z) phi is taken as 0, so theta = 0 gives the identity.
     """
     v = np.asarray(u, dtype=np.float64)
+    if v.shape == (3,):
+        return _rotation_one(float(v[0]), float(v[1]), float(v[2]))
     ux, uy, uz = v[..., 0], v[..., 1], v[..., 2]
     st = np.hypot(ux, uy)
     pole = st <= _EPS
@@ -87,6 +90,13 @@ def rotation_from_axis(u: ArrayLike) -> Array:
     return r
 
 
+def _rotation_one(ux: float, uy: float, uz: float) -> Array:
+    """:func:`rotation_from_axis` for one axis, in plain floats (the collision hot path)."""
+    st = math.hypot(ux, uy)
+    cp, sp = (ux / st, uy / st) if st > _EPS else (1.0, 0.0)
+    return np.array([[cp * uz, -sp, cp * st], [sp * uz, cp, sp * st], [-st, 0.0, uz]])
+
+
 def rotation_from_angles(theta: float, phi: float) -> Array:
     """R = Rz(phi) Ry(theta), (3, 3): local +z goes to the axis of (theta, phi)."""
     ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
@@ -98,9 +108,19 @@ def rotation_from_angles(theta: float, phi: float) -> Array:
 def great_circle_angle(u: ArrayLike, v: ArrayLike) -> Array:
     """Angle (rad) between unit vectors, broadcasting over (..., 3); accurate near 0 and pi."""
     a, b = np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64)
-    cross = np.linalg.norm(np.cross(a, b), axis=-1)
-    dot = np.sum(a * b, axis=-1)
-    return np.arctan2(cross, dot)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    c0, c1, c2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+    cross = np.sqrt(c0 * c0 + c1 * c1 + c2 * c2)
+    return np.arctan2(cross, a0 * b0 + a1 * b1 + a2 * b2)
+
+
+def axis_angle(u: Array, v: Array) -> float:
+    """:func:`great_circle_angle` of two (3,) unit vectors as a float, without array overhead."""
+    a0, a1, a2 = float(u[0]), float(u[1]), float(u[2])
+    b0, b1, b2 = float(v[0]), float(v[1]), float(v[2])
+    c0, c1, c2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+    return math.atan2(math.sqrt(c0 * c0 + c1 * c1 + c2 * c2), a0 * b0 + a1 * b1 + a2 * b2)
 
 
 def distance(q1: ArrayLike, q2: ArrayLike, w_rot: float = W_ROT) -> Array:
@@ -130,7 +150,7 @@ def slerp(u: ArrayLike, v: ArrayLike, t: ArrayLike) -> Array:
     """
     a, b = np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64)
     ts = np.asarray(t, dtype=np.float64)
-    omega = float(great_circle_angle(a, b))
+    omega = axis_angle(a, b)
     tt = ts[..., None]
     if omega < 1e-9:
         out = (1.0 - tt) * a + tt * b

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .pose import W_ROT, Array, distance, great_circle_angle, interpolate, sample_axes
+from .pose import W_ROT, Array, axis_angle, distance, interpolate, sample_axes
 
 
 @dataclass(frozen=True)
@@ -54,8 +55,9 @@ class ShaftSpace:
         """Move from ``a`` towards ``b`` by at most ``step_size`` mm and ``step_size_rot``
         rad; returns ``b`` itself when it is within both limits."""
         s = self.settings
-        dp = float(np.linalg.norm(b[:3] - a[:3]))
-        da = float(great_circle_angle(a[3:6], b[3:6]))
+        dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
+        dp = math.sqrt(dx * dx + dy * dy + dz * dz)
+        da = axis_angle(a[3:6], b[3:6])
         t = 1.0
         if dp > s.step_size:
             t = s.step_size / dp

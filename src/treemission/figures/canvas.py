@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-import tempfile
+import uuid
 from pathlib import Path
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -21,10 +21,9 @@ def size_inches(panels: Panels, settings: FigureSettings) -> tuple[float, float]
 
 
 def pixel_size(panels: Panels, settings: FigureSettings) -> tuple[int, int]:
-    """(width, height) in pixels of the PNG of a figure ``panels`` panels in size
-    (Agg truncates fractional pixels)."""
-    w, h = size_inches(panels, settings)
-    return (int(w * settings.dpi), int(h * settings.dpi))
+    """(width, height) in pixels of the PNG of a figure ``panels`` panels in size, as
+    Agg will make it (it truncates fractional pixels after its own float arithmetic)."""
+    return new_figure(panels, settings).canvas.get_width_height(physical=True)
 
 
 def new_figure(panels: Panels, settings: FigureSettings) -> Figure:
@@ -40,7 +39,10 @@ def save_png(fig: Figure, target: Path) -> Path:
     and a rename, so a reader never sees half an image. Returns ``target``."""
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=".png", dir=target.parent)
+    # Not mkstemp: its files are mode 0600; os.open with 0o666 lets the umask decide, as
+    # for any other file the user writes.
+    tmp = target.parent / f".{target.name}.{os.getpid()}.{uuid.uuid4().hex}.tmp"
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     try:
         with os.fdopen(fd, "wb") as fh:
             fig.savefig(fh, format="png", dpi=fig.dpi)

@@ -26,7 +26,8 @@ def _prepare(out_dir: Path, transmission: Transmission | None,
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: exists and is not a directory; pass a directory for the figures")
     out.mkdir(parents=True, exist_ok=True)
-    return out, transmission or Transmission(), settings or FigureSettings()
+    tm = Transmission() if transmission is None else transmission
+    return out, tm, FigureSettings() if settings is None else settings
 
 
 def _models(transmission: Transmission, settings: FigureSettings) -> DisplayModels:

@@ -26,7 +26,7 @@ def _shaft_panel(ax: Axes3D, mesh: trimesh.Trimesh, colour: tuple[float, float, 
     ax.view_init(elev=settings.elev_deg, azim=settings.azim_deg)
     ax.set_proj_type("persp", focal_length=1.0)
     draw_layers(ax, [Layer(tris, rgba(colour, 1.0))], light_direction(settings), settings.ambient)
-    frame_axes(ax, tris.reshape(-1, 3), pad=0.02, zoom=1.1)
+    frame_axes(ax, tris.reshape(-1, 3), pad=0.02, zoom=1.0)
     style_axes(ax, visible=False)
 
 

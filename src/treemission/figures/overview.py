@@ -27,7 +27,8 @@ def overview_figure(path: PathFile, models: DisplayModels, settings: FigureSetti
     colours = (pal.start, pal.third, pal.two_thirds, pal.goal)
     labels = ("start (assembled)", "33 % of path", "66 % of path", "goal (removed)")
     states = states_at_fractions(path.smoothed, fractions, settings.w_rot)
-    layers = [Layer(shaft_at(models, q), rgba(c, 1.0)) for q, c in zip(states, colours, strict=True)]
+    layers = [Layer(shaft_at(models, q), rgba(c, 1.0))
+              for q, c in zip(states, colours, strict=True)]
     fig = new_figure(PANELS, settings)
     ax = scene_panel(fig, 111, models, layers, settings, zoom=0.94)
     handles = [Patch(color=c, label=lab) for c, lab in zip(colours, labels, strict=True)]

@@ -23,7 +23,8 @@ def rgba(rgb: RGB, alpha: float) -> tuple[float, float, float, float]:
     return (rgb[0], rgb[1], rgb[2], alpha)
 
 
-def context_layers(models: DisplayModels, settings: FigureSettings, faint: bool = False) -> list[Layer]:
+def context_layers(models: DisplayModels, settings: FigureSettings,
+                   faint: bool = False) -> list[Layer]:
     """The case and the countershaft as see-through layers (fainter when ``faint``)."""
     pal = settings.palette
     case_a = settings.context_alpha if faint else settings.case_alpha
@@ -63,14 +64,17 @@ def square_cell(fig: Figure, rows: int, cols: int, k: int, top: float = 1.0,
     return (x_centre - side_w / 2.0, top - (row + 1) * cell_h, side_w, cell_h)
 
 
-def scene_panel(fig: Figure, where: int | tuple[int, int, int] | tuple[float, float, float, float],
-                models: DisplayModels,
-                layers: Sequence[Layer], settings: FigureSettings, *, faint: bool = False,
+Where = int | tuple[int, int, int] | tuple[float, float, float, float]
+"""A subplot position (``111`` or ``(rows, cols, index)``) or a figure-fraction rect."""
+
+
+def scene_panel(fig: Figure, where: Where, models: DisplayModels, layers: Sequence[Layer],
+                settings: FigureSettings, *, faint: bool = False,
                 lines: Sequence[Lines] = (), overlay: Sequence[Lines] = (),
                 frame: Array | None = None, axes_visible: bool = True,
                 zoom: float = 1.0) -> Axes3D:
-    """A 3-D axes at ``where`` (a subplot position or a figure-fraction rect) with the transmission, ``layers`` and
-    ``lines``, all depth-sorted together, and ``overlay`` lines drawn on top.
+    """A 3-D axes at ``where`` with the transmission, ``layers`` and ``lines``, all
+    depth-sorted together, and ``overlay`` lines drawn on top.
 
     The view covers the case and ``frame`` (n, 3) points at equal scale; ``frame``
     defaults to all layers and lines (pass a common one to make panels comparable).

@@ -110,6 +110,8 @@ def draw_overlay(ax: Axes3D, lines: Sequence[Lines]) -> None:
     paths and trees, which should stay visible behind bodies)."""
     ax.computed_zorder = False
     for k, ln in enumerate(lines):
+        if ln.segments.shape[0] == 0:
+            continue
         ax.add_collection3d(Line3DCollection(ln.segments, colors=[ln.rgba], linewidths=ln.width,
                                              zorder=3 + k))
 

@@ -39,9 +39,9 @@ class FigureSettings:
     poses along a path by arc length. Alphas are the opacities of the see-through bodies.
     """
 
-    dpi: int = 100
+    dpi: int = 120
     panel_inches: float = 4.0
-    display_segments: int = 24
+    display_segments: int = 32
     case_alpha: float = 0.12
     countershaft_alpha: float = 0.35
     context_alpha: float = 0.06
@@ -54,7 +54,8 @@ class FigureSettings:
 
     def __post_init__(self) -> None:
         if self.dpi < 20 or self.panel_inches <= 0:
-            raise ValueError(f"dpi must be >= 20 and panel_inches > 0, got {self.dpi}, {self.panel_inches}")
+            raise ValueError(f"dpi must be >= 20 and panel_inches > 0, got dpi {self.dpi}, "
+                             f"panel_inches {self.panel_inches}")
         if self.display_segments < 6:
             raise ValueError(f"display_segments must be >= 6, got {self.display_segments}")
         alphas = (self.case_alpha, self.countershaft_alpha, self.context_alpha, self.edge_alpha)

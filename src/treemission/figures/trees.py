@@ -24,16 +24,17 @@ PANELS = (3.0, 1.1)
 Tree = tuple[np.ndarray, np.ndarray]
 """(nodes (n, 6) axis form mm, parents (n,) int with -1 at the root)."""
 
-VIEWS = (("Front view (y-z)", (1, 2), "y (mm)", "z (mm)"),
-         ("Top view (x-y)", (0, 1), "x (mm)", "y (mm)"))
-"""The 2-D panels: title, the two world axes shown, their labels."""
+VIEWS = (("Front view (y-z)", (1, 2), ("y (mm)", "z (mm)")),
+         ("Top view (x-y)", (0, 1), ("x (mm)", "y (mm)")))
+"""The 2-D panels: title, the two world axes shown (indices), their labels."""
 
 
 def tree_edges(tree: Tree) -> Array:
     """Segments (m, 2, 3) from every non-root node's axis midpoint to its parent's."""
     nodes, parents = np.asarray(tree[0], dtype=np.float64), np.asarray(tree[1])
     if nodes.ndim != 2 or nodes.shape[1] < 3 or parents.shape != (nodes.shape[0],):
-        raise InputError(f"a tree is (nodes (n, 6), parents (n,)); got shapes {nodes.shape}, {parents.shape}")
+        raise InputError(f"a tree is (nodes (n, 6), parents (n,)); got shapes {nodes.shape}, "
+                         f"{parents.shape}")
     child = np.flatnonzero(parents >= 0)
     if np.any(parents[child] >= nodes.shape[0]):
         raise InputError("a tree's parent index points past its last node")
@@ -76,9 +77,8 @@ def trees_figure(path: PathFile, trees: tuple[Tree, Tree], models: DisplayModels
     fig = new_figure(PANELS, settings)
     ax = scene_panel(fig, (1, 3, 1), models, [], settings, faint=True, overlay=lines)
     ax.set_title("Both trees, 3-D", fontsize=10)
-    for k, (title, dims, labels, ) in enumerate((v[0], v[1], (v[2], v[3])) for v in VIEWS):
-        flat = fig.add_subplot(1, 3, k + 2)
-        _flat_panel(flat, lines, models.case_edges, dims, labels, title)
+    for k, (title, dims, labels) in enumerate(VIEWS):
+        _flat_panel(fig.add_subplot(1, 3, k + 2), lines, models.case_edges, dims, labels, title)
     pal = settings.palette
     n_start, n_goal = (np.asarray(t[0]).shape[0] for t in trees)
     handles = [Line2D([], [], color=pal.start_tree, lw=1.5, label=f"start tree ({n_start} nodes)"),

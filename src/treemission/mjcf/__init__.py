@@ -4,20 +4,17 @@
 - :func:`build_model`: the scene (``scene.xml``) compiled in memory, equal to the folder.
 - :func:`export_model`: write the folder (XML, STL assets, README, thumbnail).
 - :func:`pose_to_qpos`, :func:`poses_to_qpos`: planner states (mm, axis form) -> free-joint qpos.
+
+The thumbnail needs a headless OpenGL backend: call
+:func:`treemission.glbackend.choose_gl_backend` before anything imports mujoco.
 """
 
 from __future__ import annotations
 
-import os
-
-# The OpenGL backend of mujoco is fixed when mujoco is first imported; the offscreen
-# thumbnail needs a headless one. Respect a choice already made.
-os.environ.setdefault("MUJOCO_GL", "egl")
-
-from .export import export_model  # noqa: E402
-from .qpos import pose_to_qpos, poses_to_qpos, quat_from_matrix  # noqa: E402
-from .scene import CAMERAS, SCENE_FILE, build_model, scene_xml  # noqa: E402
-from .spec import (  # noqa: E402
+from .export import export_model
+from .qpos import pose_to_qpos, poses_to_qpos, quat_from_matrix
+from .scene import CAMERAS, SCENE_FILE, build_model, scene_xml
+from .spec import (
     CASE_BODY,
     COLLISION_CLASS,
     COLLISION_GROUP,

@@ -44,7 +44,7 @@ class Camera:
 
 
 CAMERAS = (
-    Camera("overview", pos=(0.5, -0.62, 0.5), target=(0.0, 0.0, 0.17)),
+    Camera("overview", pos=(0.62, -0.80, 0.55), target=(-0.02, 0.0, 0.29)),
     Camera("side", pos=(0.0, -1.1, 0.32), target=(0.0, 0.0, 0.3)),
 )
 """``overview``: three-quarter view of the case; ``side``: from -y, square to the shafts,
@@ -77,7 +77,7 @@ def scene_xml(transmission: Transmission | None = None) -> str:
     <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512" height="3072"/>
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
       rgb2="0.1 0.2 0.3" markrgb="0.8 0.8 0.8" width="300" height="300"/>
-    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0.05"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0"/>
   </asset>
 
   <worldbody>

@@ -21,6 +21,7 @@ spec compiles in memory and :mod:`treemission.mjcf.export` writes the same bytes
 from __future__ import annotations
 
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import mujoco
 import numpy as np
@@ -50,16 +51,18 @@ START_LIFT_MM = 10.0
 REMOVED_POSE = (0.0, 0.0, 500.0, 0.0, 0.0)
 """Mainshaft pose (mm, rad) of the ``removed`` keyframe: upright above the open top."""
 
-_RGBA = {
-    "case": (0.35, 0.55, 0.85, 0.3),
-    "countershaft": (0.95, 0.55, 0.15, 1.0),
-    "mainshaft": (0.78, 0.22, 0.2, 1.0),
-    "collision": (0.3, 0.8, 0.35, 0.5),
-}
+_RGBA = MappingProxyType({
+    "case": (0.35, 0.55, 0.85, 0.3),  # bluish, semi-transparent: the shafts show through
+    "countershaft": (0.95, 0.55, 0.15, 1.0),  # orange
+    "mainshaft": (0.78, 0.22, 0.2, 1.0),  # red
+    "collision": (0.3, 0.8, 0.35, 0.5),  # green, for when group 3 is switched on
+})
 
 
 @dataclass(frozen=True)
 class _Classes:
+    """The two default classes, for adding geoms to them."""
+
     visual: mujoco.MjsDefault
     collision: mujoco.MjsDefault
 
@@ -71,6 +74,7 @@ def assembled_start_pose(transmission: Transmission) -> tuple[float, float, floa
 
 
 def _defaults(spec: mujoco.MjSpec) -> _Classes:
+    """Classes ``visual`` (no contacts, no mass, group 2) and ``collision`` (group 3)."""
     visual = spec.add_default(VISUAL_CLASS, spec.default)
     visual.geom.contype = 0
     visual.geom.conaffinity = 0
@@ -86,6 +90,7 @@ def _defaults(spec: mujoco.MjSpec) -> _Classes:
 
 
 def _materials(spec: mujoco.MjSpec) -> None:
+    """One material per visual body."""
     for name in ("case", "countershaft", "mainshaft"):
         spec.add_material(name=name, rgba=_RGBA[name], specular=0.5, shininess=0.6)
 
@@ -119,6 +124,7 @@ def _mesh_geom(spec: mujoco.MjSpec, body: mujoco.MjsBody, cls: mujoco.MjsDefault
 
 
 def _add_case(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> None:
+    """Static body ``case``: the boolean-built visual mesh and one geom per convex piece."""
     body = spec.worldbody.add_body(name=CASE_BODY)
     _mesh_geom(spec, body, classes.visual, "case_visual", tr.case, material="case")
     for piece in tr.case_pieces:
@@ -133,6 +139,7 @@ def _add_case(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> None:
 
 def _add_shaft_geoms(spec: mujoco.MjSpec, body: mujoco.MjsBody, shaft_name: str,
                      detailed: trimesh.Trimesh, tr: Transmission, classes: _Classes) -> None:
+    """The detailed visual mesh and the collision prisms (core, parts) of a shaft."""
     shaft = getattr(tr.spec, shaft_name)
     _mesh_geom(spec, body, classes.visual, f"{shaft_name}_visual", detailed, material=shaft_name)
     for part, mesh in shaft_collision_prisms(shaft, tr.spec.tessellation):
@@ -140,12 +147,14 @@ def _add_shaft_geoms(spec: mujoco.MjSpec, body: mujoco.MjsBody, shaft_name: str,
 
 
 def _add_countershaft(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> None:
+    """Static body ``countershaft`` at its pose (body frame = shaft frame)."""
     qpos = pose_to_qpos(to_axis_form(tr.spec.countershaft_pose))
     body = spec.worldbody.add_body(name=COUNTERSHAFT_BODY, pos=qpos[:3], quat=qpos[3:])
     _add_shaft_geoms(spec, body, "countershaft", tr.countershaft_detailed, tr, classes)
 
 
 def _add_mainshaft(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> None:
+    """Body ``mainshaft`` with a free joint, steel inertia; placed at the assembled pose."""
     qpos = pose_to_qpos(to_axis_form(assembled_start_pose(tr)))
     body = spec.worldbody.add_body(name=MAINSHAFT_BODY, pos=qpos[:3], quat=qpos[3:])
     inertia = shaft_inertia(tr.mainshaft_detailed)
@@ -158,6 +167,7 @@ def _add_mainshaft(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> 
 
 
 def _add_keyframes(spec: mujoco.MjSpec, tr: Transmission) -> None:
+    """Keyframes ``assembled`` (the lifted start) and ``removed`` (upright above the top)."""
     for name, pose in ((KEY_ASSEMBLED, assembled_start_pose(tr)), (KEY_REMOVED, REMOVED_POSE)):
         spec.add_key(name=name, qpos=pose_to_qpos(to_axis_form(pose)))
 

@@ -27,10 +27,11 @@ def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str = THUMBNAI
     width, height = THUMBNAIL_SIZE
     try:
         renderer = mujoco.Renderer(model, height=height, width=width)
-    except Exception as exc:  # the GL backends raise ImportError, RuntimeError or FatalError
+    except (RuntimeError, ImportError, OSError, mujoco.FatalError) as exc:
         raise RenderBackendError(
-            f"cannot open an offscreen OpenGL context for the thumbnail ({exc}); set MUJOCO_GL=egl "
-            "(or osmesa) before mujoco is imported, or export with thumbnail=False") from exc
+            f"cannot open an offscreen OpenGL context for the thumbnail ({exc}); call "
+            "treemission.glbackend.choose_gl_backend() before mujoco is imported (or set "
+            "MUJOCO_GL=egl), or export without the thumbnail") from exc
     with renderer:
         renderer.update_scene(data, camera=camera)
         image = renderer.render()

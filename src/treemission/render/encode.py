@@ -25,6 +25,7 @@ def _temporary_sibling(target: Path, suffix: str) -> Path:
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=f".partial{suffix}",
                                dir=target.parent)
+    os.fchmod(fd, 0o644)  # mkstemp makes 0600; a video is for others to watch
     os.close(fd)
     return Path(tmp)
 

@@ -13,10 +13,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError, ModelError
+from ..mjcf import MAINSHAFT_BODY, quat_from_matrix
 from ..pose import Array
 from ..units import m_to_mm, mm_to_m
 
-SHAFT_BODY = "mainshaft"
+SHAFT_BODY = MAINSHAFT_BODY
 """Body that moves along the path; it must have a free joint."""
 
 
@@ -80,14 +81,10 @@ def body_reach_mm(model: mujoco.MjModel, body: str = SHAFT_BODY) -> float:
 
 def free_joint_qpos(positions_mm: ArrayLike, rotations: ArrayLike) -> Array:
     """Free-joint qpos (n, 7): position in metres and unit quaternion (w, x, y, z),
-    from positions (n, 3) mm and rotation matrices (n, 3, 3)."""
-    pos = np.asarray(positions_mm, dtype=np.float64)
-    rots = np.asarray(rotations, dtype=np.float64).reshape(-1, 9)
-    out = np.empty((pos.shape[0], 7))
-    out[:, :3] = mm_to_m(pos)
-    for i, mat in enumerate(rots):
-        mujoco.mju_mat2Quat(out[i, 3:], mat)
-    return out
+    from positions (n, 3) mm and rotation matrices (n, 3, 3) (the body frame is the
+    shaft frame, as in :mod:`treemission.mjcf.qpos`)."""
+    pos = mm_to_m(np.asarray(positions_mm, dtype=np.float64))
+    return np.concatenate([pos, quat_from_matrix(rotations)], axis=1)
 
 
 def add_polyline(

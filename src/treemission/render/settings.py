@@ -35,11 +35,16 @@ class RenderSettings:
     ``width``/``height``: pixels, even (H.264 yuv420p halves the chroma planes).
     ``fps``: frames per second of the video. ``camera``: name of a camera in the model.
     ``speed``: mm/s of the fastest-moving shaft point (position change plus reach times
-    axis turn, the bound of :func:`treemission.path.sweep_bound`), so turns count too.
+    axis turn, the bound of :func:`treemission.path.sweep_bound`), so turns count too;
+    120 mm/s makes 6.5-9 s of motion of the planner's smoothed paths (780-1060 mm).
     ``hold_seconds``: still frames at the start and at the end. ``crf``: libx264
     constant rate factor, 0 (lossless) .. 51 (worst); 18-23 looks good.
     ``path_width_px``/``path_rgba``: the line drawn along the path of the shaft axis
     midpoint (pixels wide, RGBA in [0, 1]).
+    ``shadows``/``reflections``: MuJoCo's shadow-map and floor-mirror passes. Each
+    redraws the scene; on a software renderer (llvmpipe) shadows halve the frame rate
+    and reflections cost another fifth, for effects barely visible in this scene, so
+    both are off by default.
     """
 
     width: int = 1280
@@ -51,6 +56,8 @@ class RenderSettings:
     crf: int = 20
     path_width_px: float = 3.0
     path_rgba: tuple[float, float, float, float] = (1.0, 0.45, 0.05, 1.0)
+    shadows: bool = False
+    reflections: bool = False
 
     def __post_init__(self) -> None:
         _require_int("width", self.width, 2)
@@ -63,6 +70,9 @@ class RenderSettings:
         _require_float("speed", self.speed, allow_zero=False)
         _require_float("hold_seconds", self.hold_seconds, allow_zero=True)
         _require_float("path_width_px", self.path_width_px, allow_zero=False)
+        for name in ("shadows", "reflections"):
+            if not isinstance(getattr(self, name), bool):
+                raise InputError(f"render {name} must be True or False, got {getattr(self, name)!r}")
         if not isinstance(self.camera, str) or not self.camera:
             raise InputError(f"render camera must be a camera name, got {self.camera!r}")
         rgba = tuple(self.path_rgba)

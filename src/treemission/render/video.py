@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from ..errors import RenderBackendError
+from ..mjcf import build_model
 from ..path import PathFile
 from ..pose import to_axis_form
 from .encode import Frame, mp4_writer, write_png
@@ -40,12 +41,6 @@ def still_path(out_mp4: Path) -> Path:
     """Where the still of the middle frame goes: ``<stem>_still.png`` next to the MP4."""
     out_mp4 = Path(out_mp4)
     return out_mp4.with_name(f"{out_mp4.stem}_still.png")
-
-
-def _default_model() -> mujoco.MjModel:
-    from ..mjcf import build_model
-
-    return build_model()
 
 
 def _open_renderer(model: mujoco.MjModel, settings: RenderSettings) -> mujoco.Renderer:
@@ -75,6 +70,9 @@ class _FrameSource:
         self._adr, self._line = qposadr, line_mm
         self._camera = camera_id(self._model, settings.camera)
         self._option = _scene_option()
+        flags = renderer.scene.flags  # kept by update_scene
+        flags[mujoco.mjtRndFlag.mjRND_SHADOW] = settings.shadows
+        flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = settings.reflections
 
     def render(self, qpos: np.ndarray) -> Frame:
         self._data.qpos[self._adr : self._adr + 7] = qpos
@@ -84,6 +82,22 @@ class _FrameSource:
         add_polyline(self._renderer.scene, self._line, self._settings.path_width_px,
                      self._settings.path_rgba)
         return self._renderer.render()
+
+
+def _encode(source: _FrameSource, qpos: np.ndarray, schedule: np.ndarray,
+            append: Callable[[Frame], None], progress: Progress | None) -> Frame:
+    """Render and append the frame of every schedule entry (a held state is rendered
+    once and repeated); returns the middle frame of the video."""
+    shown, image, middle = -1, None, None
+    for done, index in enumerate(schedule, start=1):
+        if index != shown:
+            image, shown = source.render(qpos[index]), int(index)
+        append(image)
+        if done - 1 == len(schedule) // 2:
+            middle = image.copy()
+        if progress is not None:
+            progress(done, len(schedule))
+    return middle
 
 
 def render_video(
@@ -103,7 +117,7 @@ def render_video(
     beyond its offscreen buffer, RenderBackendError if no GL context can be made.
     """
     settings = RenderSettings() if settings is None else settings
-    model = _default_model() if model is None else model
+    model = build_model() if model is None else model
     check_image_size(model, settings.width, settings.height)
     camera_id(model, settings.camera)
     adr = free_joint_qposadr(model)
@@ -112,27 +126,18 @@ def render_video(
     qpos = free_joint_qpos(*shaft_frames(states))
     schedule = frame_schedule(len(qpos), settings.hold_frames)
     line = to_axis_form(path.smoothed)[:, :3]
-    total, middle = len(schedule), len(schedule) // 2
     out_mp4, still = Path(out_mp4), still_path(out_mp4)
     started = time.perf_counter()
     renderer = _open_renderer(model, settings)
     try:
         source = _FrameSource(renderer, settings, adr, line)
         with mp4_writer(out_mp4, settings.fps, settings.crf) as append:
-            shown, image, middle_image = -1, None, None
-            for done, index in enumerate(schedule, start=1):
-                if index != shown:
-                    image, shown = source.render(qpos[index]), int(index)
-                append(image)
-                if done - 1 == middle:
-                    middle_image = image.copy()
-                if progress is not None:
-                    progress(done, total)
+            middle = _encode(source, qpos, schedule, append, progress)
+            write_png(middle, still)  # before the MP4 appears under its name
     finally:
         renderer.close()
-    write_png(middle_image, still)
     wall = time.perf_counter() - started
     return RenderResult(
-        mp4=out_mp4, still=still, frames=total, seconds=total / settings.fps,
-        wall_seconds=wall, fps_achieved=total / wall, size_bytes=out_mp4.stat().st_size,
+        mp4=out_mp4, still=still, frames=len(schedule), seconds=len(schedule) / settings.fps,
+        wall_seconds=wall, fps_achieved=len(schedule) / wall, size_bytes=out_mp4.stat().st_size,
     )

@@ -1,0 +1,221 @@
+"""Fast clearance between the mainshaft and the static geoms of a model, frame by frame.
+
+``mujoco.mj_geomDistance`` gives the exact signed distance of two convex geoms but costs
+about a microsecond per pair, and there are some 3000 pairs (mainshaft collision geoms
+x static collision geoms). Pairs are pruned with cheap lower bounds: each mainshaft geom
+is enclosed in a capsule around the body z axis, each static geom in a world box and a
+sphere (a plane by its half-space). Bounds are computed at anchor frames only: within a
+block of frames the shaft moves at most ``block_motion``, measured from the frames
+themselves, so a pair's bound at a later frame is the anchor bound minus the motion
+since the anchor. Per frame, pairs are tried in increasing bound order until the bound
+exceeds the best distance found. Distances are signed (negative: penetration depth),
+and so are the bounds. All lengths in metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from itertools import pairwise
+
+import mujoco
+import numpy as np
+
+from ..errors import ModelError
+from ..pose import Array
+from .spec import FREE_JOINT, MAINSHAFT_BODY
+
+
+@dataclass(frozen=True)
+class GeomSets:
+    """Mainshaft and static collision geoms of a model, with their bounding shapes.
+
+    Mainshaft geom j: capsule segment ``seg[j]`` (2, 3) in the body frame, radius
+    ``rad[j]``. Static geom s: world box ``lo[s]``..``hi[s]``, sphere ``centre[s]``,
+    ``radius[s]``; ``is_plane[s]`` marks planes (normal ``normal[s]``). ``reach``: largest
+    distance of a mainshaft collision point from the body origin.
+    """
+
+    model: mujoco.MjModel
+    qpos_adr: int
+    shaft: list[int]
+    static: list[int]
+    seg: Array
+    rad: Array
+    reach: float
+    lo: Array
+    hi: Array
+    centre: Array
+    radius: Array
+    is_plane: np.ndarray
+    normal: Array
+
+
+def _cube() -> Array:
+    """The 8 corners of the cube [-1, 1]^3; (8, 3)."""
+    return np.array(np.meshgrid([-1.0, 1.0], [-1.0, 1.0], [-1.0, 1.0])).reshape(3, -1).T
+
+
+def _geom_points(model: mujoco.MjModel, g: int) -> Array:
+    """Points whose convex hull contains geom ``g``, in its body frame; (k, 3)."""
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, model.geom_quat[g])
+    if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH:
+        mesh = model.geom_dataid[g]
+        adr, num = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        local = model.mesh_vert[adr:adr + num].astype(np.float64)
+    elif model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+        local = _cube() * model.geom_size[g]
+    else:  # any other shape lies in its bounding sphere, so in this cube
+        local = _cube() * model.geom_rbound[g]
+    return model.geom_pos[g] + local @ rot.reshape(3, 3).T
+
+
+def _capsule(points: Array) -> tuple[Array, float]:
+    """Segment on the body z axis (2, 3) and radius of a capsule holding ``points``."""
+    seg = np.array([[0.0, 0.0, points[:, 2].min()], [0.0, 0.0, points[:, 2].max()]])
+    return seg, float(np.max(np.hypot(points[:, 0], points[:, 1])))
+
+
+def _world_box(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> Array:
+    """World bounding box (2, 3) of a static geom; infinite for planes."""
+    if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE:
+        return np.array([[-np.inf] * 3, [np.inf] * 3])
+    body = model.geom_bodyid[g]
+    world = data.xpos[body] + _geom_points(model, g) @ data.xmat[body].reshape(3, 3).T
+    return np.stack([world.min(axis=0), world.max(axis=0)])
+
+
+def _free_joint(model: mujoco.MjModel) -> tuple[int, int]:
+    """(body id, qpos address) of the mainshaft's free joint; ModelError if absent."""
+    try:
+        body, joint = model.body(MAINSHAFT_BODY).id, model.joint(FREE_JOINT).id
+    except KeyError as exc:
+        raise ModelError(f"the model has no body '{MAINSHAFT_BODY}' with joint '{FREE_JOINT}'; "
+                         "use treemission.mjcf.build_model()") from exc
+    if model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_FREE or model.jnt_bodyid[joint] != body:
+        raise ModelError(f"joint '{FREE_JOINT}' must be the free joint of body '{MAINSHAFT_BODY}'")
+    return body, int(model.jnt_qposadr[joint])
+
+
+def geom_sets(model: mujoco.MjModel) -> GeomSets:
+    """Collision geoms of the mainshaft and of the static (world-welded) bodies."""
+    body, adr = _free_joint(model)
+    ids = np.arange(model.ngeom)
+    colliding = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
+    shaft = ids[colliding & (model.geom_bodyid == body)]
+    static = ids[colliding & (model.body_weldid[model.geom_bodyid] == 0)]
+    if shaft.size == 0:
+        raise ModelError(f"body '{MAINSHAFT_BODY}' has no collision geoms")
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    points = [_geom_points(model, g) for g in shaft]
+    caps = [_capsule(p) for p in points]
+    boxes = np.array([_world_box(model, data, g) for g in static]).reshape(-1, 2, 3)
+    return GeomSets(
+        model=model, qpos_adr=adr, shaft=shaft.tolist(), static=static.tolist(),
+        seg=np.stack([c[0] for c in caps]), rad=np.array([c[1] for c in caps]),
+        reach=float(max(np.linalg.norm(p, axis=1).max() for p in points)),
+        lo=boxes[:, 0], hi=boxes[:, 1],
+        centre=data.geom_xpos[static].copy(), radius=model.geom_rbound[static].copy(),
+        is_plane=model.geom_type[static] == mujoco.mjtGeom.mjGEOM_PLANE,
+        normal=data.geom_xmat[static].reshape(-1, 3, 3)[:, :, 2].copy(),
+    )
+
+
+def motion_bound(sets: GeomSets, qpos: Array) -> Array:
+    """Cumulative bound (n,) on how far any mainshaft collision point has moved since
+    frame 0, along free-joint qpos (n, 7): translation plus reach times rotation angle."""
+    step = np.linalg.norm(np.diff(qpos[:, :3], axis=0), axis=1)
+    a, b = qpos[:-1, 3:7], qpos[1:, 3:7]
+    sign = np.where(np.sum(a * b, axis=1) < 0.0, -1.0, 1.0)[:, None]
+    chord = np.linalg.norm(a - sign * b, axis=1)  # = 2 sin(angle / 4)
+    angle = 4.0 * np.arcsin(np.minimum(chord / 2.0, 1.0))
+    return np.concatenate([[0.0], np.cumsum(step + sets.reach * angle)])
+
+
+def _segment_point_distance(a: Array, b: Array, p: Array) -> Array:
+    """Distance from points p to segments ab, over leading axes (..., 3)."""
+    ab = b - a
+    t = np.clip(np.sum((p - a) * ab, axis=-1) / np.maximum(np.sum(ab * ab, axis=-1), 1e-30), 0.0, 1.0)
+    return np.linalg.norm(a + t[..., None] * ab - p, axis=-1)
+
+
+def _box_signed_distance(lo1: Array, hi1: Array, lo2: Array, hi2: Array) -> Array:
+    """Signed distance of axis-aligned boxes, broadcasting over (..., 3): the gap when
+    apart, minus the smallest overlap when they overlap (their penetration depth)."""
+    axes = np.maximum(lo2 - hi1, lo1 - hi2)  # > 0: apart along the axis, < 0: overlap
+    apart = np.linalg.norm(np.maximum(axes, 0.0), axis=-1)
+    return np.where(np.any(axes > 0.0, axis=-1), apart, np.max(axes, axis=-1))
+
+
+def _anchor_bounds(sets: GeomSets, qpos: Array, limit: Array) -> tuple[Array, Array, Array, Array]:
+    """Pairs whose lower bound at anchor qpos (A, 7) is below ``limit`` (A,).
+
+    Bounds are signed distances of enclosing shapes (capsule boxes against static boxes,
+    capsules against static spheres or planes): enclosing shapes never penetrate less,
+    so these bound the geoms' signed distance from below, penetrating or not.
+    Returns (anchor, shaft index, static index, bound), sorted by anchor then bound.
+    """
+    rot = np.empty((qpos.shape[0], 9))
+    for i, quat in enumerate(qpos[:, 3:7]):
+        mujoco.mju_quat2Mat(rot[i], quat)
+    seg = qpos[:, None, None, :3] + np.einsum("aij,skj->aski", rot.reshape(-1, 3, 3), sets.seg)
+    r = sets.rad[None, :, None]
+    cap_lo, cap_hi = seg.min(axis=2) - r, seg.max(axis=2) + r  # (A, J, 3)
+    gap = _box_signed_distance(cap_lo[:, :, None], cap_hi[:, :, None], sets.lo[None, None], sets.hi[None, None])
+    anchor, j, s = np.nonzero(gap < limit[:, None, None])
+    a_pts, b_pts, centre = seg[anchor, j, 0], seg[anchor, j, 1], sets.centre[s]
+    sphere = _segment_point_distance(a_pts, b_pts, centre) - sets.rad[j] - sets.radius[s]
+    height = np.minimum(np.sum((a_pts - centre) * sets.normal[s], axis=-1),
+                        np.sum((b_pts - centre) * sets.normal[s], axis=-1)) - sets.rad[j]
+    bound = np.maximum(gap[anchor, j, s], np.where(sets.is_plane[s], height, sphere))
+    keep = bound < limit[anchor]
+    anchor, j, s, bound = anchor[keep], j[keep], s[keep], bound[keep]
+    order = np.lexsort((bound, anchor))
+    return anchor[order], j[order], s[order], bound[order]
+
+
+@dataclass(frozen=True)
+class PairSchedule:
+    """Candidate pairs per block of frames: block b covers frames
+    ``edges[b]..edges[b+1]-1``; ``pairs[b]`` = (shaft indices, static indices, anchor
+    bounds) sorted by bound; ``motion[i]``: motion bound of frame i since its anchor."""
+
+    edges: Array
+    pairs: list[tuple[list[int], list[int], list[float]]]
+    motion: Array
+
+
+def schedule(sets: GeomSets, qpos: Array, cutoff: float, block_motion: float,
+             chunk: int = 256) -> PairSchedule:
+    """Blocks of frames moving at most ``block_motion`` from their first frame, and the
+    pairs that may come closer than ``cutoff`` within each block."""
+    cumulative = motion_bound(sets, qpos)
+    block = np.floor(cumulative / block_motion).astype(np.int64)
+    starts = np.flatnonzero(np.diff(block, prepend=-1))
+    edges = np.append(starts, qpos.shape[0])
+    motion = cumulative - np.repeat(cumulative[starts], np.diff(edges))
+    spread = np.maximum.reduceat(motion, starts)
+    pairs: list[tuple[list[int], list[int], list[float]]] = []
+    for c in range(0, starts.size, chunk):
+        anchors = starts[c:c + chunk]
+        found = _anchor_bounds(sets, qpos[anchors], cutoff + spread[c:c + chunk])
+        cuts = np.searchsorted(found[0], np.arange(anchors.size + 1))
+        pairs += [tuple(arr[lo:hi].tolist() for arr in found[1:])  # type: ignore[misc]
+                  for lo, hi in pairwise(cuts)]
+    return PairSchedule(edges, pairs, motion)
+
+
+def frame_clearance(sets: GeomSets, data: mujoco.MjData, pairs: tuple[list[int], list[int], list[float]],
+                    motion: float, cutoff: float) -> tuple[float, tuple[int, int] | None]:
+    """Smallest signed distance (capped at ``cutoff``) and its geom pair, for ``data``
+    after kinematics; ``pairs`` from the frame's block, ``motion`` since its anchor."""
+    best, best_pair = cutoff, None
+    for j, s, bound in zip(*pairs, strict=True):
+        if bound - motion >= best:
+            break
+        g1, g2 = sets.shaft[j], sets.static[s]
+        dist = mujoco.mj_geomDistance(sets.model, data, g1, g2, best, None)
+        if dist < best:
+            best, best_pair = dist, (g1, g2)
+    return best, best_pair
