@@ -29,23 +29,43 @@ class BenchRow:
     checks: int
     fcl_queries: int
     smoothed_length: float
+    verify_seconds: float = float("nan")
+    verify_frames: int = 0
+    penetrating_contacts: int = 0
+    min_clearance: float = float("nan")
 
 
 def run_bench(seeds: range, settings: PlanSettings | None = None,
-              report: Callable[[BenchRow], None] | None = None) -> list[BenchRow]:
-    """Plan the built-in problem once per seed, reusing one collision checker."""
+              report: Callable[[BenchRow], None] | None = None, verify: bool = False) -> list[BenchRow]:
+    """Plan the built-in problem once per seed, reusing one collision checker; with
+    ``verify``, also replay each smoothed path in MuJoCo (one model for all seeds)."""
     settings = settings or PlanSettings()
     checker = TransmissionCollisionChecker(settings=settings.collision)
     problem = RemovalProblem(default_start(), default_goal())
+    model = None
+    if verify:
+        from .mjcf import build_model
+
+        model = build_model()
     rows = []
     for seed in seeds:
         t0 = time.perf_counter()
         try:
-            s = plan_removal(problem, seed, settings, checker=checker).path.stats
+            path = plan_removal(problem, seed, settings, checker=checker).path
+            s = path.stats
             row = BenchRow(seed, True, s["plan_seconds"], s["smooth_seconds"], s["plan_collision_checks"],
                            s["plan_fcl_queries"], s["smoothed_length_mm"])
         except PlanningFailedError:
             row = BenchRow(seed, False, time.perf_counter() - t0, 0.0, 0, 0, float("nan"))
+        if verify and row.success:
+            from dataclasses import replace
+
+            from .replay import verify_path
+
+            t1 = time.perf_counter()
+            rep = verify_path(path, model=model)
+            row = replace(row, verify_seconds=time.perf_counter() - t1, verify_frames=rep.frames,
+                          penetrating_contacts=rep.penetrating_contacts, min_clearance=rep.min_clearance)
         rows.append(row)
         if report:
             report(row)
@@ -68,4 +88,14 @@ def summary(rows: list[BenchRow]) -> str:
             stat("FCL queries (planning)", [r.fcl_queries for r in ok], ""),
             stat("smoothed path length", [r.smoothed_length for r in ok], "mm"),
         ]
+        checked = [r for r in ok if r.verify_frames]
+        if checked:
+            fps = [r.verify_frames / r.verify_seconds for r in checked]
+            lines += [
+                stat("MuJoCo verification time", [r.verify_seconds for r in checked], "ms", 1e3),
+                stat("MuJoCo replay speed", fps, "frames/s"),
+                f"MuJoCo: {sum(r.penetrating_contacts for r in checked)} penetrating contacts over "
+                f"{len(checked)} paths; min clearance {min(r.min_clearance for r in checked):.2f} mm "
+                f"(median of per-path minima {np.median([r.min_clearance for r in checked]):.2f} mm)",
+            ]
     return "\n".join(lines)

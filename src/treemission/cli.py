@@ -14,13 +14,21 @@ import argparse
 import math
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 import numpy as np
 
 from .errors import InputError, TreemissionError, VerificationFailedError
+
+if TYPE_CHECKING:  # the stages are imported when used, so `treemission plan` stays light
+    from .figures import TreePair
+    from .path import PathFile
+    from .pipeline import PlanOutcome
+    from .problem import RemovalProblem
+    from .render import RenderResult
+    from .replay import VerificationReport
 
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
@@ -32,51 +40,34 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def _count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
+def _number(cast: type, minimum: float | None = None, strict: bool = False,
+            upper: float | None = None) -> Callable[[str], float]:
+    """An argparse type: ``cast`` the text, demand a finite value above (``strict``) or
+    at least ``minimum`` and below ``upper``; the message says what was wrong."""
+    kind = "a whole number" if cast is int else "a number"
+
+    def parse(text: str) -> float | int:
+        try:
+            value = cast(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {kind}, got '{text}'") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
+        if minimum is not None and (value <= minimum if strict else value < minimum):
+            bound = f"more than {minimum:g}" if strict else f"at least {minimum:g}"
+            raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
+        if upper is not None and value >= upper:
+            raise argparse.ArgumentTypeError(f"must be below {upper:g}, got {text}")
+        return value
+
+    return parse
 
 
-def _non_negative(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got '{text}'") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be 0 or more, got {value}")
-    return value
-
-
-def _seed(text: str) -> int:
-    value = _non_negative(text)
-    if value >= 2**63:
-        raise argparse.ArgumentTypeError(f"must be below 2**63, got {value}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"must be a positive number, got {text}")
-    return value
-
-
-def _finite(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
-    return value
+_count = _number(int, 1)
+_non_negative = _number(int, 0)
+_seed = _number(int, 0, upper=2**63)
+_positive_float = _number(float, 0.0, strict=True)
+_finite = _number(float)
 
 
 def _add_plan_args(p: argparse.ArgumentParser) -> None:
@@ -142,6 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="plan seeds 1..N and print success rate, times and checks")
     bench.add_argument("--seeds", type=_count, default=20, help="how many seeds, from 1 (default 20)")
     bench.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most")
+    bench.add_argument("--verify", action="store_true", help="also replay each path in MuJoCo")
     return parser
 
 
@@ -150,7 +142,7 @@ def _say(args: argparse.Namespace, text: str) -> None:
         print(text, flush=True)
 
 
-def _problem(args: argparse.Namespace):
+def _problem(args: argparse.Namespace) -> RemovalProblem:
     from .problem import (
         START_LIFT,
         START_REASON,
@@ -167,7 +159,7 @@ def _problem(args: argparse.Namespace):
     return RemovalProblem(start=start, goal=goal)
 
 
-def _plan(args: argparse.Namespace):
+def _plan(args: argparse.Namespace) -> PlanOutcome:
     from .collision import CollisionSettings
     from .path import save_path
     from .pipeline import PlanSettings, plan_removal
@@ -202,7 +194,7 @@ def _plan(args: argparse.Namespace):
     return outcome
 
 
-def _verify(path_file, resolution: float, out: Path, quiet: bool):
+def _verify(path_file: PathFile, resolution: float, out: Path, quiet: bool) -> VerificationReport:
     from .progress import ProgressLine, bar
     from .replay import ReplaySettings, verify_path, write_report
 
@@ -216,7 +208,7 @@ def _verify(path_file, resolution: float, out: Path, quiet: bool):
     return report
 
 
-def _render(path_file, args: argparse.Namespace, out: Path):
+def _render(path_file: PathFile, args: argparse.Namespace, out: Path) -> RenderResult:
     from .progress import ProgressLine, bar
     from .render import RenderSettings, render_video
 
@@ -229,7 +221,7 @@ def _render(path_file, args: argparse.Namespace, out: Path):
         line.done()
 
 
-def _figures(path_file, out_dir: Path, trees=None) -> list[Path]:
+def _figures(path_file: PathFile, out_dir: Path, trees: TreePair | None = None) -> list[Path]:
     from .figures import draw_figures
 
     return draw_figures(out_dir, path_file, trees=trees)
@@ -321,7 +313,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     rows = run_bench(range(1, args.seeds + 1), settings, report=lambda r: print(
         f"seed {r.seed:3d}: {'ok    ' if r.success else 'FAILED'} plan {r.plan_seconds * 1e3:7.1f} ms, "
         f"smooth {r.smooth_seconds * 1e3:7.1f} ms, {r.checks:5d} checks, {r.fcl_queries:5d} FCL queries, "
-        f"{r.smoothed_length:6.0f} mm", flush=True))
+        f"{r.smoothed_length:6.0f} mm", flush=True), verify=args.verify)
     print(summary(rows))
     return 0
 

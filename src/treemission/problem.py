@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .collision import TransmissionCollisionChecker
 from .errors import InputError, PoseInCollisionError
 from .geometry import TransmissionSpec
 from .pose import to_axis_form
+
+if TYPE_CHECKING:  # the checker pulls in FCL; the defaults here must stay light to import
+    from .collision import TransmissionCollisionChecker
 
 Pose = tuple[float, float, float, float, float]
 

@@ -24,11 +24,11 @@ from .spec import (
     KEY_REMOVED,
     MAINSHAFT_BODY,
     MODEL_NAME,
-    REMOVED_POSE,
     VISUAL_CLASS,
     VISUAL_GROUP,
     assembled_start_pose,
     build_spec,
+    removed_pose,
 )
 
 __all__ = [
@@ -42,7 +42,6 @@ __all__ = [
     "KEY_REMOVED",
     "MAINSHAFT_BODY",
     "MODEL_NAME",
-    "REMOVED_POSE",
     "SCENE_FILE",
     "VISUAL_CLASS",
     "VISUAL_GROUP",
@@ -53,5 +52,6 @@ __all__ = [
     "pose_to_qpos",
     "poses_to_qpos",
     "quat_from_matrix",
+    "removed_pose",
     "scene_xml",
 ]

@@ -17,9 +17,9 @@ from .spec import (
     KEY_REMOVED,
     MAINSHAFT_BODY,
     MESHDIR,
-    REMOVED_POSE,
     VISUAL_GROUP,
     assembled_start_pose,
+    removed_pose,
 )
 from .thumbnail import THUMBNAIL_FILE
 
@@ -107,7 +107,7 @@ body +z onto the shaft axis (`treemission.mjcf.pose_to_qpos`).
 - `{KEY_ASSEMBLED}`: {_pose_text(assembled_start_pose(transmission))}: the assembled pose lifted
   clear of the countershaft; the planner's start. It is also the body's pose in the XML (qpos0),
   which is why the key element carries no qpos.
-- `{KEY_REMOVED}`: {_pose_text(REMOVED_POSE)}: upright above the open top, clear of everything.
+- `{KEY_REMOVED}`: {_pose_text(removed_pose(transmission))}: upright above the open top, clear of everything.
 
 ## Licence
 

@@ -29,6 +29,7 @@ import trimesh
 
 from ..geometry import Transmission
 from ..pose import to_axis_form
+from ..problem import START_LIFT, default_goal, default_start
 from ..units import mm_to_m
 from .inertia import shaft_inertia
 from .meshes import shaft_collision_prisms, stl_bytes
@@ -46,10 +47,8 @@ MAINSHAFT_BODY = "mainshaft"
 FREE_JOINT = "mainshaft_free"
 KEY_ASSEMBLED = "assembled"
 KEY_REMOVED = "removed"
-START_LIFT_MM = 10.0
+START_LIFT_MM = START_LIFT
 """How far (mm) the ``assembled`` keyframe lifts the mainshaft above its meshed pose."""
-REMOVED_POSE = (0.0, 0.0, 500.0, 0.0, 0.0)
-"""Mainshaft pose (mm, rad) of the ``removed`` keyframe: upright above the open top."""
 
 _RGBA = MappingProxyType({
     "case": (0.35, 0.55, 0.85, 0.3),  # bluish, semi-transparent: the shafts show through
@@ -68,9 +67,15 @@ class _Classes:
 
 
 def assembled_start_pose(transmission: Transmission) -> tuple[float, float, float, float, float]:
-    """The ``assembled`` keyframe pose (mm, rad): the meshed pose lifted by START_LIFT_MM."""
-    x, y, z, theta, phi = transmission.spec.assembled_pose
-    return (x, y, z + START_LIFT_MM, theta, phi)
+    """The ``assembled`` keyframe pose (mm, rad): the planner's default start, the meshed
+    pose lifted by START_LIFT_MM."""
+    return default_start(transmission.spec)
+
+
+def removed_pose(transmission: Transmission) -> tuple[float, float, float, float, float]:
+    """The ``removed`` keyframe pose (mm, rad): the planner's default goal, upright above
+    the open top."""
+    return default_goal(transmission.spec)
 
 
 def _defaults(spec: mujoco.MjSpec) -> _Classes:
@@ -168,7 +173,7 @@ def _add_mainshaft(spec: mujoco.MjSpec, tr: Transmission, classes: _Classes) -> 
 
 def _add_keyframes(spec: mujoco.MjSpec, tr: Transmission) -> None:
     """Keyframes ``assembled`` (the lifted start) and ``removed`` (upright above the top)."""
-    for name, pose in ((KEY_ASSEMBLED, assembled_start_pose(tr)), (KEY_REMOVED, REMOVED_POSE)):
+    for name, pose in ((KEY_ASSEMBLED, assembled_start_pose(tr)), (KEY_REMOVED, removed_pose(tr))):
         spec.add_key(name=name, qpos=pose_to_qpos(to_axis_form(pose)))
 
 
