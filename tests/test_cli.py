@@ -100,3 +100,34 @@ def test_help_lists_subcommands() -> None:
     assert r.returncode == 0
     for cmd in ("run", "plan", "verify", "render", "figures", "export"):
         assert cmd in r.stdout
+
+
+def test_full_run_writes_everything_and_reports_the_verdict(tmp_path: Path) -> None:
+    r = run("--seed", "1", "--out-dir", str(tmp_path), "--width", "320", "--height", "240")
+    assert r.returncode == 0, r.stderr
+    last = r.stdout.strip().splitlines()[-1]
+    assert "0 penetrating contacts" in last and "min clearance" in last
+    for name in ("path.json", "verification.json", "overview.png", "models.png", "path.png", "trees.png",
+                 "sequence.png", "removal.mp4", "removal_still.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    report = json.loads((tmp_path / "verification.json").read_text())
+    assert report["penetrating_contacts"] == 0
+
+
+def test_verify_exits_1_on_a_penetrating_path(tmp_path: Path) -> None:
+    assert main(["plan", "--seed", "2", "--out-dir", str(tmp_path), "-q"]) == 0
+    good = tmp_path / "path.json"
+    r = run("verify", str(good))
+    assert r.returncode == 0 and "0 penetrating contacts" in r.stdout
+    doc = json.loads(good.read_text())
+    doc["smoothed"] = [[p[0], p[1], p[2] - 30.0, p[3], p[4]] for p in doc["smoothed"]]  # sink it into the gears
+    bad = tmp_path / "sunk.json"
+    bad.write_text(json.dumps(doc))
+    r = run("verify", str(bad))
+    assert r.returncode == 1
+    assert r.stderr.count("\n") == 1 and "countershaft" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_plan_only_writes_only_the_path(tmp_path: Path) -> None:
+    assert main(["plan", "--seed", "3", "--out-dir", str(tmp_path), "-q"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["path.json"]

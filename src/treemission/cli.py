@@ -277,8 +277,8 @@ def _cmd_render(args: argparse.Namespace) -> int:
     path_file = load_path(args.path_json)
     out = args.out or args.path_json.with_name("removal.mp4")
     video = _render(path_file, args, out)
-    print(f"video: {video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB, "
-          f"{video.seconds:.1f} s); still: {video.still}")
+    print(f"video: {video.mp4} ({video.frames} frames, {video.seconds:.1f} s long, {video.size_bytes / 1e6:.2f} MB; "
+          f"rendered in {video.wall_seconds:.1f} s, {video.fps_achieved:.1f} frames/s); still: {video.still}")
     return 0
 
 
