@@ -255,4 +255,4 @@ def test_no_working_backend_names_what_to_install() -> None:
     assert done.returncode != 0
     last = done.stderr.strip().splitlines()[-1]
     assert last.startswith("treemission.errors.RenderBackendError")
-    assert "apt-get install libegl1 libgl1" in last and "apt-get install libosmesa6" in last
+    assert "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri" in last and "apt-get install libosmesa6" in last

@@ -19,7 +19,7 @@ CANDIDATES: tuple[str, ...] = ("egl", "osmesa")
 """Headless backends tried, in order, when ``MUJOCO_GL`` is not set."""
 
 INSTALL_HINTS: dict[str, str] = {
-    "egl": "apt-get install libegl1 libgl1",
+    "egl": "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri",
     "osmesa": "apt-get install libosmesa6",
 }
 """What to install to make each backend work (Debian/Ubuntu)."""
