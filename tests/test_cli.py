@@ -131,3 +131,9 @@ def test_verify_exits_1_on_a_penetrating_path(tmp_path: Path) -> None:
 def test_plan_only_writes_only_the_path(tmp_path: Path) -> None:
     assert main(["plan", "--seed", "3", "--out-dir", str(tmp_path), "-q"]) == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == ["path.json"]
+
+
+def test_bad_video_settings_fail_before_planning(tmp_path: Path) -> None:
+    r = run("--seed", "1", "--width", "321", "--out-dir", str(tmp_path))
+    assert r.returncode == 2 and "even" in r.stderr and r.stderr.count("\n") == 1
+    assert not (tmp_path / "path.json").exists()

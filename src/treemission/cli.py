@@ -23,11 +23,13 @@ import numpy as np
 from .errors import InputError, TreemissionError, VerificationFailedError
 
 if TYPE_CHECKING:  # the stages are imported when used, so `treemission plan` stays light
+    import mujoco
+
     from .figures import TreePair
     from .path import PathFile
     from .pipeline import PlanOutcome
     from .problem import RemovalProblem
-    from .render import RenderResult
+    from .render import RenderResult, RenderSettings
     from .replay import VerificationReport
 
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
@@ -194,13 +196,14 @@ def _plan(args: argparse.Namespace) -> PlanOutcome:
     return outcome
 
 
-def _verify(path_file: PathFile, resolution: float, out: Path, quiet: bool) -> VerificationReport:
+def _verify(path_file: PathFile, resolution: float, out: Path, quiet: bool,
+            model: mujoco.MjModel | None = None) -> VerificationReport:
     from .progress import ProgressLine, bar
     from .replay import ReplaySettings, verify_path, write_report
 
     line = ProgressLine(enabled=None if not quiet else False)
     try:
-        report = verify_path(path_file, ReplaySettings(resolution=resolution),
+        report = verify_path(path_file, ReplaySettings(resolution=resolution), model=model,
                              progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"))
     finally:
         line.done()
@@ -208,14 +211,21 @@ def _verify(path_file: PathFile, resolution: float, out: Path, quiet: bool) -> V
     return report
 
 
-def _render(path_file: PathFile, args: argparse.Namespace, out: Path) -> RenderResult:
-    from .progress import ProgressLine, bar
-    from .render import RenderSettings, render_video
+def _render_settings(args: argparse.Namespace) -> RenderSettings:
+    from .render import RenderSettings
 
-    settings = RenderSettings(width=args.width, height=args.height, fps=args.fps, camera=args.camera)
+    return RenderSettings(width=args.width, height=args.height, fps=args.fps, camera=args.camera)
+
+
+def _render(path_file: PathFile, args: argparse.Namespace, out: Path,
+            model: mujoco.MjModel | None = None) -> RenderResult:
+    from .progress import ProgressLine, bar
+    from .render import render_video
+
+    settings = _render_settings(args)
     line = ProgressLine(enabled=None if not getattr(args, "quiet", False) else False)
     try:
-        return render_video(path_file, out, settings,
+        return render_video(path_file, out, settings, model=model,
                             progress=lambda i, n: line.update(f"rendering {bar(i, n)} frame {i}/{n}"))
     finally:
         line.done()
@@ -233,18 +243,24 @@ def _cmd_run(args: argparse.Namespace) -> int:
         from .glbackend import choose_gl_backend
 
         choose_gl_backend()
+        _render_settings(args)  # bad video settings fail now, not after planning
     outcome = _plan(args)
     verdict = "MuJoCo check skipped (--no-verify)"
     report = None
+    model = None
+    if not (args.no_verify and args.no_viz):
+        from .mjcf import build_model
+
+        model = build_model()  # one compiled model for the replay and the video
     if not args.no_verify:
-        report = _verify(outcome.path, 0.5, args.out_dir / "verification.json", args.quiet)
+        report = _verify(outcome.path, 0.5, args.out_dir / "verification.json", args.quiet, model)
         verdict = report.summary_line()
         _say(args, f"verification: {args.out_dir / 'verification.json'}")
     if not args.no_viz:
         trees = (outcome.search.start_tree, outcome.search.goal_tree)
         for f in _figures(outcome.path, args.out_dir, trees):
             _say(args, f"figure: {f}")
-        video = _render(outcome.path, args, args.out_dir / "removal.mp4")
+        video = _render(outcome.path, args, args.out_dir / "removal.mp4", model)
         _say(args, f"video: {video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB); still: {video.still}")
     print(f"{verdict} ({time.perf_counter() - t0:.1f} s in all)")
     if report is not None and not report.ok:
