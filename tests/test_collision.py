@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from treemission.collision import CollisionSettings, TransmissionCollisionChecker, bisection_order
-from treemission.path import densify
-from treemission.pose import to_axis_form
+from treemission.pose import interpolate, to_axis_form
 from treemission.problem import default_goal, default_start
 
 
@@ -61,14 +60,21 @@ def test_motion_check_rejects_a_motion_through_the_wall(checker: TransmissionCol
     assert not checker.is_motion_valid(a, b)
 
 
-def test_motion_check_catches_a_thin_graze(checker: TransmissionCollisionChecker) -> None:
-    """Two free end poses whose straight motion clips a wall edge between samples."""
-    a = q(0.0, 0.0, 500.0, 0.0, 0.0)
-    b = q(0.0, 0.0, 500.0, np.pi / 2, 0.0)  # turning flat above the case: the tail dips
+def test_motion_check_catches_a_graze_between_its_samples() -> None:
+    """The shaft lies across the case (axis +y) and slides along x over the +x end wall;
+    only its 1st gear (r 65) dips 0.5 mm below the wall top, over about 40 mm of the
+    slide. Samples 60 mm apart straddle that stretch, yet the margin-grown check finds it."""
+    z = 312.5 + 65.0 - 0.5
+    a, b = q(70.0, 0.0, z, np.pi / 2, np.pi / 2), q(190.0, 0.0, z, np.pi / 2, np.pi / 2)
     coarse = TransmissionCollisionChecker(settings=CollisionSettings(resolution=60.0, fine_margin=1.0))
-    dense = densify(np.array([[0, 0, 500, 0, 0], [0, 0, 500, np.pi / 2, 0]]), 0.25, coarse.reach)
-    truly_free = all(coarse.is_free(s) for s in dense)
-    assert coarse.is_motion_valid(a, b) == truly_free
+    assert coarse.sample_count(a, b) == 2
+    plain = [coarse.is_free(s) for s in interpolate(a, b, np.array([0.0, 0.5, 1.0]))]
+    assert plain == [True, True, True]  # plain sampling at the same spacing misses it
+    dense = interpolate(a, b, np.linspace(0.0, 1.0, 481))  # 0.25 mm apart
+    assert not all(coarse.is_free(s) for s in dense)
+    assert not coarse.is_motion_valid(a, b)
+    raised = q(70.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2), q(190.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2)
+    assert coarse.is_motion_valid(*raised)  # 2.5 mm clear: the same slide passes
 
 
 def test_sample_count_bounds_point_displacement(checker: TransmissionCollisionChecker) -> None:

@@ -15,20 +15,18 @@ import pytest
 
 from treemission import glbackend
 from treemission.errors import InputError, RenderBackendError
-from treemission.mjcf import build_model, pose_to_qpos
-from treemission.path import PathFile
+from treemission.mjcf import body_reach_mm, build_model, pose_to_qpos
+from treemission.path import PathFile, segment_lengths
 from treemission.pose import to_axis_form
 from treemission.render import RenderResult, RenderSettings, render_video, still_path
 from treemission.render.scene import (
     add_polyline,
-    body_reach_mm,
     free_joint_qpos,
     free_joint_qposadr,
 )
 from treemission.render.trajectory import (
     constant_speed_states,
     frame_schedule,
-    segment_lengths,
     shaft_frames,
 )
 

@@ -153,15 +153,22 @@ def densify(poses: Array, resolution: float, reach: float) -> Array:
     return np.vstack(out)
 
 
+def segment_lengths(states: Array, weight: float) -> Array:
+    """Position change plus ``weight`` times axis turn (mm) of each motion between
+    consecutive axis-form states (k, 6); returns (k - 1,).
+
+    With ``weight`` = w_rot this is the planner's metric; with ``weight`` = the shaft's
+    reach it is :func:`sweep_bound`, the travel bound of the fastest shaft point.
+    """
+    dp = np.linalg.norm(np.diff(states[:, :3], axis=0), axis=1)
+    return dp + weight * great_circle_angle(states[:-1, 3:6], states[1:, 3:6])
+
+
 def path_length(poses: Array, w_rot: float) -> float:
     """Length of a waypoint path (k, 5) in the planner's metric, mm."""
     q = to_axis_form(np.asarray(poses, dtype=np.float64))
-    if q.shape[0] < 2:
-        return 0.0
-    dp = np.linalg.norm(np.diff(q[:, :3], axis=0), axis=1)
-    da = great_circle_angle(q[:-1, 3:6], q[1:, 3:6])
-    return float(np.sum(dp + w_rot * da))
+    return float(np.sum(segment_lengths(q, w_rot))) if q.shape[0] > 1 else 0.0
 
 
 __all__ = ["FORMAT", "PathFile", "densify", "load_path", "path_length", "save_path",
-           "sweep_bound", "to_pose", "write_json_atomic"]
+           "segment_lengths", "sweep_bound", "to_pose", "write_json_atomic"]

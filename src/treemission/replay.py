@@ -23,8 +23,7 @@ import mujoco
 import numpy as np
 
 from .errors import ModelError
-from .geometry import Transmission
-from .mjcf import build_model, poses_to_qpos
+from .mjcf import body_reach_mm, build_model, poses_to_qpos
 from .mjcf.clearance import GeomSets, frame_clearance, geom_sets, schedule
 from .path import PathFile, densify, write_json_atomic
 from .pose import Array, to_pose
@@ -201,7 +200,8 @@ def verify_path(path: PathFile, settings: ReplaySettings | None = None,
     ``progress(done, total)`` is called every ``settings.progress_every`` frames and at the end.
     """
     settings = ReplaySettings() if settings is None else settings
-    states = densify(path.smoothed, settings.resolution, Transmission().mainshaft_reach)
+    model = build_model() if model is None else model
+    states = densify(path.smoothed, settings.resolution, body_reach_mm(model))
     return verify_states(states, settings, model, progress)
 
 

@@ -5,13 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..pose import Array, great_circle_angle, interpolate, to_axis_form
-
-
-def segment_lengths(states: Array, w_rot: float) -> Array:
-    """Metric lengths (k-1,) in mm of the motions between axis-form states (k, 6)."""
-    dp = np.linalg.norm(np.diff(states[:, :3], axis=0), axis=1)
-    return dp + w_rot * great_circle_angle(states[:-1, 3:6], states[1:, 3:6])
+from ..path import segment_lengths
+from ..pose import Array, interpolate, to_axis_form
 
 
 def states_at_fractions(poses: ArrayLike, fractions: ArrayLike, w_rot: float) -> Array:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from .export import export_model
 from .qpos import pose_to_qpos, poses_to_qpos, quat_from_matrix
+from .reach import body_reach_mm
 from .scene import CAMERAS, SCENE_FILE, build_model, scene_xml
 from .spec import (
     CASE_BODY,
@@ -46,6 +47,7 @@ __all__ = [
     "VISUAL_CLASS",
     "VISUAL_GROUP",
     "assembled_start_pose",
+    "body_reach_mm",
     "build_model",
     "build_spec",
     "export_model",

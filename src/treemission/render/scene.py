@@ -15,7 +15,7 @@ from numpy.typing import ArrayLike
 from ..errors import InputError, ModelError
 from ..mjcf import MAINSHAFT_BODY, quat_from_matrix
 from ..pose import Array
-from ..units import m_to_mm, mm_to_m
+from ..units import mm_to_m
 
 SHAFT_BODY = MAINSHAFT_BODY
 """Body that moves along the path; it must have a free joint."""
@@ -56,27 +56,6 @@ def free_joint_qposadr(model: mujoco.MjModel, body: str = SHAFT_BODY) -> int:
     return int(model.jnt_qposadr[jid])
 
 
-def body_reach_mm(model: mujoco.MjModel, body: str = SHAFT_BODY) -> float:
-    """Largest distance (mm) from the body origin of any point of the body's geoms.
-
-    Mesh geoms use their vertices; other geoms their bounding sphere.
-    """
-    bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)
-    if bid < 0:
-        raise ModelError(f"the model has no body '{body}'; build it with treemission.mjcf")
-    reach = 0.0
-    for g in np.flatnonzero(model.geom_bodyid == bid):
-        pos = model.geom_pos[g]
-        mesh = int(model.geom_dataid[g])
-        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH and mesh >= 0:
-            start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-            rot = np.empty(9)
-            mujoco.mju_quat2Mat(rot, model.geom_quat[g])
-            verts = model.mesh_vert[start : start + count] @ rot.reshape(3, 3).T + pos
-            reach = max(reach, float(np.max(np.linalg.norm(verts, axis=1))))
-        else:
-            reach = max(reach, float(np.linalg.norm(pos) + model.geom_rbound[g]))
-    return float(m_to_mm(reach))
 
 
 def free_joint_qpos(positions_mm: ArrayLike, rotations: ArrayLike) -> Array:

@@ -7,22 +7,15 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..pose import Array, great_circle_angle, interpolate, to_axis_form, transported_rotations
-
-
-def segment_lengths(q: Array, reach_mm: float) -> Array:
-    """Bound (mm) on the travel of any shaft point along each segment of an axis-form
-    path (k, 6); returns (k - 1,). Same bound as :func:`treemission.path.sweep_bound`."""
-    moves = np.linalg.norm(np.diff(q[:, :3], axis=0), axis=1)
-    turns = great_circle_angle(q[:-1, 3:6], q[1:, 3:6])
-    return moves + reach_mm * turns
+from ..path import segment_lengths
+from ..pose import Array, interpolate, to_axis_form, transported_rotations
 
 
 def constant_speed_states(poses: ArrayLike, step_mm: float, reach_mm: float) -> Array:
     """Axis-form states (n, 6) along waypoints (k, 5) spaced evenly in shaft travel.
 
     Consecutive states are the same travel apart (at most ``step_mm``, measured by
-    :func:`segment_lengths`); the first and last states are the first and last
+    :func:`treemission.path.segment_lengths` with the shaft's reach); the first and last states are the first and last
     waypoints. The motion inside a segment is :func:`treemission.pose.interpolate`,
     whose travel grows linearly with the fraction, so equal fractions of travel are
     equal fractions of time. A path without length gives its one start state.

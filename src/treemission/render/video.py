@@ -14,14 +14,13 @@ import mujoco
 import numpy as np
 
 from ..errors import RenderBackendError
-from ..mjcf import build_model
+from ..mjcf import body_reach_mm, build_model
 from ..path import PathFile
 from ..pose import to_axis_form
 from .encode import Frame, mp4_writer, write_png
 from .scene import (
     SHAFT_BODY,
     add_polyline,
-    body_reach_mm,
     camera_id,
     check_image_size,
     free_joint_qpos,
