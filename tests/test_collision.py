@@ -2,10 +2,19 @@
 
 from __future__ import annotations
 
+import fcl
 import numpy as np
 import pytest
 
-from treemission.collision import CollisionSettings, TransmissionCollisionChecker, bisection_order
+from treemission.collision import (
+    OBSTACLES,
+    CollisionSettings,
+    TransmissionCollisionChecker,
+    bisection_order,
+    max_resolution,
+)
+from treemission.errors import InputError
+from treemission.geometry import Transmission
 from treemission.pose import interpolate, to_axis_form
 from treemission.problem import default_goal, default_start
 
@@ -62,19 +71,20 @@ def test_motion_check_rejects_a_motion_through_the_wall(checker: TransmissionCol
 
 def test_motion_check_catches_a_graze_between_its_samples() -> None:
     """The shaft lies across the case (axis +y) and slides along x over the +x end wall;
-    only its 1st gear (r 65) dips 0.5 mm below the wall top, over about 40 mm of the
-    slide. Samples 60 mm apart straddle that stretch, yet the margin-grown check finds it."""
-    z = 312.5 + 65.0 - 0.5
-    a, b = q(70.0, 0.0, z, np.pi / 2, np.pi / 2), q(190.0, 0.0, z, np.pi / 2, np.pi / 2)
-    coarse = TransmissionCollisionChecker(settings=CollisionSettings(resolution=60.0, fine_margin=1.0))
-    assert coarse.sample_count(a, b) == 2
-    plain = [coarse.is_free(s) for s in interpolate(a, b, np.array([0.0, 0.5, 1.0]))]
-    assert plain == [True, True, True]  # plain sampling at the same spacing misses it
-    dense = interpolate(a, b, np.linspace(0.0, 1.0, 481))  # 0.25 mm apart
+    only its 1st gear (r 65) dips 0.1 mm below the wall top, over about 32 mm of the
+    slide. Samples 36 mm apart (the largest resolution accepted) straddle that stretch,
+    yet the margin-grown check finds it."""
+    z = 312.5 + 65.0 - 0.1
+    a, b = q(134.0, 0.0, z, np.pi / 2, np.pi / 2), q(170.0, 0.0, z, np.pi / 2, np.pi / 2)
+    coarse = TransmissionCollisionChecker(settings=CollisionSettings(resolution=36.0, fine_margin=1.0, min_samples=1))
+    assert coarse.sample_count(a, b) == 1
+    plain = [coarse.is_free(s) for s in (a, b)]
+    assert plain == [True, True]  # plain sampling at the same spacing misses it
+    dense = interpolate(a, b, np.linspace(0.0, 1.0, 145))  # 0.25 mm apart
     assert not all(coarse.is_free(s) for s in dense)
     assert not coarse.is_motion_valid(a, b)
-    raised = q(70.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2), q(190.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2)
-    assert coarse.is_motion_valid(*raised)  # 2.5 mm clear: the same slide passes
+    raised = q(134.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2), q(170.0, 0.0, z + 3.0, np.pi / 2, np.pi / 2)
+    assert coarse.is_motion_valid(*raised)  # 2.9 mm clear: the same slide passes
 
 
 def test_sample_count_bounds_point_displacement(checker: TransmissionCollisionChecker) -> None:
@@ -98,7 +108,48 @@ def test_bisection_order_is_a_permutation() -> None:
 
 
 def test_settings_are_validated() -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError):
         CollisionSettings(resolution=0)
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError):
+        CollisionSettings(resolution=float("inf"))
+    with pytest.raises(InputError):
         CollisionSettings(resolution=5, fine_margin=3)
+
+
+def test_resolution_is_bounded_by_the_geometry() -> None:
+    tr = Transmission()
+    assert max_resolution(tr) == 36.0
+    TransmissionCollisionChecker(tr, CollisionSettings(resolution=36.0))
+    with pytest.raises(InputError, match="at most 36 mm"):
+        TransmissionCollisionChecker(tr, CollisionSettings(resolution=36.5))
+    with pytest.raises(InputError, match="at most 36 mm"):
+        TransmissionCollisionChecker(tr, CollisionSettings(resolution=1000.0))
+
+
+def test_the_floor_is_an_obstacle(checker: TransmissionCollisionChecker) -> None:
+    assert checker.obstacle_names == OBSTACLES == ("countershaft", "case", "floor")
+    beside = q(0.0, 400.0, 60.0, np.pi / 2, 0.0)  # lying beside the case, 7.5 mm above the floor
+    assert checker.is_free(beside) and checker.is_valid(beside)
+    assert checker.colliding_parts(q(0.0, 400.0, 40.0, np.pi / 2, 0.0)) == ["floor"]  # crosses the floor plane
+
+
+def test_a_shaft_buried_in_the_floor_collides(checker: TransmissionCollisionChecker) -> None:
+    """Wholly inside the floor slab: no surfaces cross, so FCL alone calls it free."""
+    buried = q(0.0, 0.0, -300.0, 0.0, 0.0)
+    shaft = checker._true.obj
+    shaft.setTransform(fcl.Transform(np.eye(3), buried[:3]))
+    floor = checker._obstacles["floor"]
+    assert not fcl.collide(shaft, floor, fcl.CollisionRequest(), fcl.CollisionResult())
+    assert not checker.is_free(buried) and not checker.is_valid(buried)
+    assert checker.colliding_parts(buried) == ["floor"]
+    assert not checker.is_motion_valid(q(0.0, 0.0, 500.0, 0.0, 0.0), buried)
+
+
+def test_the_countershaft_inside_a_grown_shaft_collides() -> None:
+    """At the largest resolution the coarse copy is grown 18 mm. Placed coaxially over
+    the countershaft it swallows whole gears that FCL's surface test cannot see."""
+    c = TransmissionCollisionChecker(settings=CollisionSettings(resolution=36.0))
+    x, y, z, th, ph = Transmission().spec.countershaft_pose
+    over = q(x, y, z, th, ph)
+    assert not c.is_free(over)
+    assert c._hits(c._coarse, over)

@@ -12,6 +12,12 @@ Coarse samples (``resolution`` apart, default 5 mm) are tested with the shaft gr
 ``resolution / 2``; where that touches, the stretch is resampled ``2 * fine_margin``
 apart with the shaft grown by ``fine_margin`` (1 mm). A state counts as valid when the
 shaft grown by ``fine_margin`` is free: the planner keeps at least that clearance.
+
+"Free" means disjoint as solids, not only as surfaces. FCL's mesh-against-mesh collide
+reports crossing surfaces only, so each query also asks whether a piece of one solid lies
+wholly inside the other (:mod:`treemission.containment`): a thin plate swallowed by the
+grown shaft, or the shaft buried in a thick block, is a collision. The obstacles are the
+countershaft, the case and the floor, the same set MuJoCo's scene holds.
 """
 
 from __future__ import annotations
@@ -23,9 +29,14 @@ import fcl
 import numpy as np
 import trimesh
 
+from .containment import NestingTest, Solid
+from .errors import InputError
 from .geometry import PLATE_LABELS, Transmission, planning_shaft, plate_boxes
 from .path import sweep_bound
 from .pose import Array, interpolate, rotation_from_axis, to_axis_form
+
+OBSTACLES = ("countershaft", "case", "floor")
+"""Names of the static obstacles, as MuJoCo's scene names their bodies (the floor: its geom)."""
 
 
 @dataclass(frozen=True)
@@ -42,12 +53,33 @@ class CollisionSettings:
     min_samples: int = 2
 
     def __post_init__(self) -> None:
-        if not self.resolution > 0:
-            raise ValueError(f"segment resolution must be > 0 mm, got {self.resolution}")
+        if not (math.isfinite(self.resolution) and self.resolution > 0):
+            raise InputError(f"collision resolution must be a finite number above 0 mm, got {self.resolution}")
         if not 0 < self.fine_margin <= self.resolution / 2:
-            raise ValueError(f"fine_margin must be in (0, resolution/2] mm, got {self.fine_margin}")
+            raise InputError(f"fine margin must be above 0 and at most half the resolution "
+                             f"({self.resolution / 2:g} mm), got {self.fine_margin}")
         if self.min_samples < 1:
-            raise ValueError(f"min_samples must be >= 1, got {self.min_samples}")
+            raise InputError(f"min_samples must be at least 1, got {self.min_samples}")
+
+
+def max_resolution(transmission: Transmission) -> float:
+    """The largest collision resolution (mm) the checker accepts for this geometry.
+
+    Coarse samples test the shaft grown by half the resolution. Twice the shaft core's
+    radius is the bound: beyond it the margin is more than the thinnest part of the
+    shaft itself, every coarse sample near anything falls back to fine sampling, and the
+    grown copy no longer resembles the part it stands for. (Soundness does not depend on
+    it: containment is tested at any margin.)
+    """
+    return 2.0 * transmission.spec.mainshaft.core_radius
+
+
+def check_resolution(resolution: float, transmission: Transmission) -> None:
+    """Raise :class:`InputError` when ``resolution`` (mm) exceeds :func:`max_resolution`."""
+    limit = max_resolution(transmission)
+    if resolution > limit:
+        raise InputError(f"a collision resolution of {resolution:g} mm is more than this geometry can certify: "
+                         f"at most {limit:g} mm (twice the mainshaft core's radius)")
 
 
 @dataclass
@@ -77,6 +109,17 @@ def _world_mesh(mesh: trimesh.Trimesh, pose: tuple[float, ...]) -> trimesh.Trime
     return mesh.copy().apply_transform(tf)
 
 
+class _Body:
+    """One copy of the moving part (true size or grown): its FCL object and, for each
+    obstacle that could lie inside it or hold it, the test for that nesting."""
+
+    def __init__(self, mesh: trimesh.Trimesh, obstacles: dict[str, Solid]) -> None:
+        self.obj = fcl.CollisionObject(_bvh(mesh), fcl.Transform())
+        solid = Solid(mesh)
+        tests = {name: NestingTest(solid, ob) for name, ob in obstacles.items()}
+        self.nesting = {name: t for name, t in tests.items() if t.possible}
+
+
 def bisection_order(n: int) -> np.ndarray:
     """Indices 1..n ordered so that the gaps between checked indices halve first."""
     idx = np.arange(1, n + 1)
@@ -99,28 +142,42 @@ class TransmissionCollisionChecker:
                  settings: CollisionSettings | None = None) -> None:
         self.transmission = tr = transmission or Transmission()
         self.settings = s = settings or CollisionSettings()
+        check_resolution(s.resolution, tr)
         self.counters = CheckCounters()
         spec = tr.spec
-        self._true = fcl.CollisionObject(_bvh(tr.mainshaft), fcl.Transform())
-        self._fine = fcl.CollisionObject(
-            _bvh(planning_shaft(spec.mainshaft, spec.tessellation, s.fine_margin)), fcl.Transform())
-        self._coarse = fcl.CollisionObject(
-            _bvh(planning_shaft(spec.mainshaft, spec.tessellation, s.resolution / 2)), fcl.Transform())
-        counter_world = _world_mesh(tr.countershaft, spec.countershaft_pose)
-        self._obstacles = {
-            "countershaft": fcl.CollisionObject(_bvh(counter_world), fcl.Transform()),
-            "case": fcl.CollisionObject(_bvh(tr.case), fcl.Transform()),
+        obstacles = {
+            "countershaft": _world_mesh(tr.countershaft, spec.countershaft_pose),
+            "case": tr.case,
+            "floor": tr.floor,
         }
+        self._obstacles = {name: fcl.CollisionObject(_bvh(mesh), fcl.Transform()) for name, mesh in obstacles.items()}
+        solids = {name: Solid(mesh) for name, mesh in obstacles.items()}
+        self._true = _Body(tr.mainshaft, solids)
+        self._fine = _Body(planning_shaft(spec.mainshaft, spec.tessellation, s.fine_margin), solids)
+        self._coarse = _Body(planning_shaft(spec.mainshaft, spec.tessellation, s.resolution / 2), solids)
         self._request = fcl.CollisionRequest()
         # Largest distance of any shaft point from the axis midpoint: bounds how far a
         # point moves when the axis turns by an angle (arc = radius * angle).
         self.reach = tr.mainshaft_reach
 
-    def _hits(self, shaft: fcl.CollisionObject, q: Array) -> bool:
+    @property
+    def obstacle_names(self) -> tuple[str, ...]:
+        """Names of the static obstacles every query tests against."""
+        return tuple(self._obstacles)
+
+    def _place(self, body: _Body, q: Array) -> Array:
+        """Move ``body`` to axis-form state ``q``; returns its rotation (3, 3)."""
+        rotation = rotation_from_axis(q[3:6])
+        body.obj.setTransform(fcl.Transform(rotation, q[:3]))
+        return rotation
+
+    def _hits(self, body: _Body, q: Array) -> bool:
         self.counters.fcl += 1
-        shaft.setTransform(fcl.Transform(rotation_from_axis(q[3:6]), q[:3]))
+        rotation = self._place(body, q)
         req = self._request
-        return any(fcl.collide(shaft, o, req, fcl.CollisionResult()) for o in self._obstacles.values())
+        if any(fcl.collide(body.obj, o, req, fcl.CollisionResult()) for o in self._obstacles.values()):
+            return True
+        return any(test.nested(rotation, q[:3]) for test in body.nesting.values())
 
     def is_free(self, q: Array) -> bool:
         """True when the shaft itself (no margin) at ``q`` touches neither obstacle."""
@@ -132,17 +189,22 @@ class TransmissionCollisionChecker:
         return not self._hits(self._fine, np.asarray(q, dtype=np.float64))
 
     def colliding_parts(self, q: Array) -> list[str]:
-        """Readable names of what the shaft (no margin) at ``q`` touches, e.g.
-        ``"countershaft"`` or ``"case (end wall +x)"``; empty when free."""
+        """Readable names of what the shaft (no margin) at ``q`` touches or lies inside
+        of (or swallows), e.g. ``"countershaft"``, ``"case (end wall +x)"`` or
+        ``"floor"``; empty when free."""
         q = np.asarray(q, dtype=np.float64)
-        self._true.setTransform(fcl.Transform(rotation_from_axis(q[3:6]), q[:3]))
+        rotation = self._place(self._true, q)
         request = fcl.CollisionRequest(num_max_contacts=64, enable_contact=True)
         hits: list[str] = []
         for name, obstacle in self._obstacles.items():
             result = fcl.CollisionResult()
-            if not fcl.collide(self._true, obstacle, request, result):
+            if fcl.collide(self._true.obj, obstacle, request, result):
+                points = [np.asarray(c.pos) for c in result.contacts]
+            elif name in self._true.nesting and self._true.nesting[name].nested(rotation, q[:3]):
+                points = [q[:3]]
+            else:
                 continue
-            labels = [name] if name != "case" else [self._plate_at(np.asarray(c.pos)) for c in result.contacts]
+            labels = [name] if name != "case" else [self._plate_at(p) for p in points]
             for label in labels:
                 if label not in hits:
                     hits.append(label)

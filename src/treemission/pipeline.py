@@ -16,7 +16,7 @@ from .errors import PlanningFailedError
 from .path import PathFile, path_length
 from .planner import PlannerSettings, PlanResult, RRTConnect
 from .pose import to_axis_form, to_pose
-from .problem import RemovalProblem, check_free
+from .problem import RemovalProblem, check_free, check_in_volume
 from .smoothing import SmoothingSettings, shortcut
 from .space import ShaftSpace, ShaftSpaceSettings
 
@@ -44,13 +44,15 @@ def plan_removal(problem: RemovalProblem, seed: int, settings: PlanSettings | No
                  progress: Callable[[int, int, int], None] | None = None) -> PlanOutcome:
     """Check start and goal, search with RRT-Connect, smooth by shortcutting.
 
-    Raises :class:`PoseInCollisionError` for a start or goal in collision and
+    Raises :class:`PoseInCollisionError` for a start or goal in collision (the floor
+    included), :class:`InputError` for one outside the working volume, and
     :class:`PlanningFailedError` when the iteration budget runs out.
     """
     settings = settings or PlanSettings()
     checker = checker or TransmissionCollisionChecker(settings=settings.collision)
-    check_free(checker, problem.start, "start")
-    check_free(checker, problem.goal, "goal")
+    for pose, what in ((problem.start, "start"), (problem.goal, "goal")):
+        check_free(checker, pose, what)
+        check_in_volume(pose, settings.space.lower, settings.space.upper, what)
     space = ShaftSpace(settings.space)
     rng = np.random.default_rng(seed)
     c = checker.counters
@@ -61,7 +63,7 @@ def plan_removal(problem: RemovalProblem, seed: int, settings: PlanSettings | No
     if search.path is None:
         raise PlanningFailedError(
             f"no path found in {search.iterations} iterations (trees of {search.start_tree[0].shape[0]} "
-            f"and {search.goal_tree[0].shape[0]} nodes); try more --iterations or another --seed")
+            f"and {search.goal_tree[0].shape[0]} nodes)")
     smooth = shortcut(space, checker, search.path, rng, settings.smoothing)
     raw, smoothed = to_pose(search.path), to_pose(smooth.path)
     w = settings.space.w_rot

@@ -59,6 +59,17 @@ def parse_pose(values: list[float] | tuple[float, ...], what: str) -> Pose:
     return (float(values[0]), float(values[1]), float(values[2]), float(values[3]), float(values[4]))
 
 
+def check_in_volume(pose: Pose, lower: tuple[float, float, float], upper: tuple[float, float, float],
+                    what: str) -> None:
+    """Raise :class:`InputError` when the pose's position (mm) lies outside the working
+    volume, the box ``lower``..``upper`` the planner samples positions in."""
+    if all(lo <= v <= hi for v, lo, hi in zip(pose[:3], lower, upper, strict=True)):
+        return
+    box = ", ".join(f"{axis} {lo:g}..{hi:g}" for axis, lo, hi in zip("xyz", lower, upper, strict=True))
+    shown = ", ".join(f"{v:g}" for v in pose[:3])
+    raise InputError(f"{what} position ({shown}) mm lies outside the working volume ({box} mm)")
+
+
 def check_free(checker: TransmissionCollisionChecker, pose: Pose, what: str) -> None:
     """Raise :class:`PoseInCollisionError` naming the part hit when ``pose`` collides."""
     q = to_axis_form(np.asarray(pose))

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import InputError
 from .pose import W_ROT, Array, axis_angle, distance, interpolate, sample_axes
 
 
@@ -24,9 +25,10 @@ class ShaftSpaceSettings:
 
     def __post_init__(self) -> None:
         if any(hi <= lo for lo, hi in zip(self.lower, self.upper, strict=True)):
-            raise ValueError(f"sampling box is empty: lower {self.lower}, upper {self.upper}")
+            raise InputError(f"sampling box is empty: lower {self.lower}, upper {self.upper}")
         if not (self.step_size > 0 and self.step_size_rot > 0 and self.w_rot >= 0):
-            raise ValueError("step_size and step_size_rot must be > 0, w_rot >= 0")
+            raise InputError(f"step sizes must be above 0 and the rotation weight at least 0, got step_size "
+                             f"{self.step_size}, step_size_rot {self.step_size_rot}, w_rot {self.w_rot}")
 
 
 class ShaftSpace:

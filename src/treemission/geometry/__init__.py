@@ -9,6 +9,7 @@ import numpy as np
 import trimesh
 
 from .case import PLATE_LABELS, ConvexPiece, case_mesh, case_pieces, plate_boxes
+from .floor import FLOOR_DEPTH, FLOOR_HALF_EXTENT, floor_slab
 from .shafts import detailed_shaft, planning_shaft
 from .spec import (
     COUNTERSHAFT,
@@ -23,6 +24,8 @@ from .spec import (
 
 __all__ = [
     "COUNTERSHAFT",
+    "FLOOR_DEPTH",
+    "FLOOR_HALF_EXTENT",
     "MAINSHAFT",
     "PLATE_LABELS",
     "CaseSpec",
@@ -36,6 +39,7 @@ __all__ = [
     "case_mesh",
     "case_pieces",
     "detailed_shaft",
+    "floor_slab",
     "planning_shaft",
     "plate_boxes",
 ]
@@ -56,6 +60,13 @@ class Transmission:
     def case(self) -> trimesh.Trimesh:
         """Case as one watertight boolean-built mesh (world frame)."""
         return case_mesh(self.spec.case, self.spec.tessellation)
+
+    @cached_property
+    def floor(self) -> trimesh.Trimesh:
+        """The floor the case stands on, as a solid slab (world frame): top face the
+        plane z = ``spec.case.bottom``, ``FLOOR_DEPTH`` deep, ``FLOOR_HALF_EXTENT`` to
+        each side of the origin in x and y, far beyond anywhere the shaft can go."""
+        return floor_slab(self.spec.case.bottom)
 
     @cached_property
     def case_pieces(self) -> list[ConvexPiece]:

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
+from ..errors import InputError
 from .polygons import Array, inscribed_polygon
 from .solids import box, prism, to_trimesh, union
 from .spec import CaseSpec, Tessellation
@@ -145,7 +146,7 @@ def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
     half = (zm - zc) / 2.0  # the two squares meet halfway between the holes
     squares = [(-half, zc - half, half, zc + half), (-half, zm - half, half, zm + half)]
     if half < c.bearing_radius or zc - half < c.bottom or zm + half > c.top:
-        raise ValueError("bearing holes too close to each other or to the wall edge")
+        raise InputError("bearing holes too close to each other or to the wall edge")
     polys = [_hole_polygon(c, tess, z) for z in (zc, zm)]
     walls = (("end_px", (c.inner_half_x, c.outer_half_x)), ("end_nx", (-c.outer_half_x, -c.inner_half_x)))
     for wall, (x0, x1) in walls:

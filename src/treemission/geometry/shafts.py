@@ -14,6 +14,7 @@ from __future__ import annotations
 import manifold3d as mf
 import trimesh
 
+from ..errors import InputError
 from .polygons import (
     circumscribed_polygon,
     collar_profile,
@@ -38,7 +39,7 @@ def planning_shaft(shaft: ShaftSpec, tess: Tessellation, inflate: float = 0.0) -
     sampled motion check certify the motion between its samples.
     """
     if inflate < 0:
-        raise ValueError(f"inflate must be >= 0 mm, got {inflate}")
+        raise InputError(f"inflate must be >= 0 mm, got {inflate}")
     d = inflate
     z0, z1 = _axial(shaft, 0.0) - d, _axial(shaft, shaft.length) + d
     n = tess.shaft_segments
