@@ -87,6 +87,16 @@ def test_motion_check_catches_a_graze_between_its_samples() -> None:
     assert coarse.is_motion_valid(*raised)  # 2.9 mm clear: the same slide passes
 
 
+def test_a_motion_from_a_colliding_state_is_refused(checker: TransmissionCollisionChecker) -> None:
+    """A motion may start anywhere (smoothing cuts segments at arbitrary points), so
+    the first state is certified too: here it collides and the rest is free."""
+    a, b = lifted(8.0), lifted(20.0)
+    assert not checker.is_free(a)
+    assert checker.is_valid(lifted(10.0)) and checker.is_valid(b)
+    assert not checker.is_motion_valid(a, b)
+    assert checker.is_motion_valid(lifted(10.0), b)
+
+
 def test_sample_count_bounds_point_displacement(checker: TransmissionCollisionChecker) -> None:
     a, b = q(0, 0, 500, 0, 0), q(0, 0, 500, np.pi / 2, 0)  # pure rotation: the centre stays put
     n = checker.sample_count(a, b)

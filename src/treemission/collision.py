@@ -226,8 +226,8 @@ class TransmissionCollisionChecker:
         return max(self.settings.min_samples, math.ceil(sweep / self.settings.resolution))
 
     def is_motion_valid(self, a: Array, b: Array) -> bool:
-        """True when the whole motion a -> b is free with ``fine_margin`` of clearance
-        at every sample; ``a`` is assumed valid, ``b`` is checked.
+        """True when the whole motion a -> b, both ends included, is free with
+        ``fine_margin`` of clearance at every sample.
 
         Coarse samples are checked in bisection order (a blocked motion fails early);
         stretches next to a coarse sample that touches with the coarse margin are
@@ -246,6 +246,10 @@ class TransmissionCollisionChecker:
                 return False
             near[i] = True
         near[0] = self._hits(self._coarse, states[0])
+        if near[0] and self._hits(self._fine, states[0]):
+            # ``a`` need not be a checked state (smoothing cuts segments anywhere), and
+            # the stretch next to it is certified by its own fine copy only.
+            return False
         if not near.any():
             return True
         sweep = sweep_bound(a, b, self.reach)
