@@ -22,8 +22,11 @@ from functools import cached_property
 
 import numpy as np
 import trimesh
+from numpy.typing import NDArray
 
 from .pose import Array
+
+IntArray = NDArray[np.int64]
 
 _DIRECTIONS = np.array([
     [1.0, 0.0123456789, 0.00987654321],
@@ -40,7 +43,7 @@ _BARY_EPS = 1e-9
 class _RayBins:
     """Triangles binned by their shadow on the plane normal to one ray direction."""
 
-    def __init__(self, vertices: Array, faces: Array, direction: Array) -> None:
+    def __init__(self, vertices: Array, faces: IntArray, direction: Array) -> None:
         d = direction / np.linalg.norm(direction)
         helper = np.array([0.0, 0.0, 1.0]) if abs(d[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
         e1 = np.cross(d, helper)
@@ -79,9 +82,10 @@ class _RayBins:
         self.start[1:] = np.cumsum([len(m) for m in members])
         self.members = np.fromiter((t for m in members for t in m), dtype=np.int64, count=int(self.start[-1]))
 
-    def _cell_index(self, uv: Array) -> Array:
+    def _cell_index(self, uv: Array) -> IntArray:
         idx = np.floor((uv - self.origin) / self.cell).astype(np.int64)
-        return np.clip(idx, 0, np.asarray(self.shape) - 1)
+        clipped: IntArray = np.clip(idx, 0, np.asarray(self.shape) - 1)
+        return clipped
 
     def crossings(self, p: Array) -> int | None:
         """How many times the ray from ``p`` (3,) crosses the surface; None if ambiguous."""

@@ -51,7 +51,8 @@ class ShaftSpace:
         """Metric from each of ``states`` (n, 6) to ``q`` (6,), in mm; (n,)."""
         dp = np.sqrt(np.sum((states[:, :3] - q[:3]) ** 2, axis=1))
         cos = np.clip(states[:, 3:6] @ q[3:6], -1.0, 1.0)
-        return dp + self.settings.w_rot * np.arccos(cos)
+        total: Array = dp + self.settings.w_rot * np.arccos(cos)
+        return total
 
     def steer(self, a: Array, b: Array) -> Array:
         """Move from ``a`` towards ``b`` by at most ``step_size`` mm and ``step_size_rot``

@@ -35,7 +35,7 @@ class ConvexPiece:
     def box_bounds(self) -> Box3:
         """``(lo, hi)`` corners; meaningful for box pieces."""
         lo, hi = self.mesh.bounds
-        return (tuple(lo), tuple(hi))  # type: ignore[return-value]
+        return ((float(lo[0]), float(lo[1]), float(lo[2])), (float(hi[0]), float(hi[1]), float(hi[2])))
 
 
 PLATE_LABELS = {
@@ -62,7 +62,8 @@ def plate_boxes(c: CaseSpec) -> dict[str, Box3]:
 
 def _hole_polygon(c: CaseSpec, tess: Tessellation, z_centre: float) -> Array:
     """Bearing hole outline in the (y, z) plane, inscribed in the true circle; (n, 2)."""
-    return inscribed_polygon(c.bearing_radius, tess.hole_segments) + np.array([0.0, z_centre])
+    outline: Array = inscribed_polygon(c.bearing_radius, tess.hole_segments) + np.array([0.0, z_centre])
+    return outline
 
 
 def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
@@ -118,7 +119,8 @@ def _ray_to_box(centre: Array, through: Array, square: tuple[float, float, float
             ts.append((hi - o) / dd)
         elif dd < 0:
             ts.append((lo - o) / dd)
-    return centre + min(ts) * d
+    point: Array = centre + min(ts) * d
+    return point
 
 
 def _extrude_x(outline: Array, x0: float, x1: float) -> trimesh.Trimesh:
@@ -128,13 +130,15 @@ def _extrude_x(outline: Array, x0: float, x1: float) -> trimesh.Trimesh:
         np.column_stack([np.full(m, x0), outline]),
         np.column_stack([np.full(m, x1), outline]),
     ])
-    return trimesh.convex.convex_hull(pts)
+    hull: trimesh.Trimesh = trimesh.convex.convex_hull(pts)
+    return hull
 
 
 def _box_mesh(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
     lo_a, hi_a = np.asarray(lo), np.asarray(hi)
     centre = trimesh.transformations.translation_matrix((lo_a + hi_a) / 2)
-    return trimesh.creation.box(extents=hi_a - lo_a, transform=centre)
+    mesh: trimesh.Trimesh = trimesh.creation.box(extents=hi_a - lo_a, transform=centre)
+    return mesh
 
 
 def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:

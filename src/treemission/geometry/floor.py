@@ -20,4 +20,5 @@ def floor_slab(top_z: float, half_extent: float = FLOOR_HALF_EXTENT, depth: floa
     """A box with its top face at ``top_z``: x, y in [-half_extent, half_extent], z in
     [top_z - depth, top_z] (mm, world frame)."""
     centre = trimesh.transformations.translation_matrix((0.0, 0.0, top_z - depth / 2.0))
-    return trimesh.creation.box(extents=(2 * half_extent, 2 * half_extent, depth), transform=centre)
+    slab: trimesh.Trimesh = trimesh.creation.box(extents=(2 * half_extent, 2 * half_extent, depth), transform=centre)
+    return slab
