@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -120,7 +121,9 @@ def test_verify_exits_1_on_a_penetrating_path(tmp_path: Path) -> None:
     r = run("verify", str(good))
     assert r.returncode == 0 and "0 penetrating contacts" in r.stdout
     doc = json.loads(good.read_text())
-    doc["smoothed"] = [[p[0], p[1], p[2] - 30.0, p[3], p[4]] for p in doc["smoothed"]]  # sink it into the gears
+    for key in ("raw", "smoothed"):  # sink the whole path into the gears, ends included
+        doc[key] = [[p[0], p[1], p[2] - 30.0, p[3], p[4]] for p in doc[key]]
+    doc["start"], doc["goal"] = doc["smoothed"][0], doc["smoothed"][-1]
     bad = tmp_path / "sunk.json"
     bad.write_text(json.dumps(doc))
     r = run("verify", str(bad))
@@ -130,10 +133,236 @@ def test_verify_exits_1_on_a_penetrating_path(tmp_path: Path) -> None:
 
 def test_plan_only_writes_only_the_path(tmp_path: Path) -> None:
     assert main(["plan", "--seed", "3", "--out-dir", str(tmp_path), "-q"]) == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["path.json"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["manifest.json", "path.json"]
 
 
 def test_bad_video_settings_fail_before_planning(tmp_path: Path) -> None:
     r = run("--seed", "1", "--width", "321", "--out-dir", str(tmp_path))
     assert r.returncode == 2 and "even" in r.stderr and r.stderr.count("\n") == 1
     assert not (tmp_path / "path.json").exists()
+
+
+# --- outputs, settings and numbers: one line, exit 2, before the work (issue 6) ------------------
+
+def _main(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def _refused(capsys: pytest.CaptureFixture[str], *args: str) -> str:
+    """Run ``args`` in-process; assert exit 2, one line on stderr, no traceback, nothing
+    on stdout (so no stage started: planning prints its seed first); return the line."""
+    code, out, err = _main(capsys, *args)
+    assert code == 2, (code, out, err)
+    assert out == "" and err.count("\n") == 1 and "Traceback" not in err, (out, err)
+    return err
+
+
+@pytest.fixture(scope="module")
+def planned(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A planned seed-1 path (read-only for the tests: they copy it when they write)."""
+    out = tmp_path_factory.mktemp("planned")
+    assert main(["plan", "--seed", "1", "--out-dir", str(out), "-q"]) == 0
+    return out / "path.json"
+
+
+def _copy(path: Path, folder: Path, name: str = "path.json") -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    target = folder / name
+    target.write_bytes(path.read_bytes())
+    return target
+
+
+def test_verification_names_the_path_it_verified(planned: Path, tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str]) -> None:
+    from treemission.outputs import sha256_file
+
+    p = _copy(planned, tmp_path)
+    code, out, _ = _main(capsys, "verify", str(p))
+    assert code == 0 and "0 penetrating contacts" in out
+    report = json.loads((tmp_path / "verification.json").read_text())
+    assert report["path"] == {"file": "path.json", "sha256": sha256_file(p), "seed": 1}
+    elsewhere = tmp_path / "reports" / "v.json"
+    assert _main(capsys, "verify", str(p), "--out", str(elsewhere))[0] == 0
+    assert json.loads(elsewhere.read_text())["path"]["file"] == "../path.json"
+
+
+def test_a_path_file_that_disagrees_with_itself_is_refused(planned: Path, tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]) -> None:
+    doc = json.loads(planned.read_text())
+    doc["start"] = [0.0, 0.0, 500.0, 0.0, 0.0]  # the goal: not where the waypoints start
+    bad = tmp_path / "p.json"
+    bad.write_text(json.dumps(doc))
+    assert "'start' (0, 0, 500, 0, 0) is not the first waypoint of 'smoothed'" in _refused(capsys, "verify", str(bad))
+
+
+@pytest.mark.parametrize(("command", "option", "name"), [
+    ("verify", "--out", "path.json"),
+    ("render", "--out", "path.json"),
+    ("render", "--out", "x.mp4"),  # its still, x_still.png, is the input
+    ("figures", "--out-dir", "."),  # the input is called overview.png
+])
+def test_an_output_that_is_the_input_is_refused(planned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                command: str, option: str, name: str) -> None:
+    input_name = {"x.mp4": "x_still.png", ".": "overview.png"}.get(name, "path.json")
+    p = _copy(planned, tmp_path, input_name)
+    before = p.read_bytes()
+    err = _refused(capsys, command, str(p), option, str(tmp_path / name))
+    assert "is the input file" in err and f"choose another {option}" in err
+    assert p.read_bytes() == before and sorted(f.name for f in tmp_path.iterdir()) == [input_name]
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("plan", "--out-dir", "{file}"), "is a file, not a folder; choose another --out-dir"),
+    (("plan", "--out-dir", "{file}/sub"), "is a file; choose another --out-dir"),
+    (("plan", "--out-dir", "/proc/x"), "nothing can be written in /proc"),
+    (("run", "--no-viz", "--out-dir", "/proc/x"), "nothing can be written in /proc"),
+    (("run", "--out-dir", "{busy}"), "removal.mp4 is a folder, not a file"),
+    (("verify", "{path}", "--out", "{dir}"), "is a folder, not a file; choose another --out"),
+    (("render", "{path}", "--out", "/proc/x/v.mp4"), "nothing can be written in /proc"),
+    (("figures", "{path}", "--out-dir", "{file}"), "is a file, not a folder"),
+    (("export", "--out-dir", "/proc/foo"), "nothing can be written in /proc"),
+    (("export", "--out-dir", "{file}", "--no-thumbnail"), "is a file, not a folder"),
+])
+def test_a_bad_output_location_fails_before_the_work(planned: Path, tmp_path: Path,
+                                                     capsys: pytest.CaptureFixture[str],
+                                                     args: tuple[str, ...], message: str) -> None:
+    file = tmp_path / "a_file"
+    file.write_text("keep")
+    busy = tmp_path / "busy"
+    (busy / "removal.mp4").mkdir(parents=True)
+    places = {"file": file, "dir": tmp_path, "busy": busy, "path": _copy(planned, tmp_path / "in")}
+    err = _refused(capsys, *(a.format(**places) for a in args))
+    assert message in err
+    assert file.read_text() == "keep" and not (busy / "path.json").exists()
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("--camera", "nosuch"), "unknown camera 'nosuch'; the model's cameras: overview, side; choose one with --camera"),
+    (("--width", "4000"), "--width: must be an even whole number from 2 to 1920, got 4000"),
+    (("--height", "1082"), "--height: must be an even whole number from 2 to 1080"),
+    (("--fps", "1000"), "--fps: must be a whole number from 1 to 240"),
+    (("--goal", "0", "0", "500", "0", "1e300"), "--goal has an angle of 1e+300 rad"),  # no path file could hold it
+])
+def test_every_setting_is_checked_before_planning(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                  args: tuple[str, ...], message: str) -> None:
+    try:
+        err = _refused(capsys, "run", "--seed", "1", "--out-dir", str(tmp_path / "r"), *args)
+    except SystemExit as exc:  # argparse exits from inside main()
+        assert exc.code == 2
+        err = capsys.readouterr().err
+    assert message in err
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("width", ["0", "1", "3"])
+def test_the_width_message_states_the_true_bound(width: str) -> None:
+    r = run("--width", width)
+    assert r.returncode == 2 and f"must be an even whole number from 2 to 1920, got {width}" in r.stderr
+
+
+def test_a_run_leaves_one_identifiable_set(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                           monkeypatch: pytest.MonkeyPatch) -> None:
+    from treemission import render
+    from treemission.outputs import sha256_file
+
+    small = ("--width", "160", "--height", "120", "--fps", "10")
+    assert _main(capsys, "--seed", "1", "--out-dir", str(tmp_path), "-q", *small)[0] == 0
+    doc = json.loads((tmp_path / "manifest.json").read_text())
+    assert doc["complete"] is True and doc["seed"] == 1 and doc["path"] == "path.json"
+    assert sorted(doc["outputs"]) == sorted(p.name for p in tmp_path.iterdir() if p.name != "manifest.json")
+    assert all(sha256_file(tmp_path / n) == e["sha256"] for n, e in doc["outputs"].items())
+
+    def interrupted(*_args: object, **_kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(render, "render_video", interrupted)  # Ctrl-C while rendering seed 2
+    assert _main(capsys, "--seed", "2", "--out-dir", str(tmp_path), "-q", *small)[0] == 130
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert "removal.mp4" not in names and "removal_still.png" not in names  # seed 1's video is gone
+    doc = json.loads((tmp_path / "manifest.json").read_text())
+    assert doc["complete"] is False and doc["seed"] == 2
+    assert sorted(doc["outputs"]) == [n for n in names if n != "manifest.json"]
+    assert json.loads((tmp_path / "path.json").read_text())["seed"] == 2
+    assert json.loads((tmp_path / "verification.json").read_text())["path"]["seed"] == 2
+    monkeypatch.undo()
+    # A stage command adds to the set of its own path, and a plan starts a new one.
+    assert _main(capsys, "render", str(tmp_path / "path.json"), *small)[0] == 0
+    assert "removal.mp4" in json.loads((tmp_path / "manifest.json").read_text())["outputs"]
+    assert _main(capsys, "plan", "--seed", "3", "--out-dir", str(tmp_path), "-q")[0] == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["manifest.json", "path.json"]
+
+
+def _zigzag(folder: Path, corners: int) -> Path:
+    import numpy as np
+
+    from treemission.path import PathFile, save_path
+
+    poses = np.array([[(-1) ** i * 9000.0, 0.0, 9000.0, 0.0, 0.0] for i in range(corners)])
+    return save_path(PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses),
+                     folder / "zigzag.json")
+
+
+def test_work_beyond_the_budgets_is_refused_with_the_numbers(planned: Path, tmp_path: Path,
+                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    p = _copy(planned, tmp_path)
+    err = _refused(capsys, "verify", str(p), "--resolution", "1e-6")
+    assert re.search(r"at a resolution of 1e-06 mm takes \d\.\d\de\+0[89] frames, more than the budget of 2000000",
+                     err)
+    assert "--resolution" in err
+    zigzag = _zigzag(tmp_path, 60)  # 59 legs of 18 m, inside the working volume: 1062 m
+    err = _refused(capsys, "render", str(zigzag))  # 4 mm a frame, and 2 x 30 held frames
+    assert "takes 265561 frames at 30 frames/s and 120 mm/s, more than the budget of 100000 frames" in err
+    err = _refused(capsys, "verify", str(zigzag))  # 0.5 mm a frame
+    assert "takes 2.12e+06 frames, more than the budget of 2000000" in err
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["path.json", "zigzag.json"]
+
+
+def test_plan_quiet_prints_the_final_summary(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = _main(capsys, "plan", "--seed", "1", "--out-dir", str(tmp_path), "-q")
+    assert code == 0 and err == ""
+    assert len(out.splitlines()) == 1
+    assert re.fullmatch(rf"path: {re.escape(str(tmp_path / 'path.json'))} \(seed 1, \d+ waypoints, \d+ mm\)\n", out)
+
+
+def test_start_equal_to_goal_smooths_to_one_motion(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pose = ("0", "0", "500", "0", "0")
+    assert _main(capsys, "plan", "--seed", "1", "--start", *pose, "--goal", *pose, "--out-dir", str(tmp_path))[0] == 0
+    doc = json.loads((tmp_path / "path.json").read_text())
+    assert doc["stats"]["smoothed_waypoints"] <= doc["stats"]["raw_waypoints"]
+    assert doc["smoothed"] == [[0.0, 0.0, 500.0, 0.0, 0.0]] * 2
+
+
+def test_bench_exits_1_when_a_seed_fails(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1")
+    assert code == 1 and "success 0/2" in out
+    assert err.count("\n") == 1 and "2 of 2 seeds found no path in 1 iterations (seeds 1, 2" in err
+
+
+@pytest.mark.parametrize(("word", "hint"), [("plna", " (did you mean 'plan'?)"), ("xyzzy", "")])
+def test_an_unknown_command_is_named(word: str, hint: str) -> None:
+    r = run(word)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    known = "run, plan, verify, render, figures, export, bench"
+    assert f"unknown command '{word}'{hint}; known commands: {known}" in r.stderr
+
+
+def test_a_name_with_a_line_break_stays_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    err = _refused(capsys, "verify", str(tmp_path / "a\nb.json"))
+    assert "a\\nb.json': no such path file" in err
+    try:
+        err = _refused(capsys, "run", "--camera", "x\ry", "--out-dir", str(tmp_path / "r"))
+    except SystemExit as exc:
+        assert exc.code == 2
+        err = capsys.readouterr().err
+    assert "unknown camera 'x\\ry'" in err and err.count("\n") == 1
+
+
+def test_export_refuses_a_folder_with_other_files_before_any_work(tmp_path: Path,
+                                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    (tmp_path / "sm465.xml").write_text("<mujoco/>")
+    (tmp_path / "important.txt").write_text("mine")
+    err = _refused(capsys, "export", "--out-dir", str(tmp_path))
+    assert "holds files an export does not write (important.txt)" in err and "--out-dir" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["important.txt", "sm465.xml"]

@@ -194,9 +194,9 @@ def test_tree_edges_join_children_to_parents() -> None:
 
 
 def test_settings_are_validated() -> None:
-    with pytest.raises(ValueError, match="dpi"):
+    with pytest.raises(InputError, match="dpi"):
         FigureSettings(dpi=5)
-    with pytest.raises(ValueError, match="alpha"):
+    with pytest.raises(InputError, match="alpha"):
         FigureSettings(case_alpha=1.5)
 
 
@@ -215,7 +215,7 @@ def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path,
 
 
 def test_pngs_get_ordinary_file_permissions(tmp_path: Path, transmission: Transmission) -> None:
-    old = os.umask(0o022)
+    old = os.umask(0o077)  # the one rule of treemission.outputs: 0644 whatever the umask
     try:
         png = draw_overview(tmp_path, _path(), transmission, SETTINGS)
     finally:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import re
+import stat
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -17,7 +18,7 @@ import trimesh
 from scipy.spatial import ConvexHull
 
 import treemission.mjcf as mjcf
-from treemission.errors import ModelError
+from treemission.errors import InputError
 from treemission.geometry import Transmission
 from treemission.mjcf import (
     COLLISION_GROUP,
@@ -32,6 +33,7 @@ from treemission.mjcf import (
     poses_to_qpos,
 )
 from treemission.mjcf import export as export_module
+from treemission.mjcf.export import check_export_folder, foreign_entries
 from treemission.pose import rotation_from_axis, sample_axes, to_axis_form
 from treemission.units import STEEL_DENSITY, mm_to_m
 
@@ -322,7 +324,7 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
     foreign = tmp_path / "notes"
     foreign.mkdir()
     (foreign / "todo.txt").write_text("keep me")
-    with pytest.raises(ModelError, match="not be replaced"):
+    with pytest.raises(InputError, match=r"holds files an export does not write \(todo.txt\)"):
         export_model(foreign, thumbnail=False)
     assert (foreign / "todo.txt").read_text() == "keep me"
 
@@ -330,7 +332,8 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
     files = export_model(out, thumbnail=False)
     assert files == sorted(files) and all(f.is_file() for f in files)
     assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "README.md", "mainshaft_gear_1st.stl"}
-    (out / "stale.txt").write_text("old")
+    assert {stat.S_IMODE(f.stat().st_mode) for f in files} == {0o644}
+    (out / "assets" / "renamed_part.stl").write_bytes(b"an older export's mesh")
 
     def broken(*_args: object) -> Path:
         raise RuntimeError("renderer died")
@@ -338,12 +341,41 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
     monkeypatch.setattr(export_module, "render_thumbnail", broken)
     with pytest.raises(RuntimeError, match="renderer died"):
         export_model(out, thumbnail=True)
-    assert (out / "stale.txt").exists()  # a failed export leaves the old folder alone
+    assert (out / "assets" / "renamed_part.stl").exists()  # a failed export leaves the old folder alone
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model", "notes"]  # no staging left over
     monkeypatch.undo()
-    export_model(out, thumbnail=False)
-    assert not (out / "stale.txt").exists()
+    export_model(out, thumbnail=False)  # a previous export (its meshes included) is replaced whole
+    assert not (out / "assets" / "renamed_part.stl").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model", "notes"]
+
+
+def test_export_never_deletes_a_file_it_did_not_write(tmp_path: Path) -> None:
+    """A model folder that also holds a user's files is refused, naming them (it was
+    replaced whole, and important.txt lost)."""
+    out = tmp_path / "model"
+    export_model(out, thumbnail=False)
+    (out / "important.txt").write_text("mine")
+    (out / "assets" / "notes.md").write_text("mine too")
+    (out / "drafts").mkdir()
+    assert foreign_entries(out) == ["assets/notes.md", "drafts/", "important.txt"]
+    before = sorted(p.relative_to(out) for p in out.rglob("*"))
+    with pytest.raises(InputError, match=r"holds files an export does not write \(assets/notes.md, drafts/, "
+                                         r"important.txt\)") as info:
+        export_model(out, thumbnail=False)
+    assert "\n" not in str(info.value) and info.value.exit_code == 2
+    assert sorted(p.relative_to(out) for p in out.rglob("*")) == before
+    assert (out / "important.txt").read_text() == "mine"
+
+
+def test_export_checks_its_folder_before_any_work(tmp_path: Path) -> None:
+    (tmp_path / "f").write_text("x")
+    for bad, message in ((tmp_path / "f", "is a file, not a folder"),
+                         (tmp_path / "f" / "m", "is a file"),
+                         (Path("/proc/foo"), "nothing can be written in /proc")):
+        with pytest.raises(InputError, match=message):
+            check_export_folder(bad)
+    assert check_export_folder(tmp_path / "new" / "m") == tmp_path / "new" / "m"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]
 
 
 def test_export_renders_a_thumbnail(tmp_path: Path) -> None:

@@ -9,8 +9,20 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from treemission.errors import PathFileError
-from treemission.path import FORMAT, PathFile, densify, load_path, path_length, save_path, sweep_bound
+from treemission.errors import InputError, PathFileError
+from treemission.outputs import sha256_file
+from treemission.path import (
+    FORMAT,
+    MAX_ANGLE_RAD,
+    MAX_COORDINATE_MM,
+    PathFile,
+    densify,
+    densify_count,
+    load_path,
+    path_length,
+    save_path,
+    sweep_bound,
+)
 from treemission.pose import to_axis_form
 
 
@@ -47,7 +59,7 @@ def test_bad_files_give_one_line_errors(tmp_path: Path, content: str, message: s
 
 @pytest.mark.parametrize(("key", "value", "message"), [
     ("smoothed", [[1, 2, 3]], "5 numbers"),
-    ("raw", "nope", "not a list of numbers"),
+    ("raw", "nope", "must be a list of poses of 5 numbers"),
     ("seed", 1.5, "integer"),
     ("units", {"length": "m", "angle": "rad"}, "units"),
 ])
@@ -78,3 +90,94 @@ def test_densify_bounds_displacement_and_keeps_waypoints() -> None:
 def test_path_length_adds_position_and_weighted_angle() -> None:
     poses = np.array([[0, 0, 0, np.pi / 2, 0], [3, 4, 0, np.pi / 2, 0], [3, 4, 0, 0, 0]], dtype=float)
     assert np.isclose(path_length(poses, 165.0), 5 + 165 * np.pi / 2)
+
+
+def _write(tmp_path: Path, doc: dict, name: str = "p.json") -> Path:
+    f = tmp_path / name
+    f.write_text(json.dumps(doc))
+    return f
+
+
+@pytest.mark.parametrize(("end", "key", "index"), [
+    ("start", "smoothed", 0), ("goal", "smoothed", -1), ("start", "raw", 0), ("goal", "raw", -1),
+])
+def test_start_and_goal_must_be_the_end_waypoints(tmp_path: Path, end: str, key: str, index: int) -> None:
+    doc = _sample().to_json()
+    doc[key][index] = [doc[key][index][0] + 1.0, *doc[key][index][1:]]  # 1 mm off
+    with pytest.raises(PathFileError, match=f"'{end}' .* is not the (first|last) waypoint of '{key}'"):
+        load_path(_write(tmp_path, doc))
+    doc = _sample().to_json()
+    doc[key][index] = [doc[key][index][0] * (1 + 1e-12), *doc[key][index][1:]]  # rounding: accepted
+    load_path(_write(tmp_path, doc))
+
+
+def test_the_same_axis_in_other_angles_is_the_same_pose(tmp_path: Path) -> None:
+    doc = _sample().to_json()
+    x, y, z, theta, phi = doc["start"]
+    doc["start"] = [x, y, z, -theta, phi + np.pi]  # the same axis direction
+    assert load_path(_write(tmp_path, doc)).start == (x, y, z, -theta, phi + np.pi)
+
+
+@pytest.mark.parametrize("value", ["12.5", True, False, None, [1.0], {"x": 1}])
+def test_pose_numbers_must_be_json_numbers(tmp_path: Path, value: object) -> None:
+    doc = _sample().to_json()
+    doc["smoothed"][1] = [value, 0, 300, 1.0, 0.1]
+    with pytest.raises(PathFileError, match=r"'smoothed'\[1\] holds .* not a JSON number"):
+        load_path(_write(tmp_path, doc))
+
+
+@pytest.mark.parametrize(("column", "value", "message"), [
+    (0, 1e308, "coordinate of 1e\\+308 mm, outside the working volume"),
+    (2, -1e12, "coordinate of 1e\\+12 mm"),
+    (1, MAX_COORDINATE_MM * 1.0001, "working volume"),
+    (3, 1e4, "angle of 10000 rad"),
+    (4, -MAX_ANGLE_RAD * 2, "angle of 2000 rad"),
+])
+def test_poses_beyond_the_working_volume_are_refused(tmp_path: Path, column: int, value: float,
+                                                     message: str) -> None:
+    doc = _sample().to_json()
+    doc["raw"][1][column] = value
+    with pytest.raises(PathFileError, match=message) as info:
+        load_path(_write(tmp_path, doc))
+    assert "'raw'[1]" in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ('{"format": NaN}', "NaN is not a JSON number"),
+    ('{"a": -Infinity}', "Infinity is not a JSON number"),
+    ("[" * 100_000, "nested too deeply"),
+    ('{"seed": ' + "9" * 5000 + "}", "not valid JSON"),
+    ("\udcff", "not valid JSON|UTF-8"),
+])
+def test_json_that_python_would_half_accept_is_refused(tmp_path: Path, text: str, message: str) -> None:
+    f = tmp_path / "odd.json"
+    f.write_bytes(text.encode("utf-8", "surrogateescape"))
+    with pytest.raises(PathFileError, match=message) as info:
+        load_path(f)
+    assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("seed", [-1, 2**63, True])
+def test_seed_must_be_what_plan_accepts(tmp_path: Path, seed: object) -> None:
+    doc = _sample().to_json()
+    doc["seed"] = seed
+    with pytest.raises(PathFileError, match="'seed' must be an integer from 0"):
+        load_path(_write(tmp_path, doc))
+
+
+def test_a_loaded_path_knows_its_file_and_hash(tmp_path: Path) -> None:
+    target = save_path(_sample(), tmp_path / "path.json")
+    back = load_path(target)
+    assert back.source == target and back.sha256 == sha256_file(target)
+    assert _sample().source is None and _sample().sha256 is None  # made in memory
+
+
+def test_densify_count_is_known_before_sampling_and_budgeted() -> None:
+    poses = _sample().raw
+    assert densify_count(poses, 0.5, 166.0) == len(densify(poses, 0.5, 166.0))
+    assert densify_count(poses[:1], 0.5, 166.0) == 1
+    huge = densify_count(poses, 1e-300, 166.0)  # no overflow, no allocation
+    assert huge > 10**300 or huge == 2**63
+    with pytest.raises(InputError, match=r"takes 5\.36e\+08 states, more than the budget of 1000 "
+                                         r"\(the path sweeps 536\.464 mm\)"):
+        densify(poses, 1e-6, 166.0, max_states=1000)

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from treemission.errors import InputError
 from treemission.planner import PlannerSettings, RRTConnect, Tree
 from treemission.smoothing import SmoothingSettings, shortcut
 
@@ -120,9 +121,9 @@ def test_tree_grows_past_its_capacity_and_finds_nearest() -> None:
 
 
 def test_settings_are_validated() -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError):
         PlannerSettings(max_iterations=0)
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError):
         SmoothingSettings(attempts=-1)
 
 
@@ -161,3 +162,28 @@ def test_shortcutting_straightens_a_detour_in_free_space() -> None:
     path = np.array([[0.0, 0.0], [0.5, 0.5], [1.0, 0.0]])
     smooth = shortcut(Plane(), Free(), path, np.random.default_rng(0), SmoothingSettings(100))
     assert _length(smooth.path) < 1.05 < _length(path)
+
+
+def test_shortcutting_a_loop_collapses_it_to_its_ends() -> None:
+    """Start equal to goal: the path out and back becomes the zero-length motion, instead
+    of gaining waypoints that creep towards the start (4 became 5 before)."""
+
+    class Free(WallWorld):
+        def is_valid(self, q: np.ndarray) -> bool:
+            return True
+
+    loop = np.array([[0.1, 0.1], [0.4, 0.6], [0.4 + 1e-15, 0.6], [0.1, 0.1]])
+    smooth = shortcut(Plane(), Free(), loop, np.random.default_rng(5), SmoothingSettings(200))
+    assert np.array_equal(smooth.path, loop[[0, -1]]) and smooth.shortcuts == 1
+    assert shortcut(Plane(), Free(), loop, np.random.default_rng(5), SmoothingSettings(0)).path.shape == (4, 2)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_shortcutting_adds_no_degenerate_segment(seed: int) -> None:
+    from treemission.smoothing import SNAP
+
+    world = WallWorld()
+    result = RRTConnect(Plane(), world).plan(START, GOAL, np.random.default_rng(seed))
+    smooth = shortcut(Plane(), world, result.path, np.random.default_rng(seed), SmoothingSettings(400))
+    steps = np.linalg.norm(np.diff(smooth.path, axis=0), axis=1)
+    assert steps.min() > SNAP * max(1.0, _length(result.path))

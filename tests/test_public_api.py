@@ -7,7 +7,8 @@ import importlib
 import pytest
 
 MODULES = ["treemission.geometry", "treemission.planner", "treemission.path", "treemission.mjcf",
-           "treemission.render", "treemission.figures", "treemission.replay"]
+           "treemission.render", "treemission.figures", "treemission.replay", "treemission.outputs",
+           "treemission.limits"]
 
 
 @pytest.mark.parametrize("name", MODULES)

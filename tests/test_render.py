@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import stat
 import subprocess
 import sys
 from pathlib import Path
@@ -21,14 +22,17 @@ from treemission.pose import to_axis_form
 from treemission.render import RenderResult, RenderSettings, render_video, still_path
 from treemission.render.scene import (
     add_polyline,
+    decimate_polyline,
     free_joint_qpos,
     free_joint_qposadr,
 )
 from treemission.render.trajectory import (
     constant_speed_states,
     frame_schedule,
+    motion_frame_count,
     shaft_frames,
 )
+from treemission.render.video import check_frame_budget, video_frames
 
 START = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
 WAYPOINTS = np.array([START, (40.0, 0.0, 300.0, 1.2, 0.0), (0.0, 0.0, 400.0, 0.3, 0.5)])
@@ -254,3 +258,96 @@ def test_no_working_backend_names_what_to_install() -> None:
     last = done.stderr.strip().splitlines()[-1]
     assert last.startswith("treemission.errors.RenderBackendError")
     assert "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri" in last and "apt-get install libosmesa6" in last
+
+
+# --- any path renders; the work is bounded (issue 6) ----------------------------------------
+
+def _orange_pixels(image: np.ndarray) -> int:
+    rgb = image.astype(int)
+    return int(((rgb[..., 0] > 180) & (rgb[..., 1] > 60) & (rgb[..., 1] < 170) & (rgb[..., 2] < 80)).sum())
+
+
+def test_a_path_of_20000_waypoints_renders(model: mujoco.MjModel, tmp_path: Path) -> None:
+    """More waypoints than the scene has geoms (10 000): the line is drawn decimated."""
+    from treemission.path import densify, load_path
+    from treemission.pose import to_pose
+
+    sample = load_path(Path(__file__).parents[1] / "renders" / "sample_path.json")  # a real smoothed path
+    reach = body_reach_mm(model)
+    sweep = float(segment_lengths(to_axis_form(sample.smoothed), reach).sum())
+    dense = to_pose(densify(sample.smoothed, sweep / 20_500, reach))
+    assert len(dense) > 20_000
+    tiny = RenderSettings(width=160, height=120, fps=10, speed=400.0, hold_seconds=0.3)
+    results = [render_video(PathFile(seed=1, start=sample.start, goal=sample.goal, raw=p, smoothed=p),
+                            tmp_path / f"{name}.mp4", tiny, model=model)
+               for name, p in (("dense", dense), ("sparse", sample.smoothed))]
+    for result in results:
+        frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG")))
+        assert frames.shape == (result.frames, 120, 160, 3)
+    dense_line, sparse_line = (_orange_pixels(iio.imread(r.still)) for r in results)
+    assert sparse_line > 50 and abs(dense_line - sparse_line) < 0.25 * sparse_line  # the same line
+
+
+def test_decimation_keeps_the_ends_and_stays_on_the_line() -> None:
+    t = np.linspace(0.0, 1.0, 20_001)
+    points = np.stack([1000 * t, 200 * np.sin(6 * t), np.zeros_like(t)], axis=1)
+    kept = decimate_polyline(points, 1000)
+    assert len(kept) <= 1001 and np.array_equal(kept[[0, -1]], points[[0, -1]])
+    originals = {tuple(p) for p in points}
+    assert all(tuple(k) in originals for k in kept)  # every kept point lies on the line
+    steps = np.linalg.norm(np.diff(kept, axis=0), axis=1)
+    assert steps.max() < 2.5 * steps.mean()  # spread evenly along the length
+    few = points[:10]
+    assert np.array_equal(decimate_polyline(few, 1000), few)
+    assert np.array_equal(decimate_polyline(points[[0, 0, 1, 1]], 10), points[[0, 1]])
+
+
+def test_a_polyline_longer_than_the_scene_still_draws(model: mujoco.MjModel) -> None:
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    points = np.stack([np.linspace(-150, 150, 30_000), np.full(30_000, -150.0), np.full(30_000, 20.0)], axis=1)
+    with mujoco.Renderer(model, 120, 160) as renderer:
+        renderer.update_scene(data, "overview")
+        room = renderer.scene.maxgeom - renderer.scene.ngeom
+        added = add_polyline(renderer.scene, points, 3.0, (0.0, 1.0, 0.0, 1.0))
+        assert 0 < added <= room and renderer.scene.ngeom <= renderer.scene.maxgeom
+        assert _green_pixels(renderer.render()) > 20
+
+
+def test_the_frame_count_is_known_and_budgeted_before_anything_is_made(model: mujoco.MjModel,
+                                                                       tmp_path: Path) -> None:
+    reach = body_reach_mm(model)
+    assert video_frames(_path(WAYPOINTS), SMALL, reach) == len(constant_speed_states(
+        WAYPOINTS, SMALL.step_mm, reach)) + 2 * SMALL.hold_frames
+    assert motion_frame_count(WAYPOINTS[:1], 1.0, reach) == 1
+    with pytest.raises(InputError, match=r"takes 1211 frames at 10 frames/s and 400 mm/s, more than the "
+                                         r"budget of 100 frames"):
+        check_frame_budget(_path(WAYPOINTS), RenderSettings(fps=10, speed=400.0, hold_seconds=60.0), reach,
+                           budget=100)
+    with pytest.raises(InputError, match="more than the budget of 100000 frames"):
+        render_video(_path(WAYPOINTS), tmp_path / "x.mp4",
+                     RenderSettings(width=320, height=240, hold_seconds=1e300), model=model)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_video_and_still_are_mode_0644(rendered: tuple[RenderResult, list]) -> None:
+    result, _ = rendered
+    assert {stat.S_IMODE(f.stat().st_mode) for f in (result.mp4, result.still)} == {0o644}
+
+
+@pytest.mark.parametrize(("name", "value", "message"), [
+    ("fps", 241, "render fps must be from 1 to 240, got 241"),
+    ("crf", 52, "render crf must be from 0 to 51, got 52"),
+    ("width", 0, "render width must be at least 2, got 0"),
+])
+def test_settings_messages_state_the_true_range(name: str, value: int, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        RenderSettings(**{name: value})
+
+
+def test_an_mp4_is_written_whatever_its_name_ends_in(model: mujoco.MjModel, tmp_path: Path) -> None:
+    tiny = RenderSettings(width=64, height=48, fps=5, speed=2000.0, hold_seconds=0.0)
+    result = render_video(_path(WAYPOINTS), tmp_path / "video", tiny, model=model)  # FFMPEG refused it before
+    frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG", extension=".mp4")))
+    assert frames.shape == (result.frames, 48, 64, 3)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["video", "video_still.png"]

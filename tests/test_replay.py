@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from treemission.collision import TransmissionCollisionChecker
-from treemission.errors import ModelError
+from treemission.errors import InputError, ModelError
 from treemission.geometry import Transmission
 from treemission.mjcf import FREE_JOINT, build_model, poses_to_qpos
 from treemission.path import PathFile, densify
@@ -192,9 +192,9 @@ def test_report_json_and_progress(model: mujoco.MjModel, tmp_path: Path) -> None
 
 
 def test_settings_and_model_are_checked() -> None:
-    with pytest.raises(ValueError, match="resolution"):
+    with pytest.raises(InputError, match="resolution"):
         ReplaySettings(resolution=0.0)
-    with pytest.raises(ValueError, match="cutoff"):
+    with pytest.raises(InputError, match="cutoff"):
         ReplaySettings(clearance_cutoff=-1.0)
     with pytest.raises(ModelError, match="mainshaft"):
         verify_path(_path(ABOVE), model=mujoco.MjModel.from_xml_string("<mujoco/>"))
@@ -202,3 +202,45 @@ def test_settings_and_model_are_checked() -> None:
     no_contacts.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
     with pytest.raises(ModelError, match="contacts are disabled"):
         verify_path(_path(ABOVE), model=no_contacts)
+
+
+def test_a_replay_beyond_its_frame_budget_is_refused_before_it_starts(model: mujoco.MjModel) -> None:
+    from treemission.replay import check_budget, replay_frames
+
+    frames = replay_frames(_path(ABOVE), ReplaySettings(), model)
+    assert frames == len(densify(ABOVE, 0.5, Transmission().mainshaft_reach))
+    assert check_budget(_path(ABOVE), ReplaySettings(max_frames=frames), model) == frames
+    with pytest.raises(InputError, match=f"resolution of 0.5 mm takes {frames} frames, more than the budget of 10$"):
+        verify_path(_path(ABOVE), ReplaySettings(max_frames=10), model=model)
+    with pytest.raises(InputError, match=r"resolution of 1e-06 mm takes 6\.44e\+08 frames, more than the budget of "
+                                         r"2000000"):
+        verify_path(_path(ABOVE), ReplaySettings(resolution=1e-6), model=model)
+    with pytest.raises(InputError, match="max_frames"):
+        ReplaySettings(max_frames=0)
+
+
+def test_the_report_names_the_path_file_it_verified(model: mujoco.MjModel, tmp_path: Path) -> None:
+    from treemission.outputs import sha256_file
+    from treemission.path import load_path, save_path
+
+    source = save_path(_path(ABOVE), tmp_path / "paths" / "above.json")
+    loaded = load_path(source)
+    report = verify_path(loaded, model=model)
+    doc = json.loads(write_report(report, tmp_path / "verification.json", loaded).read_text())
+    assert doc["path"] == {"file": "paths/above.json", "sha256": sha256_file(source), "seed": 0}
+    assert "path" not in json.loads(write_report(report, tmp_path / "bare.json").read_text())
+
+
+def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjModel) -> None:
+    """At a coarse resolution the replay samples a free path too sparsely to prove the
+    motion between its frames free: not 'verified'."""
+    from treemission.path import load_path
+
+    path = load_path(Path(__file__).parents[1] / "renders" / "sample_path.json")
+    coarse = verify_path(path, ReplaySettings(resolution=400.0), model=model)
+    assert coarse.penetrating_contacts == 0
+    assert not coarse.ok and coarse.gap_frame is not None
+    assert coarse.summary_line().startswith("MuJoCo inconclusive")
+    assert "finer resolution" in coarse.failure_message()
+    fine = verify_path(path, ReplaySettings(resolution=0.5), model=model)
+    assert fine.ok and fine.gap_frame is None

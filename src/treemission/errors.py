@@ -3,6 +3,12 @@
 Every error the package raises on purpose derives from :class:`TreemissionError`.
 The CLI turns these into one-line messages and exit codes; anything else is a bug
 and keeps its traceback.
+
+Policy: library code raises these with a message about the problem (the value, the
+part, the file), never about how the CLI spells its options; the CLI appends its own
+advice (which flag to change) by error type. Settings dataclasses reject bad values
+with :class:`InputError`; a bare ``ValueError`` means a caller broke an API contract
+(a bug) and is not turned into an exit code.
 """
 
 from __future__ import annotations
@@ -42,7 +48,12 @@ class VerificationFailedError(TreemissionError):
 
 
 class RenderBackendError(TreemissionError):
-    """No headless OpenGL backend could be brought up for offscreen rendering."""
+    """No headless OpenGL backend could be brought up for offscreen rendering.
+
+    An environment the user controls (``MUJOCO_GL``, missing system libraries), so the
+    CLI exits with code 2 like any other bad input."""
+
+    exit_code = 2
 
 
 class ModelError(TreemissionError):

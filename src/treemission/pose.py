@@ -71,7 +71,7 @@ def rotation_from_axis(u: ArrayLike) -> Array:
         return _rotation_one(float(v[0]), float(v[1]), float(v[2]))
     ux, uy, uz = v[..., 0], v[..., 1], v[..., 2]
     st = np.hypot(ux, uy)
-    pole = st <= _EPS
+    pole = st == 0.0  # (ux, uy) / st is a unit vector for any st > 0, however small
     safe = np.where(pole, 1.0, st)
     cp = np.where(pole, 1.0, ux / safe)
     sp = np.where(pole, 0.0, uy / safe)
@@ -93,7 +93,7 @@ def rotation_from_axis(u: ArrayLike) -> Array:
 def _rotation_one(ux: float, uy: float, uz: float) -> Array:
     """:func:`rotation_from_axis` for one axis, in plain floats (the collision hot path)."""
     st = math.hypot(ux, uy)
-    cp, sp = (ux / st, uy / st) if st > _EPS else (1.0, 0.0)
+    cp, sp = (ux / st, uy / st) if st > 0.0 else (1.0, 0.0)
     return np.array([[cp * uz, -sp, cp * st], [sp * uz, cp, sp * st], [-st, 0.0, uz]])
 
 
@@ -102,7 +102,8 @@ def rotation_from_angles(theta: float, phi: float) -> Array:
     ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
     rz = np.array([[cp, -sp, 0.0], [sp, cp, 0.0], [0.0, 0.0, 1.0]])
     ry = np.array([[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]])
-    return rz @ ry
+    rotation: Array = rz @ ry
+    return rotation
 
 
 def great_circle_angle(u: ArrayLike, v: ArrayLike) -> Array:
@@ -127,7 +128,8 @@ def distance(q1: ArrayLike, q2: ArrayLike, w_rot: float = W_ROT) -> Array:
     """Distance between axis-form states (mm), broadcasting over (..., 6)."""
     a, b = np.asarray(q1, dtype=np.float64), np.asarray(q2, dtype=np.float64)
     dp = np.linalg.norm(a[..., :3] - b[..., :3], axis=-1)
-    return dp + w_rot * great_circle_angle(a[..., 3:6], b[..., 3:6])
+    total: Array = dp + w_rot * great_circle_angle(a[..., 3:6], b[..., 3:6])
+    return total
 
 
 def pose_distance(p1: Sequence[float], p2: Sequence[float], w_rot: float = W_ROT) -> float:
@@ -139,7 +141,8 @@ def _perpendicular(u: Array) -> Array:
     """A unit vector perpendicular to the unit vector u (deterministic)."""
     helper = np.array([1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     w = np.cross(u, helper)
-    return w / np.linalg.norm(w)
+    unit: Array = w / np.linalg.norm(w)
+    return unit
 
 
 def slerp(u: ArrayLike, v: ArrayLike, t: ArrayLike) -> Array:
@@ -184,23 +187,27 @@ def sample_axes(rng: np.random.Generator, n: int | None = None) -> Array:
     shape = (3,) if n is None else (n, 3)
     g = rng.standard_normal(shape)
     norm = np.linalg.norm(g, axis=-1, keepdims=True)
-    return g / np.maximum(norm, _EPS)
+    axes: Array = g / np.maximum(norm, _EPS)
+    return axes
 
 
 def minimal_rotation(u: ArrayLike, v: ArrayLike) -> Array:
     """The smallest rotation (3, 3) taking unit vector u to unit vector v."""
     a, b = np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64)
     k = np.cross(a, b)
-    s, c = np.linalg.norm(k), float(np.dot(a, b))
+    s, c = float(np.linalg.norm(k)), float(np.dot(a, b))
+    rotation: Array
     if s < 1e-12:
         if c > 0:
             return np.eye(3)
-        k, s, c = _perpendicular(a), 1.0, -1.0
+        k = _perpendicular(a)
         kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        return np.eye(3) + 2.0 * kx @ kx
+        rotation = np.eye(3) + 2.0 * kx @ kx  # the half turn about k
+        return rotation
     k = k / s
     kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + s * kx + (1.0 - c) * (kx @ kx)
+    rotation = np.eye(3) + s * kx + (1.0 - c) * (kx @ kx)
+    return rotation
 
 
 def transported_rotations(axes: ArrayLike, first: ArrayLike | None = None) -> Array:

@@ -13,6 +13,7 @@ capped at ``clearance_cutoff``. Lengths in reports are mm.
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -22,15 +23,18 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from .errors import ModelError
+from .errors import InputError, ModelError
+from .limits import MAX_REPLAY_FRAMES, count_text
 from .mjcf import body_reach_mm, build_model, poses_to_qpos
 from .mjcf.clearance import GeomSets, frame_clearance, geom_sets, schedule
-from .path import PathFile, densify, write_json_atomic
+from .outputs import write_json_atomic
+from .path import PathFile, densify, densify_count
 from .pose import Array, to_pose
 from .units import m_to_mm, mm_to_m
 
 REPORT_FORMAT = "treemission.verification/1"
 Progress = Callable[[int, int], None]
+
 
 
 @dataclass(frozen=True)
@@ -39,22 +43,26 @@ class ReplaySettings:
     two frames. ``clearance_cutoff`` (mm): clearances beyond it are not resolved and are
     reported as the cutoff. ``block_motion`` (mm): how far the shaft may move before the
     clearance search re-computes its pair bounds (speed only, never the result).
-    ``progress_every``: frames between progress calls."""
+    ``progress_every``: frames between progress calls. ``max_frames``: the most frames a
+    replay may take (:data:`treemission.limits.MAX_REPLAY_FRAMES`); more is refused with :class:`InputError`."""
 
     resolution: float = 0.5
     clearance_cutoff: float = 25.0
     block_motion: float = 16.0
     progress_every: int = 500
+    max_frames: int = MAX_REPLAY_FRAMES
 
     def __post_init__(self) -> None:
         if not self.resolution > 0:
-            raise ValueError(f"replay resolution must be > 0 mm, got {self.resolution}")
+            raise InputError(f"replay resolution must be > 0 mm, got {self.resolution}")
         if not self.clearance_cutoff > 0:
-            raise ValueError(f"clearance cutoff must be > 0 mm, got {self.clearance_cutoff}")
+            raise InputError(f"clearance cutoff must be > 0 mm, got {self.clearance_cutoff}")
         if not self.block_motion > 0:
-            raise ValueError(f"block motion must be > 0 mm, got {self.block_motion}")
+            raise InputError(f"block motion must be > 0 mm, got {self.block_motion}")
         if self.progress_every < 1:
-            raise ValueError(f"progress_every must be >= 1, got {self.progress_every}")
+            raise InputError(f"progress_every must be >= 1, got {self.progress_every}")
+        if isinstance(self.max_frames, bool) or not isinstance(self.max_frames, int) or self.max_frames < 1:
+            raise InputError(f"replay max_frames must be a whole number of at least 1, got {self.max_frames!r}")
 
 
 @dataclass(frozen=True)
@@ -98,8 +106,21 @@ class VerificationReport:
 
     @property
     def ok(self) -> bool:
-        """True iff no frame has a penetrating contact."""
-        return self.penetrating_contacts == 0
+        """True iff no frame has a penetrating contact and the clearances prove the
+        motion between every two frames free too (see :attr:`gap_frame`)."""
+        return self.penetrating_contacts == 0 and self.gap_frame is None
+
+    @property
+    def gap_frame(self) -> int | None:
+        """The first frame ``i`` whose clearance and the next frame's add up to no more
+        than the resolution, or None. No point moves more than the resolution between
+        two frames, and along a motion each point's travel grows in proportion to the
+        fraction travelled, so where ``c[i] + c[i + 1]`` exceeds the resolution the part
+        stays clear all the way from frame ``i`` to ``i + 1``; elsewhere the replay
+        cannot tell, and a penetration-free replay is still inconclusive."""
+        c = self.clearance_profile
+        gaps = np.flatnonzero(c[:-1] + c[1:] <= self.settings.resolution)
+        return int(gaps[0]) if gaps.size else None
 
     @property
     def frames_per_second(self) -> float:
@@ -108,6 +129,9 @@ class VerificationReport:
 
     def summary_line(self) -> str:
         """One line, e.g. 'verified in MuJoCo: 1719 frames, 0 penetrating contacts, min clearance 1.52 mm'."""
+        if self.penetrating_contacts == 0 and not self.ok:
+            return (f"MuJoCo inconclusive: {self.frames} frames, 0 penetrating contacts, but {self._gap_text()}; "
+                    f"min clearance {self.min_clearance:.2f} mm")
         head = "verified in MuJoCo" if self.ok else "MuJoCo found penetration"
         return (f"{head}: {self.frames} frames, {self.penetrating_contacts} penetrating contacts"
                 f"{'' if self.ok else f' in {self.penetrating_frames} frames'}, "
@@ -116,10 +140,21 @@ class VerificationReport:
     def failure_message(self) -> str:
         """One line naming the first and the deepest penetration (for a failed report)."""
         if self.first is None or self.deepest is None:
+            if self.gap_frame is not None:
+                return (f"no penetration at the {self.frames} frames of the replay, but {self._gap_text()}; "
+                        "verify at a finer resolution")
             return "no penetration"
         return (f"the path penetrates in MuJoCo at {self.penetrating_frames} of {self.frames} frames; first at "
                 f"{self.first.describe()}; deepest {self.deepest.depth:.3f} mm at frame {self.deepest.frame} "
                 f"({self.deepest.mainshaft_geom} / {self.deepest.other_geom}); re-plan or re-smooth the path")
+
+    def _gap_text(self) -> str:
+        i = self.gap_frame
+        assert i is not None
+        c = self.clearance_profile
+        return (f"frames {i} and {i + 1} are too far apart to prove the motion between them free "
+                f"(clearances {c[i]:.3g} + {c[i + 1]:.3g} mm, not more than the {self.settings.resolution:g} mm "
+                f"a point may move between them)")
 
     def to_json(self) -> dict[str, Any]:
         """The report as a JSON-ready dict (``treemission.verification/1``), profile included."""
@@ -131,6 +166,8 @@ class VerificationReport:
             "resolution_mm": self.settings.resolution,
             "clearance_cutoff_mm": self.settings.clearance_cutoff,
             "penetrating_contacts": self.penetrating_contacts,
+            "free_between_frames": self.gap_frame is None,
+            "first_unproven_gap_frame": self.gap_frame,
             "penetrating_frames": self.penetrating_frames,
             "first_penetration": None if self.first is None else self.first.to_json(),
             "deepest_penetration": None if self.deepest is None else self.deepest.to_json(),
@@ -144,9 +181,50 @@ class VerificationReport:
         }
 
 
-def write_report(report: VerificationReport, target: Path) -> Path:
-    """Write ``report.to_json()`` to ``target`` atomically; returns the path."""
-    return write_json_atomic(report.to_json(), target)
+def write_report(report: VerificationReport, target: Path, path: PathFile | None = None) -> Path:
+    """Write ``report.to_json()`` to ``target`` atomically; returns the path.
+
+    With ``path`` (a path file read by :func:`treemission.path.load_path`, so it knows its
+    file and hash), the report also records what it verified under ``"path"``: the file
+    (relative to the report's folder when it can be), its SHA-256 and its seed.
+    """
+    doc = report.to_json()
+    if path is not None:
+        doc["path"] = path_identity(path, Path(target).parent)
+    return write_json_atomic(doc, target)
+
+
+def path_identity(path: PathFile, relative_to: Path) -> dict[str, Any]:
+    """``{"file", "sha256", "seed"}`` of a path file read from disk; ``file`` relative to
+    ``relative_to`` when on the same drive, else absolute; None for what is unknown."""
+    file = None
+    if path.source is not None:
+        src = Path(path.source).absolute()
+        try:
+            file = os.path.relpath(src, Path(relative_to).absolute())
+        except ValueError:  # another drive (Windows)
+            file = str(src)
+    return {"file": file, "sha256": path.sha256, "seed": int(path.seed)}
+
+
+def replay_frames(path: PathFile, settings: ReplaySettings | None = None,
+                  model: mujoco.MjModel | None = None) -> int:
+    """How many frames :func:`verify_path` would check, computed without making them."""
+    settings = ReplaySettings() if settings is None else settings
+    model = build_model() if model is None else model
+    return densify_count(path.smoothed, settings.resolution, body_reach_mm(model))
+
+
+def check_budget(path: PathFile, settings: ReplaySettings | None = None,
+                 model: mujoco.MjModel | None = None) -> int:
+    """The frame count of :func:`replay_frames`; :class:`InputError` with the numbers when
+    it exceeds ``settings.max_frames``."""
+    settings = ReplaySettings() if settings is None else settings
+    frames = replay_frames(path, settings, model)
+    if frames > settings.max_frames:
+        raise InputError(f"replaying this path at a resolution of {settings.resolution:g} mm takes "
+                         f"{count_text(frames)} frames, more than the budget of {settings.max_frames}")
+    return frames
 
 
 @dataclass
@@ -198,9 +276,12 @@ def verify_path(path: PathFile, settings: ReplaySettings | None = None,
 
     ``model`` defaults to :func:`treemission.mjcf.build_model` (the committed scene);
     ``progress(done, total)`` is called every ``settings.progress_every`` frames and at the end.
+    Raises :class:`InputError` before any replay when the path needs more than
+    ``settings.max_frames`` frames.
     """
     settings = ReplaySettings() if settings is None else settings
     model = build_model() if model is None else model
+    check_budget(path, settings, model)
     states = densify(path.smoothed, settings.resolution, body_reach_mm(model))
     return verify_states(states, settings, model, progress)
 
@@ -256,5 +337,5 @@ def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[
         min_clearance_geoms=names, settings=settings, elapsed=elapsed, clearance_profile=profile)
 
 
-__all__ = ["Penetration", "ReplaySettings", "VerificationReport", "verify_path", "verify_states",
-           "write_report"]
+__all__ = ["Penetration", "ReplaySettings", "VerificationReport", "check_budget", "path_identity",
+           "replay_frames", "verify_path", "verify_states", "write_report"]

@@ -3,6 +3,12 @@
 Repeatedly pick two random points on the path (anywhere along it, by arc length in the
 planner's metric); when the direct motion between them is free and shorter, it replaces
 the stretch of path between them. Works on any state space and validity check.
+
+The first attempt joins the path's two ends directly: random cut points never land
+exactly on them, so without it a path that returns to where it began (start equal to
+goal) would only shrink towards its end state, each cut adding a waypoint. A cut point
+within :data:`SNAP` (relative to the path's length) of its neighbouring waypoint is not
+kept as a waypoint, so no shortcut leaves a degenerate, zero-length segment behind.
 """
 
 from __future__ import annotations
@@ -13,7 +19,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import InputError
 from .planner.interfaces import Array, StateSpace, ValidityChecker
+
+SNAP = 1e-9
+"""A cut point closer than this times max(1, path length) to its neighbouring waypoint,
+or to the other cut point, is not kept as a waypoint (in the space's distance unit)."""
 
 
 @dataclass(frozen=True)
@@ -24,7 +35,7 @@ class SmoothingSettings:
 
     def __post_init__(self) -> None:
         if self.attempts < 0:
-            raise ValueError(f"smoothing attempts must be >= 0, got {self.attempts}")
+            raise InputError(f"smoothing attempts must be >= 0, got {self.attempts}")
 
 
 @dataclass(frozen=True)
@@ -53,13 +64,20 @@ def shortcut(space: StateSpace, checker: ValidityChecker, path: Array, rng: np.r
     """Shorten ``path`` (k, dim), which must be free, by random shortcuts.
 
     The result is never longer than the input, starts and ends at the same states, and
-    every edge it adds has passed ``checker.is_motion_valid``.
+    every edge it adds has passed ``checker.is_motion_valid``. The first attempt (which
+    draws no random number) is the direct motion between the two ends; then come
+    ``settings.attempts`` random ones. No waypoint it adds lies within :data:`SNAP` times
+    max(1, path length) of a neighbour.
     """
     settings = settings or SmoothingSettings()
     t0 = time.perf_counter()
     path = np.array(path, dtype=np.float64)
     taken = 0
     lengths = np.array([_dist(space, p, q) for p, q in itertools.pairwise(path)])
+    snap = SNAP * max(1.0, float(lengths.sum()))
+    if settings.attempts > 0 and len(path) >= 3 and checker.is_motion_valid(path[0], path[-1]):
+        path, lengths = path[[0, -1]], np.array([_dist(space, path[0], path[-1])])
+        taken += 1
     for _ in range(settings.attempts):
         if len(path) < 3:
             break
@@ -69,26 +87,35 @@ def shortcut(space: StateSpace, checker: ValidityChecker, path: Array, rng: np.r
         j, b = _point_at(space, path, cum, s2)
         if j <= i:
             continue  # both points on one segment: already straight there
-        old = (cum[i + 1] - s1) + (cum[j] - cum[i + 1]) + (s2 - cum[j])
-        new = _dist(space, a, b)
+        # The stretch from a to b is replaced by the direct motion. A cut point within
+        # ``snap`` of the state before it (a) or of either neighbour (b) is not kept as a
+        # waypoint; the motion then starts or ends at that neighbour instead, so no
+        # degenerate segment is ever added.
+        keep_a = _dist(space, path[i], a) > snap
+        start = a if keep_a else path[i]
+        keep_b = _dist(space, start, b) > snap and _dist(space, b, path[j + 1]) > snap
+        end = b if keep_b else path[j + 1]
+        old = (cum[i + 1] - (s1 if keep_a else cum[i])) + (cum[j] - cum[i + 1]) \
+            + ((s2 if keep_b else cum[j + 1]) - cum[j])
+        new = _dist(space, start, end)
         if not new < old - 1e-9:
             continue
-        if not checker.is_motion_valid(a, b):
+        if not checker.is_motion_valid(start, end):
             continue
         # The edges to and from the cut points lie on checked edges, but are checked
         # again at their own sampling: every edge of the result has been checked.
-        if not (checker.is_motion_valid(path[i], a) and checker.is_motion_valid(b, path[j + 1])):
+        if keep_a and not checker.is_motion_valid(path[i], a):
             continue
-        keep_a = not np.array_equal(a, path[i])
-        keep_b = not np.array_equal(b, path[j + 1])
+        if keep_b and not checker.is_motion_valid(b, path[j + 1]):
+            continue
         parts, seg = [path[: i + 1]], [lengths[:i]]
         if keep_a:
             parts.append(a[None, :])
-            seg.append([s1 - cum[i]])
-        seg.append([new])
+            seg.append(np.array([s1 - cum[i]]))
+        seg.append(np.array([new]))
         if keep_b:
             parts.append(b[None, :])
-            seg.append([cum[j + 1] - s2])
+            seg.append(np.array([cum[j + 1] - s2]))
         parts.append(path[j + 1 :])
         seg.append(lengths[j + 1 :])
         path, lengths = np.vstack(parts), np.concatenate(seg)

@@ -10,6 +10,7 @@ from .draw import (
     draw_path,
     draw_sequence,
     draw_trees,
+    figure_files,
 )
 from .settings import FigureSettings, Palette
 
@@ -23,4 +24,5 @@ __all__ = [
     "draw_path",
     "draw_sequence",
     "draw_trees",
+    "figure_files",
 ]

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import uuid
 from pathlib import Path
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ..outputs import atomic_file
 from .settings import FigureSettings
 
 Panels = tuple[float, float]
@@ -35,19 +34,10 @@ def new_figure(panels: Panels, settings: FigureSettings) -> Figure:
 
 
 def save_png(fig: Figure, target: Path) -> Path:
-    """Write ``fig`` as a PNG to ``target`` via a temporary file in the same directory
-    and a rename, so a reader never sees half an image. Returns ``target``."""
+    """Write ``fig`` as a PNG to ``target`` through :func:`treemission.outputs.atomic_file`
+    (a temporary file in the same directory and a rename), so a reader never sees half
+    an image. Returns ``target``."""
     target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    # Not mkstemp: its files are mode 0600; os.open with 0o666 lets the umask decide, as
-    # for any other file the user writes.
-    tmp = target.parent / f".{target.name}.{os.getpid()}.{uuid.uuid4().hex}.tmp"
-    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format="png", dpi=fig.dpi)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_file(target) as tmp, open(tmp, "wb") as fh:
+        fig.savefig(fh, format="png", dpi=fig.dpi)
     return target

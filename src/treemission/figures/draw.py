@@ -72,6 +72,14 @@ def draw_sequence(out_dir: Path, path: PathFile, transmission: Transmission | No
     return save_png(sequence.sequence_figure(path, _models(tm, s), s), out / sequence.FILENAME)
 
 
+def figure_files(trees: bool) -> list[str]:
+    """File names :func:`draw_figures` writes, in its order (``trees.png`` only with ``trees``)."""
+    names = [overview.FILENAME, models.FILENAME, path_figure.FILENAME]
+    if trees:
+        names.append(trees_figure.FILENAME)
+    return [*names, sequence.FILENAME]
+
+
 def draw_figures(out_dir: Path, path: PathFile, transmission: Transmission | None = None,
                  trees: TreePair | None = None,
                  settings: FigureSettings | None = None) -> list[Path]:

@@ -79,6 +79,7 @@ def scene_panel(fig: Figure, where: Where, models: DisplayModels, layers: Sequen
     The view covers the case and ``frame`` (n, 3) points at equal scale; ``frame``
     defaults to all layers and lines (pass a common one to make panels comparable).
     """
+    ax: Axes3D  # matplotlib types add_axes/add_subplot as returning the 2-D Axes
     if isinstance(where, tuple) and len(where) == 4:
         ax = fig.add_axes(where, projection="3d")
         ax.patch.set_alpha(0.0)

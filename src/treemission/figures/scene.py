@@ -48,14 +48,16 @@ def place(triangles: Array, rotation: Array, position: Array) -> Array:
 
 def mesh_triangles(mesh: trimesh.Trimesh) -> Array:
     """The triangles of a mesh as (n, 3, 3) vertex coordinates."""
-    return np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
+    triangles: Array = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
+    return triangles
 
 
 def feature_edges(mesh: trimesh.Trimesh, min_angle_deg: float = 30.0) -> Array:
     """Edges (m, 2, 3) where the faces meet at more than ``min_angle_deg``: the creases
     that outline a mesh (plate edges, hole rims), not the tessellation."""
     sharp = mesh.face_adjacency_angles > np.radians(min_angle_deg)
-    return np.asarray(mesh.vertices)[mesh.face_adjacency_edges[sharp]]
+    edges: Array = np.asarray(mesh.vertices, dtype=np.float64)[mesh.face_adjacency_edges[sharp]]
+    return edges
 
 
 def view_direction(elev_deg: float, azim_deg: float) -> Array:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..errors import InputError
 from ..pose import W_ROT
 
 RGB = tuple[float, float, float]
@@ -54,10 +55,10 @@ class FigureSettings:
 
     def __post_init__(self) -> None:
         if self.dpi < 20 or self.panel_inches <= 0:
-            raise ValueError(f"dpi must be >= 20 and panel_inches > 0, got dpi {self.dpi}, "
+            raise InputError(f"dpi must be >= 20 and panel_inches > 0, got dpi {self.dpi}, "
                              f"panel_inches {self.panel_inches}")
         if self.display_segments < 6:
-            raise ValueError(f"display_segments must be >= 6, got {self.display_segments}")
+            raise InputError(f"display_segments must be >= 6, got {self.display_segments}")
         alphas = (self.case_alpha, self.countershaft_alpha, self.context_alpha, self.edge_alpha)
         if not all(0.0 <= a <= 1.0 for a in (*alphas, self.ambient)):
-            raise ValueError("alphas and ambient must lie in [0, 1]")
+            raise InputError("alphas and ambient must lie in [0, 1]")

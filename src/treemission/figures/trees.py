@@ -51,10 +51,10 @@ def _tree_lines(path: PathFile, trees: tuple[Tree, Tree], settings: FigureSettin
 def _flat_panel(ax: Axes, lines: list[Lines], context: Array, dims: tuple[int, int],
                 labels: tuple[str, str], title: str) -> None:
     """Project segments onto two world axes; the case's creases give context."""
-    ax.add_collection(LineCollection(context[:, :, dims], colors=[rgba(CREASE, 0.35)],
+    ax.add_collection(LineCollection(list(context[:, :, dims]), colors=[rgba(CREASE, 0.35)],
                                      linewidths=0.6))
     for ln in lines:
-        ax.add_collection(LineCollection(ln.segments[:, :, dims], colors=[ln.rgba],
+        ax.add_collection(LineCollection(list(ln.segments[:, :, dims]), colors=[ln.rgba],
                                          linewidths=ln.width))
     pts = np.concatenate([context.reshape(-1, 3), *(ln.segments.reshape(-1, 3) for ln in lines)])
     lo, hi = pts[:, dims].min(axis=0), pts[:, dims].max(axis=0)

@@ -19,6 +19,7 @@ from itertools import pairwise
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from ..errors import ModelError
 from ..pose import Array
@@ -67,7 +68,8 @@ def _geom_points(model: mujoco.MjModel, g: int) -> Array:
         local = _cube() * model.geom_size[g]
     else:  # any other shape lies in its bounding sphere, so in this cube
         local = _cube() * model.geom_rbound[g]
-    return model.geom_pos[g] + local @ rot.reshape(3, 3).T
+    corners: Array = model.geom_pos[g] + local @ rot.reshape(3, 3).T
+    return corners
 
 
 def _capsule(points: Array) -> tuple[Array, float]:
@@ -130,14 +132,15 @@ def motion_bound(sets: GeomSets, qpos: Array) -> Array:
     sign = np.where(np.sum(a * b, axis=1) < 0.0, -1.0, 1.0)[:, None]
     chord = np.linalg.norm(a - sign * b, axis=1)  # = 2 sin(angle / 4)
     angle = 4.0 * np.arcsin(np.minimum(chord / 2.0, 1.0))
-    return np.concatenate([[0.0], np.cumsum(step + sets.reach * angle)])
+    return np.concatenate([[0.0], np.cumsum(step + sets.reach * angle)], dtype=np.float64)
 
 
 def _segment_point_distance(a: Array, b: Array, p: Array) -> Array:
     """Distance from points p to segments ab, over leading axes (..., 3)."""
     ab = b - a
     t = np.clip(np.sum((p - a) * ab, axis=-1) / np.maximum(np.sum(ab * ab, axis=-1), 1e-30), 0.0, 1.0)
-    return np.linalg.norm(a + t[..., None] * ab - p, axis=-1)
+    distances: Array = np.linalg.norm(a + t[..., None] * ab - p, axis=-1)
+    return distances
 
 
 def _box_signed_distance(lo1: Array, hi1: Array, lo2: Array, hi2: Array) -> Array:
@@ -145,10 +148,12 @@ def _box_signed_distance(lo1: Array, hi1: Array, lo2: Array, hi2: Array) -> Arra
     apart, minus the smallest overlap when they overlap (their penetration depth)."""
     axes = np.maximum(lo2 - hi1, lo1 - hi2)  # > 0: apart along the axis, < 0: overlap
     apart = np.linalg.norm(np.maximum(axes, 0.0), axis=-1)
-    return np.where(np.any(axes > 0.0, axis=-1), apart, np.max(axes, axis=-1))
+    signed: Array = np.where(np.any(axes > 0.0, axis=-1), apart, np.max(axes, axis=-1))
+    return signed
 
 
-def _anchor_bounds(sets: GeomSets, qpos: Array, limit: Array) -> tuple[Array, Array, Array, Array]:
+def _anchor_bounds(sets: GeomSets, qpos: Array,
+                   limit: Array) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], Array]:
     """Pairs whose lower bound at anchor qpos (A, 7) is below ``limit`` (A,).
 
     Bounds are signed distances of enclosing shapes (capsule boxes against static boxes,
@@ -201,7 +206,7 @@ def schedule(sets: GeomSets, qpos: Array, cutoff: float, block_motion: float,
         anchors = starts[c:c + chunk]
         found = _anchor_bounds(sets, qpos[anchors], cutoff + spread[c:c + chunk])
         cuts = np.searchsorted(found[0], np.arange(anchors.size + 1))
-        pairs += [tuple(arr[lo:hi].tolist() for arr in found[1:])  # type: ignore[misc]
+        pairs += [(found[1][lo:hi].tolist(), found[2][lo:hi].tolist(), found[3][lo:hi].tolist())
                   for lo, hi in pairwise(cuts)]
     return PairSchedule(edges, pairs, motion)
 

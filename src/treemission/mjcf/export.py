@@ -1,7 +1,8 @@
 """Write the model folder (Menagerie layout) without ever leaving it half written.
 
 Everything is written into a temporary sibling folder, compiled from there as a check,
-and then renamed into place; an existing model folder is replaced whole.
+and then renamed into place. An existing folder is replaced only when it holds nothing
+but what an export writes (:func:`foreign_entries` is empty), so no other file is lost.
 """
 
 from __future__ import annotations
@@ -13,31 +14,59 @@ from pathlib import Path
 
 import mujoco
 
-from ..errors import ModelError
+from ..errors import InputError, ModelError
 from ..geometry import Transmission
+from ..outputs import check_folder, shown, write_bytes_atomic
 from .readme import readme_text
 from .scene import MODEL_FILE, SCENE_FILE, compile_files, model_files
+from .spec import MESHDIR
 from .thumbnail import THUMBNAIL_FILE, render_thumbnail
 
 README_FILE = "README.md"
+TOP_FILES = (MODEL_FILE, SCENE_FILE, README_FILE, THUMBNAIL_FILE)
+"""The files an export writes at the top of the folder; the meshes go to ``assets/*.stl``."""
+MESH_SUFFIX = ".stl"
+_SHOWN = 5
+"""How many foreign entries a refusal names."""
 
 
-def _check_replaceable(out_dir: Path) -> None:
-    """Refuse to replace anything but a previous model folder (or an empty one)."""
-    if not out_dir.exists():
-        return
-    if not out_dir.is_dir():
-        raise ModelError(f"{out_dir} exists and is not a folder; choose another output folder")
-    if any(out_dir.iterdir()) and not (out_dir / MODEL_FILE).is_file():
-        raise ModelError(f"{out_dir} is not empty and holds no {MODEL_FILE}; it will not be replaced, "
-                         "choose a new or empty folder")
+def foreign_entries(out_dir: Path) -> list[str]:
+    """Entries of ``out_dir`` an export would not write (sorted, relative, folders with a
+    trailing ``/``): anything but the files of :data:`TOP_FILES` and an ``assets`` folder
+    of ``.stl`` files. Empty for a previous model folder or an empty one."""
+    found: list[str] = []
+    for entry in sorted(Path(out_dir).iterdir()):
+        if entry.name == MESHDIR and entry.is_dir() and not entry.is_symlink():
+            found += [f"{MESHDIR}/{m.name}{'/' if m.is_dir() else ''}" for m in sorted(entry.iterdir())
+                      if not (m.is_file() and m.suffix.lower() == MESH_SUFFIX)]
+        elif not (entry.name in TOP_FILES and entry.is_file()):
+            found.append(f"{entry.name}{'/' if entry.is_dir() else ''}")
+    return found
+
+
+def _refuse_foreign(out_dir: Path) -> None:
+    foreign = foreign_entries(out_dir)
+    if foreign:
+        names = ", ".join(shown(f) for f in foreign[:_SHOWN])
+        names += f" and {len(foreign) - _SHOWN} more" if len(foreign) > _SHOWN else ""
+        raise InputError(f"{shown(out_dir)} holds files an export does not write ({names}); an export replaces the "
+                         "whole folder and would delete them, so it leaves this one alone")
+
+
+def check_export_folder(out_dir: Path) -> Path:
+    """The absolute ``out_dir`` if an export may write it: a writable folder (or one that
+    can be created) whose parent is writable too (the new folder is staged beside it),
+    holding nothing but a previous export. :class:`InputError` naming the problem
+    otherwise (and, for a folder with other files, up to five of them). Creates nothing."""
+    out_dir = check_folder(Path(out_dir).absolute())
+    if out_dir.exists():
+        check_folder(out_dir.parent)
+        _refuse_foreign(out_dir)
+    return out_dir
 
 
 def _write(folder: Path, relative: str, data: bytes) -> Path:
-    path = folder / relative
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(data)
-    return path
+    return write_bytes_atomic(data, folder / relative)
 
 
 def _sibling(out_dir: Path, tag: str) -> Path:
@@ -51,6 +80,7 @@ def _swap_into_place(staged: Path, out_dir: Path) -> None:
         staged.rename(out_dir)
         return
     old = _sibling(out_dir, "old")
+    _refuse_foreign(out_dir)  # again: something may have been put there since the first check
     out_dir.rename(old)
     try:
         staged.rename(out_dir)
@@ -67,12 +97,13 @@ def export_model(out_dir: Path, transmission: Transmission | None = None,
 
     The folder is staged next to ``out_dir`` and the staged ``scene.xml`` is loaded with
     :func:`mujoco.MjModel.from_xml_path` before it replaces ``out_dir``. Raises
-    :class:`ModelError` if the model does not load, or if ``out_dir`` is something other
-    than a previous model folder.
+    :class:`ModelError` if the model does not load, and :class:`InputError` (before any
+    work) if ``out_dir`` cannot be written or holds anything but a previous export
+    (:func:`check_export_folder`).
     """
     out_dir = Path(out_dir).resolve()
     tr = Transmission() if transmission is None else transmission
-    _check_replaceable(out_dir)
+    check_export_folder(out_dir)
     files = model_files(tr)
     model = compile_files(files)
     contents = dict(files.files)

@@ -50,4 +50,7 @@ def shaft_collision_prisms(shaft: ShaftSpec, tess: Tessellation) -> list[tuple[s
 def stl_bytes(mesh_mm: trimesh.Trimesh) -> bytes:
     """Binary STL of a mesh given in mm, written in metres (deterministic bytes)."""
     metres = trimesh.Trimesh(vertices=mm_to_m(mesh_mm.vertices), faces=mesh_mm.faces, process=False)
-    return metres.export(file_type="stl")
+    data = metres.export(file_type="stl")  # typed as dict | bytes | str: binary STL is bytes
+    if not isinstance(data, bytes):
+        raise TypeError(f"trimesh exported STL as {type(data).__name__}, not bytes")
+    return data

@@ -40,7 +40,8 @@ def quat_from_matrix(r: ArrayLike) -> Array:
     ], axis=-2)
     q = np.take_along_axis(candidates, big[..., None, None], -2)[..., 0, :]
     q = np.where(q[..., :1] < 0.0, -q, q)
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    unit: Array = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    return unit
 
 
 def poses_to_qpos(states: ArrayLike) -> Array:
@@ -57,4 +58,5 @@ def pose_to_qpos(state: ArrayLike) -> Array:
     q = np.asarray(state, dtype=np.float64)
     if q.shape != (6,):
         raise ValueError(f"expected one axis-form state of shape (6,), got {q.shape}")
-    return poses_to_qpos(q[None, :])[0]
+    qpos: Array = poses_to_qpos(q[None, :])[0]
+    return qpos

@@ -28,6 +28,7 @@ import numpy as np
 import trimesh
 
 from ..geometry import Transmission
+from ..limits import OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
 from ..pose import to_axis_form
 from ..problem import START_LIFT, default_goal, default_start
 from ..units import mm_to_m
@@ -109,7 +110,8 @@ recentring of the mesh adds no rounding noise to the written model."""
 def _reference_point(mesh_mm: trimesh.Trimesh) -> np.ndarray:
     """Bounding-box centre of a mesh rounded to REFERENCE_GRID_MM; (3,) mm."""
     centre = mesh_mm.bounds.mean(axis=0)
-    return np.round(centre / REFERENCE_GRID_MM) * REFERENCE_GRID_MM + 0.0
+    point: np.ndarray = np.round(centre / REFERENCE_GRID_MM) * REFERENCE_GRID_MM + 0.0
+    return point
 
 
 def _mesh_geom(spec: mujoco.MjSpec, body: mujoco.MjsBody, cls: mujoco.MjsDefault, name: str,
@@ -185,8 +187,8 @@ def build_spec(transmission: Transmission | None = None) -> mujoco.MjSpec:
     spec.compiler.degree = False
     spec.compiler.meshdir = MESHDIR
     spec.compiler.autolimits = True
-    spec.visual.global_.offwidth = 1920
-    spec.visual.global_.offheight = 1080
+    spec.visual.global_.offwidth = OFFSCREEN_WIDTH
+    spec.visual.global_.offheight = OFFSCREEN_HEIGHT
     classes = _defaults(spec)
     _materials(spec)
     _add_case(spec, tr, classes)

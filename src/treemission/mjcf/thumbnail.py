@@ -8,6 +8,7 @@ import imageio.v3 as iio
 import mujoco
 
 from ..errors import RenderBackendError
+from ..outputs import atomic_file
 from .spec import KEY_ASSEMBLED
 
 THUMBNAIL_FILE = "thumbnail.png"
@@ -35,5 +36,6 @@ def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str = THUMBNAI
     with renderer:
         renderer.update_scene(data, camera=camera)
         image = renderer.render()
-    iio.imwrite(target, image)
+    with atomic_file(Path(target)) as tmp:
+        iio.imwrite(tmp, image, extension=".png")
     return Path(target)

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from .interfaces import Array, StateSpace, ValidityChecker
 from .tree import Tree
 
@@ -27,9 +28,9 @@ class PlannerSettings:
 
     def __post_init__(self) -> None:
         if self.max_iterations < 1:
-            raise ValueError(f"max_iterations must be >= 1, got {self.max_iterations}")
+            raise InputError(f"max_iterations must be >= 1, got {self.max_iterations}")
         if not self.connect_radius >= 0:
-            raise ValueError(f"connect_radius must be >= 0, got {self.connect_radius}")
+            raise InputError(f"connect_radius must be >= 0, got {self.connect_radius}")
 
 
 @dataclass(frozen=True)

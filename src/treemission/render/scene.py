@@ -20,6 +20,10 @@ from ..units import mm_to_m
 SHAFT_BODY = MAINSHAFT_BODY
 """Body that moves along the path; it must have a free joint."""
 
+PATH_LINE_SEGMENTS = 1000
+"""Most segments of the path line drawn into a frame: a path of any number of waypoints
+is drawn from a polyline decimated to this many (a picture, not the path itself)."""
+
 
 def camera_names(model: mujoco.MjModel) -> list[str]:
     """Names of the model's cameras, in model order."""
@@ -31,7 +35,7 @@ def camera_id(model: mujoco.MjModel, name: str) -> int:
     cid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, name)
     if cid < 0:
         known = ", ".join(camera_names(model)) or "none (add a <camera> to the scene)"
-        raise InputError(f"unknown camera '{name}'; the model's cameras: {known}")
+        raise InputError(f"unknown camera {name!r}; the model's cameras: {known}")
     return int(cid)
 
 
@@ -66,19 +70,40 @@ def free_joint_qpos(positions_mm: ArrayLike, rotations: ArrayLike) -> Array:
     return np.concatenate([pos, quat_from_matrix(rotations)], axis=1)
 
 
+def decimate_polyline(points: ArrayLike, max_segments: int) -> Array:
+    """At most ``max_segments`` + 1 of the points (m, 3), first and last included, spread
+    evenly along the polyline's length: a point is kept where the line passes each of
+    ``max_segments`` equal steps of length (repeated points are dropped first). Every
+    kept point is an original one, and the decimated line stays within one step of the
+    original. Fewer points than that come back unchanged (without repeats)."""
+    if max_segments < 1:
+        raise ValueError(f"max_segments must be >= 1, got {max_segments}")
+    pts: Array = np.atleast_2d(np.asarray(points, dtype=np.float64))
+    if pts.shape[0] > 1:
+        moved = np.concatenate([[True], np.any(pts[1:] != pts[:-1], axis=1)])
+        pts = pts[moved]
+    if pts.shape[0] <= max_segments + 1:
+        return pts
+    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+    marks = np.linspace(0.0, cum[-1], max_segments + 1)
+    keep = np.unique(np.concatenate([[0, pts.shape[0] - 1],
+                                     np.clip(np.searchsorted(cum, marks), 0, pts.shape[0] - 1)]))
+    return np.asarray(pts[keep], dtype=np.float64)
+
+
 def add_polyline(
     scene: mujoco.MjvScene, points_mm: ArrayLike, width_px: float, rgba: ArrayLike
 ) -> int:
     """Append line segments joining consecutive points (m, 3) mm to ``scene``, drawn
     ``width_px`` pixels wide; returns the number added. Call after ``update_scene``
     (which clears the scene's geoms). Lines cost far less to draw than capsules on a
-    software renderer and cast no shadow."""
-    pts = mm_to_m(np.asarray(points_mm, dtype=np.float64))
+    software renderer and cast no shadow. A polyline with more segments than the
+    scene has room for is drawn decimated (:func:`decimate_polyline`) to fit."""
+    room = scene.maxgeom - scene.ngeom
+    if room < 1:
+        return 0
+    pts = mm_to_m(decimate_polyline(np.asarray(points_mm, dtype=np.float64), room))
     ends = [(a, b) for a, b in itertools.pairwise(pts) if np.any(a != b)]
-    if scene.ngeom + len(ends) > scene.maxgeom:
-        raise ModelError(
-            f"the scene has room for {scene.maxgeom} geoms, too few for {len(ends)} path segments"
-        )
     colour = np.asarray(rgba, dtype=np.float32)
     line = mujoco.mjtGeom.mjGEOM_LINE
     for a, b in ends:

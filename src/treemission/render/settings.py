@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError
+from ..limits import MAX_FPS
 
 MAX_CRF = 51
 """Largest constant rate factor libx264 accepts (worst quality)."""
@@ -16,8 +17,8 @@ def _require_int(name: str, value: object, low: int, high: int | None = None) ->
     if not isinstance(value, int) or isinstance(value, bool):
         raise InputError(f"render {name} must be an integer, got {value!r}")
     if value < low or (high is not None and value > high):
-        upper = "" if high is None else f" and <= {high}"
-        raise InputError(f"render {name} must be >= {low}{upper}, got {value}")
+        bound = f"at least {low}" if high is None else f"from {low} to {high}"
+        raise InputError(f"render {name} must be {bound}, got {value}")
 
 
 def _require_float(name: str, value: object, *, allow_zero: bool) -> None:
@@ -33,7 +34,8 @@ class RenderSettings:
     """How to render a path to MP4.
 
     ``width``/``height``: pixels, even (H.264 yuv420p halves the chroma planes).
-    ``fps``: frames per second of the video. ``camera``: name of a camera in the model.
+    ``fps``: frames per second of the video, 1 to :data:`treemission.limits.MAX_FPS`.
+    ``camera``: name of a camera in the model.
     ``speed``: mm/s of the fastest-moving shaft point (position change plus reach times
     axis turn, the bound of :func:`treemission.path.sweep_bound`), so turns count too;
     120 mm/s makes 6.5-9 s of motion of the planner's smoothed paths (780-1060 mm).
@@ -65,7 +67,7 @@ class RenderSettings:
         for name, size in (("width", self.width), ("height", self.height)):
             if size % 2:
                 raise InputError(f"render {name} must be even for H.264 yuv420p, got {size}")
-        _require_int("fps", self.fps, 1)
+        _require_int("fps", self.fps, 1, MAX_FPS)
         _require_int("crf", self.crf, 0, MAX_CRF)
         _require_float("speed", self.speed, allow_zero=False)
         _require_float("hold_seconds", self.hold_seconds, allow_zero=True)

@@ -11,6 +11,20 @@ from ..path import segment_lengths
 from ..pose import Array, interpolate, to_axis_form, transported_rotations
 
 
+def motion_frame_count(poses: ArrayLike, step_mm: float, reach_mm: float) -> int:
+    """How many states :func:`constant_speed_states` returns, computed without making them
+    (as a float first, so a path far longer than ``step_mm`` gives a huge number, not an
+    overflow)."""
+    q = to_axis_form(np.atleast_2d(np.asarray(poses, dtype=np.float64)))
+    if q.shape[0] < 2:
+        return 1
+    total = float(segment_lengths(q, reach_mm).sum())
+    if total <= 0.0:
+        return 1
+    count = math.ceil(total / step_mm) + 1 if math.isfinite(total / step_mm) else 2**63
+    return int(count)
+
+
 def constant_speed_states(poses: ArrayLike, step_mm: float, reach_mm: float) -> Array:
     """Axis-form states (n, 6) along waypoints (k, 5) spaced evenly in shaft travel.
 

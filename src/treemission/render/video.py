@@ -13,21 +13,24 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from ..errors import RenderBackendError
+from ..errors import InputError, RenderBackendError
+from ..limits import MAX_RENDER_FRAMES, count_text
 from ..mjcf import body_reach_mm, build_model
 from ..path import PathFile
 from ..pose import to_axis_form
 from .encode import Frame, mp4_writer, write_png
 from .scene import (
+    PATH_LINE_SEGMENTS,
     SHAFT_BODY,
     add_polyline,
     camera_id,
     check_image_size,
+    decimate_polyline,
     free_joint_qpos,
     free_joint_qposadr,
 )
 from .settings import RenderResult, RenderSettings
-from .trajectory import constant_speed_states, frame_schedule, shaft_frames
+from .trajectory import constant_speed_states, frame_schedule, motion_frame_count, shaft_frames
 
 Progress = Callable[[int, int], None]
 """Called as progress(frames_done, frames_total) after each frame."""
@@ -40,6 +43,23 @@ def still_path(out_mp4: Path) -> Path:
     """Where the still of the middle frame goes: ``<stem>_still.png`` next to the MP4."""
     out_mp4 = Path(out_mp4)
     return out_mp4.with_name(f"{out_mp4.stem}_still.png")
+
+
+def video_frames(path: PathFile, settings: RenderSettings, reach_mm: float) -> int:
+    """Frames of the video of ``path``: the motion at ``settings.step_mm`` per frame plus
+    the held frames at both ends, computed without making them (``hold_frames`` is an exact
+    Python int for any finite ``hold_seconds``)."""
+    return motion_frame_count(path.smoothed, settings.step_mm, reach_mm) + 2 * settings.hold_frames
+
+
+def check_frame_budget(path: PathFile, settings: RenderSettings, reach_mm: float,
+                       budget: int = MAX_RENDER_FRAMES) -> int:
+    """:func:`video_frames`; :class:`InputError` with the numbers when over ``budget``."""
+    frames = video_frames(path, settings, reach_mm)
+    if frames > budget:
+        raise InputError(f"the video of this path takes {count_text(frames)} frames at {settings.fps} frames/s and "
+                         f"{settings.speed:g} mm/s, more than the budget of {budget} frames")
+    return frames
 
 
 def _open_renderer(model: mujoco.MjModel, settings: RenderSettings) -> mujoco.Renderer:
@@ -80,14 +100,19 @@ class _FrameSource:
         self._renderer.update_scene(self._data, self._camera, self._option)
         add_polyline(self._renderer.scene, self._line, self._settings.path_width_px,
                      self._settings.path_rgba)
-        return self._renderer.render()
+        frame: Frame = self._renderer.render()
+        return frame
 
 
 def _encode(source: _FrameSource, qpos: np.ndarray, schedule: np.ndarray,
             append: Callable[[Frame], None], progress: Progress | None) -> Frame:
     """Render and append the frame of every schedule entry (a held state is rendered
     once and repeated); returns the middle frame of the video."""
-    shown, image, middle = -1, None, None
+    if len(schedule) == 0:
+        raise ValueError("a video needs at least one frame")
+    shown = int(schedule[0])
+    image = source.render(qpos[shown])
+    middle = image
     for done, index in enumerate(schedule, start=1):
         if index != shown:
             image, shown = source.render(qpos[index]), int(index)
@@ -113,7 +138,10 @@ def render_video(
     trajectory of its axis midpoint is drawn as a line. ``model`` defaults to
     :func:`treemission.mjcf.build_model`. Also writes the middle frame as a PNG
     (:func:`still_path`). Raises InputError for a camera the model lacks or a size
-    beyond its offscreen buffer, RenderBackendError if no GL context can be made.
+    beyond its offscreen buffer or a video of more than ``MAX_RENDER_FRAMES`` frames
+    (checked before anything is allocated), RenderBackendError if no GL context can be
+    made. The path line is drawn from at most ``PATH_LINE_SEGMENTS`` segments, so a path
+    of any number of waypoints renders.
     """
     settings = RenderSettings() if settings is None else settings
     model = build_model() if model is None else model
@@ -121,10 +149,11 @@ def render_video(
     camera_id(model, settings.camera)
     adr = free_joint_qposadr(model)
     reach = body_reach_mm(model, SHAFT_BODY)
+    check_frame_budget(path, settings, reach)
     states = constant_speed_states(path.smoothed, settings.step_mm, reach)
     qpos = free_joint_qpos(*shaft_frames(states))
     schedule = frame_schedule(len(qpos), settings.hold_frames)
-    line = to_axis_form(path.smoothed)[:, :3]
+    line = decimate_polyline(to_axis_form(path.smoothed)[:, :3], PATH_LINE_SEGMENTS)
     out_mp4, still = Path(out_mp4), still_path(out_mp4)
     started = time.perf_counter()
     renderer = _open_renderer(model, settings)

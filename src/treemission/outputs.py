@@ -1,0 +1,294 @@
+"""Where treemission writes: output locations checked before the work, one atomic writer,
+and the manifest that ties one run's outputs together.
+
+- :func:`check_folder`, :func:`check_file`, :func:`check_not_inputs`: raise
+  :class:`~treemission.errors.InputError` unless an output location can be used (a folder
+  that exists or can be created and is writable; a file that is not a folder and is none
+  of the command's inputs). Commands call them before they start any work.
+- :func:`atomic_file`: the one way a file is written. The bytes go to a hidden temporary
+  file in the target's folder, which gets mode :data:`FILE_MODE` and is renamed onto the
+  target only when complete, so a reader never sees half a file and an interrupted write
+  leaves nothing behind. :func:`write_bytes_atomic` and :func:`write_json_atomic` are
+  built on it.
+- :class:`RunManifest` and :func:`update_manifest`: ``manifest.json`` in an output folder
+  (format ``treemission.manifest/1``) lists the files that belong to one path file, each
+  with its SHA-256. ``run``/``plan`` start a new one (deleting the files the previous
+  manifest listed, when their bytes are unchanged) and finish it last; stage commands
+  (``verify``, ``render``, ``figures``) add their outputs to it when it belongs to the
+  same path file and strike the names they overwrite from it otherwise.
+
+Messages say what is wrong with the location; the CLI adds which option to change.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import os
+import tempfile
+from collections.abc import Iterable, Iterator, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError
+
+FILE_MODE = 0o644
+"""Permission bits of every file treemission writes: results are for others to read."""
+
+MANIFEST_FILE = "manifest.json"
+MANIFEST_FORMAT = "treemission.manifest/1"
+
+_PROBE_PREFIX = ".treemission-probe-"
+
+
+# --- checking locations -------------------------------------------------------------------
+
+def shown(path: Path | str) -> str:
+    """A file name for a one-line message: as it is, or quoted with escapes when it holds
+    a line break or another unprintable character."""
+    text = str(path)
+    return text if text.isprintable() else repr(text)
+
+
+def _nearest_existing(path: Path) -> Path:
+    """``path`` itself or its closest ancestor that exists (the root at worst)."""
+    p = path
+    while not p.exists() and p != p.parent:
+        p = p.parent
+    return p
+
+
+def _probe_writable(folder: Path) -> str | None:
+    """Create and remove a hidden file in ``folder``; the OS error text if that fails.
+
+    A real attempt rather than ``os.access``: it answers truthfully for root, read-only
+    file systems and pseudo file systems such as /proc.
+    """
+    try:
+        fd, name = tempfile.mkstemp(prefix=_PROBE_PREFIX, dir=folder)
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    os.close(fd)
+    with contextlib.suppress(OSError):
+        os.unlink(name)
+    return None
+
+
+def check_folder(folder: Path) -> Path:
+    """The absolute ``folder`` if it is a writable folder or can be created as one.
+
+    Raises :class:`InputError` when it (or the part of it that exists) is a file, or
+    when nothing can be written there. Creates nothing.
+    """
+    folder = Path(folder).absolute()
+    existing = _nearest_existing(folder)
+    if not existing.is_dir():
+        if existing == folder:
+            raise InputError(f"{shown(folder)} is a file, not a folder")
+        raise InputError(f"cannot create the folder {shown(folder)}: {shown(existing)} is a file")
+    reason = _probe_writable(existing)
+    if reason is not None:
+        if existing == folder:
+            raise InputError(f"cannot write into the folder {shown(folder)} ({reason})")
+        raise InputError(f"cannot create the folder {shown(folder)}: nothing can be written in {shown(existing)} "
+                         f"({reason})")
+    return folder
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    """True when ``a`` and ``b`` name one file: the same resolved path, or (both
+    existing) the same inode, as a hard link or bind mount would make them."""
+    if a.resolve() == b.resolve():
+        return True
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def check_not_inputs(target: Path, inputs: Iterable[Path]) -> None:
+    """Raise :class:`InputError` when ``target`` resolves to one of ``inputs``: an input
+    file is never overwritten."""
+    for source in inputs:
+        if _same_file(Path(target), Path(source)):
+            raise InputError(f"{shown(target)} is the input file {shown(source)}; an input is never overwritten")
+
+
+def check_file(target: Path, inputs: Iterable[Path] = ()) -> Path:
+    """The absolute ``target`` if a file can be written there: it is no folder (nor
+    any other non-regular file), its folder passes :func:`check_folder`, and it is none
+    of ``inputs``. Raises :class:`InputError` otherwise; creates nothing."""
+    target = Path(target).absolute()
+    if target.is_dir():
+        raise InputError(f"{shown(target)} is a folder, not a file")
+    if target.exists() and not target.is_file():
+        raise InputError(f"{shown(target)} exists and is not a regular file")
+    check_folder(target.parent)
+    check_not_inputs(target, inputs)
+    return target
+
+
+# --- writing ------------------------------------------------------------------------------
+
+@contextmanager
+def atomic_file(target: Path, suffix: str | None = None) -> Iterator[Path]:
+    """Context that yields a temporary path next to ``target`` ending in ``suffix``
+    (default: the target's own, so writers that go by the extension work); whatever is
+    written there becomes ``target`` with mode :data:`FILE_MODE` when the block ends
+    normally, and is removed when it raises.
+
+    The target's folder is created if missing. The temporary file exists (empty) when
+    the block starts; a writer may replace or overwrite it. Atomic for readers and for
+    interrupts; there is no fsync, so it promises nothing about a power cut.
+    """
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, name = tempfile.mkstemp(prefix=f".{target.name}.",
+                                suffix=f".partial{target.suffix if suffix is None else suffix}", dir=target.parent)
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        yield tmp
+        os.chmod(tmp, FILE_MODE)
+        os.replace(tmp, target)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_bytes_atomic(data: bytes, target: Path) -> Path:
+    """Write ``data`` to ``target`` through :func:`atomic_file`; returns ``target``."""
+    target = Path(target)
+    with atomic_file(target) as tmp:
+        tmp.write_bytes(data)
+    return target
+
+
+def json_bytes(doc: Any) -> bytes:
+    """``doc`` as the UTF-8 JSON treemission writes (indent 1, no NaN, final newline)."""
+    return (json.dumps(doc, indent=1, allow_nan=False) + "\n").encode("utf-8")
+
+
+def write_json_atomic(doc: Any, target: Path) -> Path:
+    """Write ``doc`` as JSON (:func:`json_bytes`) to ``target`` atomically."""
+    return write_bytes_atomic(json_bytes(doc), target)
+
+
+def sha256_file(path: Path) -> str:
+    """Hex SHA-256 of the bytes of ``path``."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+# --- the manifest -------------------------------------------------------------------------
+
+def _entry(file: Path) -> dict[str, Any]:
+    return {"sha256": sha256_file(file), "bytes": file.stat().st_size}
+
+
+def read_manifest(folder: Path) -> dict[str, Any] | None:
+    """The treemission manifest in ``folder``, or None when there is none, it cannot be
+    read, or the file of that name is something else (a user's own manifest.json is
+    never touched)."""
+    try:
+        doc = json.loads((Path(folder) / MANIFEST_FILE).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError):
+        return None
+    if not (isinstance(doc, dict) and doc.get("format") == MANIFEST_FORMAT
+            and isinstance(doc.get("outputs"), dict) and isinstance(doc.get("path"), str)):
+        return None
+    return doc
+
+
+def _unchanged(folder: Path, name: str, entry: object) -> bool:
+    """True when ``folder/name`` is a regular file whose bytes hash as ``entry`` says."""
+    file = folder / name
+    if Path(name).name != name or not isinstance(entry, dict) or not file.is_file() or file.is_symlink():
+        return False
+    try:
+        return sha256_file(file) == entry.get("sha256")
+    except OSError:
+        return False
+
+
+class RunManifest:
+    """The manifest of one ``run``/``plan`` in ``folder`` (one instance per command).
+
+    :meth:`begin` removes the previous set: every file the folder's previous manifest
+    lists whose bytes are unchanged, then that manifest. Each :meth:`add` records a file
+    just written (and rewrites the manifest, so an interrupted run leaves a manifest
+    that says which files it finished and ``"complete": false``); :meth:`finish` marks
+    it complete. ``path`` is the name of the run's path file in ``folder``.
+    """
+
+    def __init__(self, folder: Path, path: str, seed: int) -> None:
+        self.folder = Path(folder)
+        self.path = path
+        self.seed = int(seed)
+        self._outputs: dict[str, dict[str, Any]] = {}
+
+    def begin(self, keep: Sequence[Path] = ()) -> list[Path]:
+        """Remove the previous run's outputs (never a file in ``keep``); returns what
+        was removed."""
+        removed: list[Path] = []
+        old = read_manifest(self.folder)
+        if old is not None:
+            for name, entry in old["outputs"].items():
+                file = self.folder / name
+                if _unchanged(self.folder, name, entry) and not any(_same_file(file, k) for k in keep):
+                    file.unlink(missing_ok=True)
+                    removed.append(file)
+        manifest = self.folder / MANIFEST_FILE
+        if old is not None:
+            manifest.unlink(missing_ok=True)
+        return removed
+
+    def add(self, file: Path) -> None:
+        """Record ``file`` (in ``folder``) with its hash and rewrite the manifest."""
+        file = Path(file)
+        self._outputs[file.name] = _entry(file)
+        self._write(complete=False)
+
+    def finish(self) -> Path:
+        """Mark the set complete; returns the manifest's path."""
+        return self._write(complete=True)
+
+    def _write(self, complete: bool) -> Path:
+        return write_json_atomic({"format": MANIFEST_FORMAT, "complete": complete, "seed": self.seed,
+                                  "path": self.path, "outputs": dict(self._outputs)},
+                                 self.folder / MANIFEST_FILE)
+
+
+def update_manifest(written: Sequence[Path], source_sha256: str) -> None:
+    """Keep the manifests next to ``written`` true after a stage command wrote them from
+    the path file whose bytes hash to ``source_sha256``.
+
+    In each folder holding a treemission manifest: when that manifest's path file has
+    this hash, the written files join it; otherwise the names just overwritten are
+    struck from it (they no longer belong to its path file). Folders without one get none.
+    """
+    by_folder: dict[Path, list[Path]] = {}
+    for file in written:
+        by_folder.setdefault(Path(file).parent, []).append(Path(file))
+    for folder, files in by_folder.items():
+        doc = read_manifest(folder)
+        if doc is None:
+            continue
+        outputs: dict[str, Any] = doc["outputs"]
+        ours = outputs.get(doc["path"], {})
+        same = isinstance(ours, dict) and ours.get("sha256") == source_sha256
+        for file in files:
+            if same:
+                outputs[file.name] = _entry(file)
+            else:
+                outputs.pop(file.name, None)
+        write_json_atomic(doc, folder / MANIFEST_FILE)
+
+
+__all__ = ["FILE_MODE", "MANIFEST_FILE", "MANIFEST_FORMAT", "RunManifest", "atomic_file", "check_file",
+           "check_folder", "check_not_inputs", "json_bytes", "read_manifest", "sha256_file", "shown",
+           "update_manifest", "write_bytes_atomic", "write_json_atomic"]
