@@ -270,7 +270,13 @@ def _planned(args: argparse.Namespace) -> PlanOutcome:
     problem = _problem(args)
     import numpy as np
 
+    from .collision import MIN_RESOLUTION, check_resolution, max_resolution
+    from .geometry import Transmission
+
     seed = args.seed if args.seed is not None else int(np.random.SeedSequence().generate_state(1)[0])
+    advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(Transmission()):g} mm"
+    _advise(lambda: CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)), advice)
+    _advise(lambda: check_resolution(args.resolution, Transmission()), advice)
     settings = PlanSettings(
         planner=PlannerSettings(max_iterations=args.iterations),
         collision=CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)),
