@@ -163,8 +163,10 @@ def _entry(p: Path) -> tuple[str, ...]:
 @dataclass
 class Sandbox:
     """A folder holding a path file ``in.json`` and things a user may have lying around:
-    ``link.json`` (a symlink to ``in.json``), ``file.txt``, ``notes/keep.txt`` and a
-    stale model folder ``model/`` (``sm465.xml`` and a user's ``important.txt``)."""
+    ``link.json`` (a symlink to ``in.json``), ``file.txt``, the user's own
+    ``manifest.json`` (not a treemission manifest) here and in ``notes/`` next to
+    ``notes/keep.txt``, and a stale model folder ``model/`` (``sm465.xml`` and a user's
+    ``important.txt``)."""
 
     root: Path
 
@@ -216,6 +218,8 @@ def _sandbox(path_bytes: bytes) -> Iterator[Sandbox]:
         (root / "file.txt").write_text("not a path file\n")
         (root / "notes").mkdir()
         (root / "notes" / "keep.txt").write_text("keep me\n")
+        for folder in (root, root / "notes"):
+            (folder / "manifest.json").write_text('{"my": "own manifest"}\n')
         (root / "model").mkdir()
         (root / "model" / "sm465.xml").write_text("<mujoco/>\n")
         (root / "model" / "important.txt").write_text("a user's file\n")
@@ -590,10 +594,14 @@ POSE_BAD = ("80 0 227.5 1.5707963 0",   # gears in the countershaft
             "0 0 500 1e6 0",            # a huge but finite angle
             "nan 0 0 0 0", "0 inf 0 0 0", "1 2", "a b c d e", "0 0 500 0", "0 0 500 0 0 0", "0 0 1e308 0 0")
 OUT_DIR_GOOD = ("out", "out/a/b", "notes", ".", "missing/sub")
-OUT_DIR_BAD = ("file.txt", "in.json", "link.json", "/proc/x", "/proc/x/y", "", "notes/keep.txt", "model", " ")
+LONG_NAME = "n" * 300
+"""A file name longer than any file system allows (255 bytes)."""
+OUT_DIR_BAD = ("file.txt", "in.json", "link.json", "/proc/x", "/proc/x/y", "", "notes/keep.txt", "model", " ",
+               LONG_NAME, f"out/{LONG_NAME}/sub", "manifest.json")
 OUT_FILE_GOOD = ("out/v.json", "v.mp4", "out.json", "missing/sub/v.mp4")
 OUT_FILE_BAD = ("in.json", "./in.json", "notes/../in.json", "link.json", "file.txt", "notes", "/proc/x/v.json",
-                "/proc/x/v.mp4", "", ".", "model", "out/")
+                "/proc/x/v.mp4", "", ".", "model", "out/", f"{LONG_NAME}.mp4", f"out/{LONG_NAME}/v.json",
+                "manifest.json")
 PLAN_FLAGS = (
     Flag("--seed", ("0", "1", "7", "12345", "9223372036854775807"),
          ("-1", "x", "1.5", "", "nan", "1e3", "9223372036854775808", str(10**30))),
@@ -623,7 +631,11 @@ FLAGS: dict[str, tuple[Flag, ...]] = {
     "bench": (Flag("--seeds", ("1", "2"), ("0", "-1", "ten", "2.5", "", "inf", "nan")),
               Flag("--iterations", ("1", "20", "50", "2000"), ("0", "-5", "x", "2.5", "")), Flag("--verify")),
 }
-POSITIONAL_BAD = ("link.json", "./in.json", "missing.json", "notes", "file.txt", "", "/proc/x/p.json",
+POSITIONAL_AS_OUTPUT = ("verification.json", "removal.mp4", "removal_still.png", "overview.png", "sequence.png")
+"""Names under which ``in.json`` is copied when drawn as the positional: a path file named
+like an output its command writes next to it by default."""
+POSITIONAL_BAD = ("link.json", "./in.json", "missing.json", "notes", "file.txt", "", "/proc/x/p.json", LONG_NAME,
+                  "manifest.json",
                   "model/sm465.xml", "-", "model")
 JUNK_TOKENS = ("--bogus", "-x", "--", "nosuch", "-", "--seed=3", "--width=0", "--out-dir=out", "-vq", "-v", "-q",
                "--help", "--no-viz", "--verify", "--no-thumbnail", "--out", "--start", "--resolution")
@@ -678,7 +690,9 @@ def argument_lists(draw: st.DrawFn, command: str) -> tuple[list[str], list[str]]
         parts.insert(draw(st.integers(0, len(parts))), draw(junk_tokens))
     inputs: list[str] = []
     if command in ("verify", "render", "figures") and draw(st.integers(0, 19)) > 0:
-        positional = "in.json" if draw(st.integers(0, 4)) > 0 else draw(st.sampled_from(POSITIONAL_BAD))
+        which = draw(st.integers(0, 9))
+        positional = ("in.json" if which < 7 else draw(st.sampled_from(POSITIONAL_AS_OUTPUT)) if which == 7
+                      else draw(st.sampled_from(POSITIONAL_BAD)))
         parts.insert(draw(st.integers(0, len(parts))), [positional])
         inputs.append(positional)
     return [command, *prefix, *(tok for part in parts for tok in part)], inputs
@@ -698,29 +712,34 @@ KNOWN_ARGUMENTS: dict[str, list[list[str]]] = {
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "in.json"],
         ["plan", *CHEAP_PLAN, "--seed", "1", "--resolution", "1000"],               # item 1
         ["plan", *CHEAP_PLAN, "--goal", "0", "0", "-300", "0", "0"],                # item 2
+        ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", LONG_NAME],                  # a name too long
+        ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "."],                        # a user's manifest.json
     ],
     "verify": [["verify", "in.json", *extra] for extra in (
         ["--out", "in.json"], ["--out", "link.json"], ["--out", "notes/../in.json"],  # item 4
         ["--out", "notes"], ["--out", "/proc/x/v.json"], ["--out", ""],             # item 7
         ["--resolution", "1e-9"],                                                    # item 11
-    )],
+        ["--out", f"{LONG_NAME}.json"],
+    )] + [["verify", name] for name in POSITIONAL_AS_OUTPUT[:1]],
     "render": [["render", "in.json", *TINY_VIDEO, *extra] for extra in (
         ["--out", "in.json"], ["--out", "./in.json"],                                # item 4
         ["--out", "/proc/x/v.mp4"], ["--out", ""], ["--out", "."], ["--out", "notes"], ["--out", "out/v.json"],
         ["--camera", "nosuch"], ["--width", "1"],                                    # items 8, 13
-    )],
-    "figures": [["figures", "in.json", "--out-dir", d] for d in ("/proc/x", "file.txt", "in.json")],
-    "export": [["export", "--no-thumbnail", "--out-dir", d] for d in ("model", "/proc/foo", "notes", "file.txt")],
+        ["--out", f"{LONG_NAME}.mp4"],
+    )] + [["render", name, *TINY_VIDEO] for name in POSITIONAL_AS_OUTPUT[1:3]],
+    "figures": [["figures", "in.json", "--out-dir", d] for d in ("/proc/x", "file.txt", "in.json", LONG_NAME)]
+    + [["figures", "overview.png"]],
+    "export": [["export", "--no-thumbnail", "--out-dir", d]
+               for d in ("model", "/proc/foo", "notes", "file.txt", LONG_NAME)],
     "bench": [["bench", "--seeds", "2", "--iterations", "1"]],                       # item 13: all runs fail
 }
 
 
 def _known_arguments(command: str) -> Any:
     """Decorator: the KNOWN_ARGUMENTS of ``command`` as explicit examples."""
-    inputs = ["in.json"] if command in ("verify", "render", "figures") else []
-
     def apply(test: Any) -> Any:
         for argv in KNOWN_ARGUMENTS[command]:
+            inputs = [argv[1]] if command in ("verify", "render", "figures") else []
             test = example(case=(argv, inputs))(test)
         return test
 
@@ -744,6 +763,8 @@ def _check_arguments(command: str, case: tuple[list[str], list[str]], base: dict
                      capfd: pytest.CaptureFixture[str]) -> Outcome:
     argv, inputs = case
     with _sandbox(json.dumps(base).encode()) as box:
+        for name in set(inputs) & set(POSITIONAL_AS_OUTPUT):
+            (box.root / name).write_bytes(box.path_json.read_bytes())
         o = _check(argv, inputs, box, capfd)
     if any(t in ("--bogus", "-x") for t in argv[1:]) and not _asks_help(argv):
         assert o.code == 2, f"an unknown argument was not refused: exit {o.code}"
@@ -854,6 +875,7 @@ def _subprocess_cases() -> list[tuple[str, list[str], dict[str, str | None], set
         ("render-out-proc", ["render", "in.json", "--out", "/proc/x/v.mp4", *TINY_VIDEO], {}, {2}),
         ("export-out-proc", ["export", "--no-thumbnail", "--out-dir", "/proc/foo"], {}, {2}),
         ("verify-without-gl", ["verify", "in.json", "--out", "out/v.json"], {"MUJOCO_GL": "nosuch"}, {0}),
+        ("non-utf8-name", ["verify", "in.json", "--out", "\udcff.json"], {"PYTHONIOENCODING": "utf-8"}, {0, 2}),
         ("render-gl-nosuch", ["render", "in.json", *TINY_VIDEO], {"MUJOCO_GL": "nosuch"}, {1, 2}),
         ("render-glfw-no-display", ["render", "in.json", *TINY_VIDEO], {"MUJOCO_GL": "glfw", "DISPLAY": None,
                                                                         "WAYLAND_DISPLAY": None}, {1, 2}),
@@ -884,6 +906,7 @@ def test_sandbox_bookkeeping_sees_a_lost_file(bases: None) -> None:
         argv = ["verify", "in.json", "--out", "file.txt"]
         before = box.snapshot(argv, ["in.json"])
         assert "file.txt" not in before and "in.json" in before and "model/important.txt" in before
+        assert {"manifest.json", "notes/manifest.json", "notes/keep.txt", "link.json"} <= set(before)
         (box.root / "model" / "important.txt").unlink()
         (box.root / "in.json").write_text("[]")
         after = box.snapshot(argv, ["in.json"])

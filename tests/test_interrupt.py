@@ -39,13 +39,13 @@ def test_sigint_at_any_moment_ends_plan_with_130(delay: float, tmp_path: Path) -
     files = sorted(p.name for p in out.iterdir()) if out.exists() else []
     assert "Traceback" not in done.stderr, done.stderr
     if done.returncode == 0:  # it had finished before the signal came: a complete path file
-        assert files == ["path.json"]
+        assert files == ["manifest.json", "path.json"]
         assert load_path(out / "path.json").smoothed.shape[0] >= 2
         return
     assert done.returncode == EXIT_CODE, done.stderr
     assert done.stderr.strip().splitlines()[-1] == "treemission: interrupted"
-    assert files in ([], ["path.json"]), files  # never a temporary or partial file
-    if files:
+    assert set(files) <= {"manifest.json", "path.json"}, files  # never a temporary or partial file
+    if "path.json" in files:
         load_path(out / "path.json")
 
 
@@ -55,11 +55,11 @@ def test_sigterm_ends_plan_with_143_and_cleans_up(tmp_path: Path) -> None:
     files = sorted(p.name for p in out.iterdir()) if out.exists() else []
     assert "Traceback" not in done.stderr, done.stderr
     if done.returncode == 0:
-        assert files == ["path.json"]
+        assert files == ["manifest.json", "path.json"]
         return
     assert done.returncode == 128 + signal.SIGTERM, done.stderr
     assert done.stderr.strip().splitlines()[-1] == "treemission: terminated"
-    assert files in ([], ["path.json"]), files
+    assert set(files) <= {"manifest.json", "path.json"}, files
 
 
 def _swallowing_command(args: argparse.Namespace) -> int:
