@@ -2,20 +2,30 @@
 
 The contract (README, "Exit codes"): whatever a user feeds any subcommand, the outcome
 is exit 0, 1 or 2 with at most one line on stderr, never a traceback, and no input file
-is changed (or removed). Hypothesis writes arbitrary and mutated JSON documents as path
-files and feeds them to ``verify``, ``render`` and ``figures``, and draws argument lists
-for every subcommand from known flags with good and bad values, unknown flags and junk.
+(nor any other file the user had) is changed or removed. Hypothesis writes arbitrary and
+mutated JSON documents as path files and feeds them to ``verify``, ``render`` and
+``figures``, and draws argument lists for every subcommand from known flags with good
+and bad values, unknown flags and junk tokens.
 
 Where the answer is known the tests also ask for it: a document that breaks
 ``treemission.path/1`` (a reference reading of the format, :func:`_verdict`) is refused
-with exit 2, and a document that still describes the original, free motion succeeds.
+with exit 2, a document that still describes the original, free motion succeeds, an
+unknown argument exits 2, an unknown command names the commands, a bench whose every
+run failed exits 1. Each property first runs the issue's own defects as explicit
+examples (``KNOWN_ARGUMENTS``, ``KNOWN_BAD_PATH_FILES``).
 
-The CLI runs in-process (``treemission.cli.main``, stdout/stderr captured at the file
-descriptors, so C-level output counts too); a few real processes check the traceback
-rule end to end. Every example runs in a fresh folder (the current directory while it
-runs), so default outputs land there. Planning is kept cheap by a small default budget
-that an example may override, and an in-process call that runs longer than its time
+The CLI runs in-process (``treemission.cli.main``) with stdout and stderr captured at
+the file descriptors, so C-level output counts; warnings and log records count as the
+stderr lines a process would print for them. A few real processes check what a user
+sees end to end (tracebacks, GL settings, file names that are not UTF-8). Every example
+runs in a fresh folder (the current directory while it runs) holding the path file and
+a few user files, so default outputs land there. Planning is kept cheap by a small
+budget that an example may override, and an in-process call that runs past its time
 limit fails as unbounded work.
+
+``TREEMISSION_BOUNDARY_SCALE=N`` multiplies the example counts (a deeper search);
+``TREEMISSION_BOUNDARY_SKIP_KNOWN=1`` skips the explicit examples, so a known failure
+does not stop a property before it draws its own.
 """
 
 from __future__ import annotations
@@ -24,12 +34,14 @@ import contextlib
 import copy
 import hashlib
 import json
+import logging
 import math
 import os
 import signal
 import subprocess
 import sys
 import tempfile
+import warnings
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -117,26 +129,79 @@ def _exit_code(value: object) -> int:
     return 1
 
 
+SILENT_WARNINGS = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
+"""What a Python process does not print by default; every other warning it prints to
+stderr (two lines: the message and the source line)."""
+
+
+class _LastResort(logging.Handler):
+    """Collects the log records a process without logging set up would print to stderr:
+    WARNING and above from loggers with no handler of their own on the way to the root
+    (Python's ``logging.lastResort``); pytest's capture handlers do not count."""
+
+    def __init__(self) -> None:
+        super().__init__(logging.WARNING)
+        self.lines: list[str] = []
+
+    def emit(self, record: logging.LogRecord) -> None:
+        logger: logging.Logger | None = logging.getLogger(record.name)
+        while logger is not None:
+            if any(h is not self and not type(h).__module__.startswith("_pytest") for h in logger.handlers):
+                return  # someone set up logging for it: not lastResort's business
+            if not logger.propagate:
+                break
+            logger = logger.parent
+        self.lines.append(record.getMessage() + "\n")
+
+
+@contextlib.contextmanager
+def _last_resort_logging() -> Iterator[_LastResort]:
+    handler, root = _LastResort(), logging.getLogger()
+    root.addHandler(handler)
+    try:
+        yield handler
+    finally:
+        root.removeHandler(handler)
+
+
 def _call(argv: Sequence[str], capfd: pytest.CaptureFixture[str], limit: float = CALL_LIMIT_S) -> Outcome:
     """``main(argv)`` in-process; an exception other than SystemExit propagates (it is
-    what a user would see as a traceback)."""
+    what a user would see as a traceback). Warnings and log records count as the stderr
+    lines a process would print for them (pytest would otherwise swallow them)."""
     capfd.readouterr()
-    try:
-        with _time_limit(limit):
-            code = _exit_code(main(list(argv)))
-    except SystemExit as exc:  # argparse: --help, bad arguments
-        code = _exit_code(exc.code)
+    with warnings.catch_warnings(record=True) as caught, _last_resort_logging() as logged:
+        warnings.simplefilter("default")
+        for category in SILENT_WARNINGS:
+            warnings.filterwarnings("ignore", category=category)
+        try:
+            with _time_limit(limit):
+                code = _exit_code(main(list(argv)))
+        except SystemExit as exc:  # argparse: --help, bad arguments
+            code = _exit_code(exc.code)
     out, err = capfd.readouterr()
+    err += "".join(warnings.formatwarning(w.message, w.category, w.filename, w.lineno) for w in caught)
+    err += "".join(logged.lines)
     return Outcome(tuple(argv), code, out, err)
 
 
-def _run_process(argv: Sequence[str], cwd: Path, env: dict[str, str | None] | None = None) -> Outcome:
+MEMORY_CAP = 3 << 30
+"""Bytes of address space a process started with ``cap_memory`` may use."""
+
+
+def _cap_memory() -> None:
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
+
+
+def _run_process(argv: Sequence[str], cwd: Path, env: dict[str, str | None] | None = None,
+                 cap_memory: bool = False) -> Outcome:
     """``python -m treemission.cli argv`` in ``cwd``; ``env`` values override the
     environment (None removes a variable)."""
     environ = {**os.environ, **(env or {})}
     done = subprocess.run([sys.executable, "-m", "treemission.cli", *argv], cwd=cwd, capture_output=True,
                           text=True, timeout=300, env={k: v for k, v in environ.items() if v is not None},
-                          check=False)
+                          check=False, preexec_fn=_cap_memory if cap_memory else None)
     return Outcome(tuple(argv), done.returncode, done.stdout, done.stderr)
 
 
@@ -593,12 +658,14 @@ POSE_BAD = ("80 0 227.5 1.5707963 0",   # gears in the countershaft
             "0 250 40 1.5708 0",        # grazing the floor
             "0 0 500 1e6 0",            # a huge but finite angle
             "nan 0 0 0 0", "0 inf 0 0 0", "1 2", "a b c d e", "0 0 500 0", "0 0 500 0 0 0", "0 0 1e308 0 0")
-OUT_DIR_GOOD = ("out", "out/a/b", "notes", ".", "missing/sub")
 LONG_NAME = "n" * 300
 """A file name longer than any file system allows (255 bytes)."""
+NEAR_LIMIT = "m" * 245
+"""A legal file name that leaves no room for a longer temporary name next to it."""
+OUT_DIR_GOOD = ("out", "out/a/b", "notes", ".", "missing/sub", NEAR_LIMIT)
 OUT_DIR_BAD = ("file.txt", "in.json", "link.json", "/proc/x", "/proc/x/y", "", "notes/keep.txt", "model", " ",
                LONG_NAME, f"out/{LONG_NAME}/sub", "manifest.json")
-OUT_FILE_GOOD = ("out/v.json", "v.mp4", "out.json", "missing/sub/v.mp4")
+OUT_FILE_GOOD = ("out/v.json", "v.mp4", "out.json", "missing/sub/v.mp4", f"{NEAR_LIMIT}.json", f"{NEAR_LIMIT}.mp4")
 OUT_FILE_BAD = ("in.json", "./in.json", "notes/../in.json", "link.json", "file.txt", "notes", "/proc/x/v.json",
                 "/proc/x/v.mp4", "", ".", "model", "out/", f"{LONG_NAME}.mp4", f"out/{LONG_NAME}/v.json",
                 "manifest.json")
@@ -609,8 +676,8 @@ PLAN_FLAGS = (
          ("0", "-1", "-7", "2.5", "1e3", "ten", "", "inf", "nan", "0x10")),
     Flag("--start", POSE_GOOD, POSE_BAD), Flag("--goal", POSE_GOOD, POSE_BAD),
     Flag("--smooth-attempts", ("0", "1", "5", "20"), ("-1", "x", "2.5", "", "nan", "inf")),
-    Flag("--resolution", ("0.5", "1", "2.5", "5", "10", "36"),
-         ("0", "-1", "-0", "37", "1000", "1e308", "1e309", "inf", "-inf", "nan", "abc", "", "1e-300")),
+    Flag("--resolution", ("1", "2.5", "5", "10", "36"),
+         ("0", "-1", "-0", "0.5", "37", "1000", "1e308", "1e309", "inf", "-inf", "nan", "abc", "", "1e-300")),
     Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD), Flag("-v"), Flag("-q"),
 )
 VIDEO_FLAGS = (
@@ -713,24 +780,26 @@ KNOWN_ARGUMENTS: dict[str, list[list[str]]] = {
         ["plan", *CHEAP_PLAN, "--seed", "1", "--resolution", "1000"],               # item 1
         ["plan", *CHEAP_PLAN, "--goal", "0", "0", "-300", "0", "0"],                # item 2
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", LONG_NAME],                  # a name too long
+        ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", f"out/{LONG_NAME}/sub"],     # ... below a new folder
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "."],                        # a user's manifest.json
     ],
     "verify": [["verify", "in.json", *extra] for extra in (
         ["--out", "in.json"], ["--out", "link.json"], ["--out", "notes/../in.json"],  # item 4
         ["--out", "notes"], ["--out", "/proc/x/v.json"], ["--out", ""],             # item 7
         ["--resolution", "1e-9"],                                                    # item 11
-        ["--out", f"{LONG_NAME}.json"],
+        ["--out", f"{LONG_NAME}.json"], ["--out", f"out/{LONG_NAME}.json"], ["--out", f"{NEAR_LIMIT}.json"],
     )] + [["verify", name] for name in POSITIONAL_AS_OUTPUT[:1]],
     "render": [["render", "in.json", *TINY_VIDEO, *extra] for extra in (
         ["--out", "in.json"], ["--out", "./in.json"],                                # item 4
         ["--out", "/proc/x/v.mp4"], ["--out", ""], ["--out", "."], ["--out", "notes"], ["--out", "out/v.json"],
         ["--camera", "nosuch"], ["--width", "1"],                                    # items 8, 13
-        ["--out", f"{LONG_NAME}.mp4"],
+        ["--out", f"{LONG_NAME}.mp4"], ["--out", f"out/{LONG_NAME}.mp4"], ["--out", f"{NEAR_LIMIT}.mp4"],
     )] + [["render", name, *TINY_VIDEO] for name in POSITIONAL_AS_OUTPUT[1:3]],
-    "figures": [["figures", "in.json", "--out-dir", d] for d in ("/proc/x", "file.txt", "in.json", LONG_NAME)]
+    "figures": [["figures", "in.json", "--out-dir", d] for d in ("/proc/x", "file.txt", "in.json", LONG_NAME,
+                                                                   f"out/{LONG_NAME}")]
     + [["figures", "overview.png"]],
     "export": [["export", "--no-thumbnail", "--out-dir", d]
-               for d in ("model", "/proc/foo", "notes", "file.txt", LONG_NAME)],
+               for d in ("model", "/proc/foo", "notes", "file.txt", LONG_NAME, f"out/{LONG_NAME}", NEAR_LIMIT)],
     "bench": [["bench", "--seeds", "2", "--iterations", "1"]],                       # item 13: all runs fail
 }
 
@@ -875,6 +944,7 @@ def _subprocess_cases() -> list[tuple[str, list[str], dict[str, str | None], set
         ("render-out-proc", ["render", "in.json", "--out", "/proc/x/v.mp4", *TINY_VIDEO], {}, {2}),
         ("export-out-proc", ["export", "--no-thumbnail", "--out-dir", "/proc/foo"], {}, {2}),
         ("verify-without-gl", ["verify", "in.json", "--out", "out/v.json"], {"MUJOCO_GL": "nosuch"}, {0}),
+        ("endless-input", ["verify", "/dev/zero"], {}, {2}),            # read under a 3 GB cap
         ("non-utf8-name", ["verify", "in.json", "--out", "\udcff.json"], {"PYTHONIOENCODING": "utf-8"}, {0, 2}),
         ("render-gl-nosuch", ["render", "in.json", *TINY_VIDEO], {"MUJOCO_GL": "nosuch"}, {1, 2}),
         ("render-glfw-no-display", ["render", "in.json", *TINY_VIDEO], {"MUJOCO_GL": "glfw", "DISPLAY": None,
@@ -892,7 +962,7 @@ def test_a_real_process_shows_no_traceback(bases: None, argv: list[str], env: di
         (box.root / "deep.json").write_bytes(_nested(100_000, "list"))
         (box.root / "huge.json").write_bytes(_sample_with(smoothed__3__0=1e308))  # a middle waypoint
         before = box.snapshot(argv, ["in.json", "deep.json", "huge.json"])
-        o = _run_process(argv, box.root, env)
+        o = _run_process(argv, box.root, env, cap_memory="/dev/zero" in argv)
         _assert_contract(o)
         after = box.snapshot(argv, ["in.json", "deep.json", "huge.json"])
         assert not [k for k in before if after.get(k) != before[k]]

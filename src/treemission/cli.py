@@ -223,6 +223,13 @@ def _problem(args: argparse.Namespace) -> RemovalProblem:
     return RemovalProblem(start=start, goal=goal)
 
 
+def check_manifest_slot(folder: Path) -> None:
+    """:func:`treemission.outputs.check_manifest_slot`, imported when used."""
+    from .outputs import check_manifest_slot as check
+
+    check(folder)
+
+
 def _check_outputs(option: str, folder: Path | None = None, files: Sequence[Path] = (),
                    inputs: Sequence[Path] = ()) -> None:
     """Check every output location of a command before its work starts
@@ -402,6 +409,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         settings = _render_settings(args)  # bad video settings fail now, not after planning
         files += [*figure_files(trees=True), VIDEO_FILE, still_path(Path(VIDEO_FILE)).name]
     _check_outputs("--out-dir", out_dir, [out_dir / name for name in files])
+    _advise(lambda: check_manifest_slot(out_dir), "choose another --out-dir")
     model = None
     if not (args.no_verify and args.no_viz):
         from .mjcf import build_model
@@ -442,6 +450,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def _cmd_plan(args: argparse.Namespace) -> int:
     out_dir: Path = args.out_dir
     _check_outputs("--out-dir", out_dir, [out_dir / PATH_FILE, out_dir / MANIFEST_NAME])
+    _advise(lambda: check_manifest_slot(out_dir), "choose another --out-dir")
     outcome = _planned(args)
     manifest, path_file = _write_path(outcome, out_dir)
     manifest.finish()
@@ -644,6 +653,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     process exits right after, so the signals are ignored once the outcome is decided.
     """
     guard = InterruptGuard().install()
+    for stream in (sys.stdout, sys.stderr):  # a file name that is not valid text still prints
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            reconfigure(errors="backslashreplace")
     try:
         args_list = list(sys.argv[1:] if argv is None else argv)
         if not args_list or (args_list[0] not in SUBCOMMANDS and args_list[0] not in ("-h", "--help")):

@@ -76,6 +76,21 @@ def _probe_writable(folder: Path) -> str | None:
     return None
 
 
+def _check_name(path: Path) -> None:
+    """Raise :class:`InputError` when the operating system cannot take ``path`` as a
+    name at all: too long, or not encodable as a file name."""
+    try:
+        os.fsencode(path)
+        os.stat(path)
+    except FileNotFoundError:
+        pass
+    except NotADirectoryError:
+        pass
+    except (OSError, UnicodeError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise InputError(f"{shown(path)} cannot be used as a file name ({reason})") from None
+
+
 def check_folder(folder: Path) -> Path:
     """The absolute ``folder`` if it is a writable folder or can be created as one.
 
@@ -83,6 +98,7 @@ def check_folder(folder: Path) -> Path:
     when nothing can be written there. Creates nothing.
     """
     folder = Path(folder).absolute()
+    _check_name(folder)
     existing = _nearest_existing(folder)
     if not existing.is_dir():
         if existing == folder:
@@ -121,6 +137,7 @@ def check_file(target: Path, inputs: Iterable[Path] = ()) -> Path:
     any other non-regular file), its folder passes :func:`check_folder`, and it is none
     of ``inputs``. Raises :class:`InputError` otherwise; creates nothing."""
     target = Path(target).absolute()
+    _check_name(target)
     if target.is_dir():
         raise InputError(f"{shown(target)} is a folder, not a file")
     if target.exists() and not target.is_file():
@@ -202,6 +219,14 @@ def read_manifest(folder: Path) -> dict[str, Any] | None:
             and isinstance(doc.get("outputs"), dict) and isinstance(doc.get("path"), str)):
         return None
     return doc
+
+
+def check_manifest_slot(folder: Path) -> None:
+    """Raise :class:`InputError` when ``folder`` holds a file named like the manifest
+    that is not a treemission manifest: a run would replace a file it did not write."""
+    target = Path(folder) / MANIFEST_FILE
+    if (target.exists() or target.is_symlink()) and read_manifest(folder) is None:
+        raise InputError(f"{shown(target)} is not a treemission manifest, and a run would replace it")
 
 
 def _unchanged(folder: Path, name: str, entry: object) -> bool:

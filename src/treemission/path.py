@@ -31,6 +31,10 @@ from .pose import Array, axis_angle, great_circle_angle, interpolate, to_axis_fo
 FORMAT = "treemission.path/1"
 UNITS = {"length": "mm", "angle": "rad"}
 
+MAX_PATH_FILE_BYTES = 256 * 2**20
+"""A path file larger than this (bytes) is refused unread: the replay and video budgets
+cap any path's waypoints far below it."""
+
 MAX_SEED = 2**63
 """Seeds are 0 <= seed < 2**63, as ``--seed`` takes them."""
 
@@ -155,7 +159,13 @@ def load_path(source: Path) -> PathFile:
     """
     source = Path(source)
     try:
-        data = source.read_bytes()
+        if source.exists() and not source.is_dir() and not source.is_file():
+            raise PathFileError(f"{shown(source)}: not a regular file")
+        with source.open("rb") as fh:
+            data = fh.read(MAX_PATH_FILE_BYTES + 1)
+        if len(data) > MAX_PATH_FILE_BYTES:
+            raise PathFileError(f"{shown(source)}: larger than {MAX_PATH_FILE_BYTES // 2**20} MiB, more than a "
+                                "path file holds")
     except FileNotFoundError as exc:
         raise PathFileError(f"{shown(source)}: no such path file; run 'treemission plan' to make one") from exc
     except IsADirectoryError as exc:
