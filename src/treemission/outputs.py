@@ -23,6 +23,7 @@ Messages say what is wrong with the location; the CLI adds which option to chang
 from __future__ import annotations
 
 import contextlib
+import errno
 import hashlib
 import json
 import os
@@ -41,6 +42,12 @@ MANIFEST_FILE = "manifest.json"
 MANIFEST_FORMAT = "treemission.manifest/1"
 
 _PROBE_PREFIX = ".treemission-probe-"
+
+NAME_MAX_BYTES = 255
+"""Longest file or folder name (bytes) Linux file systems take."""
+
+PATH_MAX_BYTES = 4095
+"""Longest path (bytes) the Linux system calls take."""
 
 
 # --- checking locations -------------------------------------------------------------------
@@ -80,7 +87,10 @@ def _check_name(path: Path) -> None:
     """Raise :class:`InputError` when the operating system cannot take ``path`` as a
     name at all: too long, or not encodable as a file name."""
     try:
-        os.fsencode(path)
+        encoded = os.fsencode(path)
+        longest = max((len(part) for part in encoded.split(b"/")), default=0)
+        if longest > NAME_MAX_BYTES or len(encoded) > PATH_MAX_BYTES:
+            raise OSError(errno.ENAMETOOLONG, os.strerror(errno.ENAMETOOLONG))
         os.stat(path)
     except FileNotFoundError:
         pass
@@ -162,8 +172,10 @@ def atomic_file(target: Path, suffix: str | None = None) -> Iterator[Path]:
     """
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
-    fd, name = tempfile.mkstemp(prefix=f".{target.name}.",
-                                suffix=f".partial{target.suffix if suffix is None else suffix}", dir=target.parent)
+    # The temporary name stays short enough for the file system, however long the target's.
+    fd, name = tempfile.mkstemp(prefix=f".{target.name[:100]}.",
+                                suffix=f".partial{(target.suffix if suffix is None else suffix)[:20]}",
+                                dir=target.parent)
     os.close(fd)
     tmp = Path(name)
     try:

@@ -25,6 +25,11 @@ W_ROT = 165.0
 
 _EPS = 1e-12
 
+_POLE = 1e-150
+"""Below this distance from the z axis an axis counts as a pole (phi taken as 0): far
+above the subnormal range, where (ux, uy) / st loses precision, and far below any
+tolerance, so the rotation still maps +z onto the axis to rounding."""
+
 
 def axis_from_angles(theta: ArrayLike, phi: ArrayLike) -> Array:
     """Unit axis vectors for spherical angles (rad); shape (..., 3)."""
@@ -71,7 +76,7 @@ def rotation_from_axis(u: ArrayLike) -> Array:
         return _rotation_one(float(v[0]), float(v[1]), float(v[2]))
     ux, uy, uz = v[..., 0], v[..., 1], v[..., 2]
     st = np.hypot(ux, uy)
-    pole = st == 0.0  # (ux, uy) / st is a unit vector for any st > 0, however small
+    pole = st <= _POLE  # (ux, uy) / st is a unit vector to full precision above it
     safe = np.where(pole, 1.0, st)
     cp = np.where(pole, 1.0, ux / safe)
     sp = np.where(pole, 0.0, uy / safe)
@@ -93,7 +98,7 @@ def rotation_from_axis(u: ArrayLike) -> Array:
 def _rotation_one(ux: float, uy: float, uz: float) -> Array:
     """:func:`rotation_from_axis` for one axis, in plain floats (the collision hot path)."""
     st = math.hypot(ux, uy)
-    cp, sp = (ux / st, uy / st) if st > 0.0 else (1.0, 0.0)
+    cp, sp = (ux / st, uy / st) if st > _POLE else (1.0, 0.0)
     return np.array([[cp * uz, -sp, cp * st], [sp * uz, cp, sp * st], [-st, 0.0, uz]])
 
 

@@ -71,7 +71,7 @@ def _write(folder: Path, relative: str, data: bytes) -> Path:
 
 def _sibling(out_dir: Path, tag: str) -> Path:
     """A fresh hidden name next to ``out_dir`` (not created)."""
-    return out_dir.parent / f".{out_dir.name}.{tag}.{os.getpid()}.{secrets.token_hex(4)}"
+    return out_dir.parent / f".{out_dir.name[:100]}.{tag}.{os.getpid()}.{secrets.token_hex(4)}"
 
 
 def _swap_into_place(staged: Path, out_dir: Path) -> None:
