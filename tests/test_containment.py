@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from treemission.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
+from treemission.collision.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
 from treemission.geometry import Transmission, planning_shaft
 
 

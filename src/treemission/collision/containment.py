@@ -24,7 +24,7 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
-from .pose import Array
+from ..pose import Array
 
 IntArray = NDArray[np.int64]
 

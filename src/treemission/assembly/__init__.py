@@ -1,0 +1,1 @@
+"""The assembly record and readers of problem files."""

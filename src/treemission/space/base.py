@@ -1,0 +1,175 @@
+"""What every state space of a rigid moving part provides, and the settings they share.
+
+A state is a float array (dim,); batches are (n, dim). The space owns the state: its
+metric, interpolation, sampling, the bound on how far any point of the part moves along
+a motion, the conversion to a rigid transform (FCL) and to MuJoCo free-joint qpos, and
+the pose layout of path files. Everything downstream calls the space; nothing else
+reads the numbers of a state.
+
+Lengths in mm, angles in rad. A motion between two states is the space's own
+interpolation; its "turn" is the rotation angle between the two orientations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..assembly.record import Box, Placement
+from ..errors import InputError
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class SpaceSettings:
+    """Sampling and steering of a part's state space.
+
+    ``lower``/``upper``: the box (mm, world) positions are sampled in, the working volume;
+    ``step_size`` (mm of travel) and ``step_size_rot`` (rad of turn) limit one EXTEND;
+    ``w_rot`` (mm/rad) weighs turning against travel in the metric.
+    """
+
+    lower: tuple[float, float, float]
+    upper: tuple[float, float, float]
+    step_size: float
+    step_size_rot: float
+    w_rot: float
+
+    def __post_init__(self) -> None:
+        if not all(math.isfinite(v) for v in (*self.lower, *self.upper)):
+            raise InputError(f"the working volume needs finite corners, got {self.lower} .. {self.upper}")
+        if any(hi <= lo for lo, hi in zip(self.lower, self.upper, strict=True)):
+            raise InputError(f"the working volume is empty: lower {self.lower}, upper {self.upper}")
+        if not (self.step_size > 0 and self.step_size_rot > 0 and self.w_rot >= 0):
+            raise InputError(f"step sizes must be above 0 and the rotation weight at least 0, got step_size "
+                             f"{self.step_size}, step_size_rot {self.step_size_rot}, w_rot {self.w_rot}")
+
+    @classmethod
+    def for_part(cls, volume: Box, reach: float, steps: float = 0.12) -> SpaceSettings:
+        """Settings from the problem's scale: the rotation weight is the part's ``reach``
+        (mm, so a turn counts as far as its farthest point travels), a step moves the
+        part ``steps`` times its reach and turns it ``steps`` rad times ... (capped)."""
+        step = steps * reach
+        return cls(lower=volume.lower, upper=volume.upper, step_size=step, step_size_rot=step / reach,
+                   w_rot=reach)
+
+
+class MotionSpace(Protocol):
+    """A rigid part's state space (see the module docstring)."""
+
+    name: str
+    """``"R3xS2"`` or ``"SE3"``: stored in path files."""
+    pose_layout: tuple[str, ...]
+    """Names of a pose's numbers in a path file, e.g. ``("x", "y", "z", "theta", "phi")``."""
+    reach: float
+    """mm: no point of the part lies farther from its frame origin."""
+    settings: SpaceSettings
+
+    @property
+    def dim(self) -> int:
+        """Width of a state array."""
+        ...
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        """A uniform random state in the working volume, (dim,)."""
+        ...
+
+    def distances(self, states: Array, q: Array) -> Array:
+        """Metric from each of ``states`` (n, dim) to ``q`` (dim,), mm; (n,)."""
+        ...
+
+    def distance(self, a: Array, b: Array) -> float:
+        """Metric between two states, mm."""
+        ...
+
+    def steer(self, a: Array, b: Array) -> Array:
+        """One EXTEND step from ``a`` towards ``b`` (``b`` itself within a step)."""
+        ...
+
+    def interpolate(self, a: Array, b: Array, t: float | Array) -> Array:
+        """States at fractions ``t`` of the motion a -> b: (dim,) or (k, dim)."""
+        ...
+
+    def turns(self, a: Array, b: Array) -> Array:
+        """Rotation angle (rad) between consecutive orientations: ``a``, ``b`` (n, dim) -> (n,)."""
+        ...
+
+    def rotation(self, q: Array) -> Array:
+        """Part frame to world rotation (3, 3) of one state."""
+        ...
+
+    def rotations(self, states: Array) -> Array:
+        """Rotations (n, 3, 3) of states (n, dim)."""
+        ...
+
+    def quaternions(self, states: Array) -> Array:
+        """Orientations (n, 4) (w, x, y, z), w >= 0, of states (n, dim)."""
+        ...
+
+    def to_poses(self, states: Array) -> Array:
+        """Path-file poses (n, len(pose_layout)) of states (n, dim)."""
+        ...
+
+    def from_poses(self, poses: Array) -> Array:
+        """States (n, dim) of path-file poses (n, len(pose_layout))."""
+        ...
+
+    def from_placement(self, placement: Placement) -> Array:
+        """The state (dim,) of a placement."""
+        ...
+
+
+def sweep_bound(space: MotionSpace, a: Array, b: Array) -> float:
+    """Upper bound (mm) on how far any point of the part moves on the motion a -> b:
+    the travel of the frame origin plus reach times the turn."""
+    d = b[:3] - a[:3]
+    turn = float(space.turns(a[None, :], b[None, :])[0])
+    return math.sqrt(float(d @ d)) + space.reach * turn
+
+
+def segment_lengths(space: MotionSpace, states: Array, weight: float) -> Array:
+    """Travel plus ``weight`` times turn (mm) of each motion between consecutive states
+    (k, dim); (k - 1,). With ``weight`` = the metric's w_rot this is the planner's metric;
+    with ``weight`` = the part's reach it is :func:`sweep_bound`."""
+    dp = np.linalg.norm(np.diff(states[:, :3], axis=0), axis=1)
+    total: Array = dp + weight * space.turns(states[:-1], states[1:])
+    return total
+
+
+def densify(space: MotionSpace, states: Array, resolution: float) -> Array:
+    """States (m, dim) along a waypoint path (k, dim) such that no point of the part
+    moves more than ``resolution`` mm between consecutive states; waypoints kept exactly."""
+    if not resolution > 0:
+        raise ValueError(f"resolution must be > 0 mm, got {resolution}")
+    sweeps = segment_lengths(space, states, space.reach) if len(states) > 1 else np.zeros(0)
+    out = [states[:1]]
+    for (a, b), sweep in zip(zip(states[:-1], states[1:], strict=True), sweeps, strict=True):
+        n = max(1, math.ceil(float(sweep) / resolution))
+        out.append(space.interpolate(a, b, np.arange(1, n + 1) / n))
+    return np.vstack(out)
+
+
+def frame_count(space: MotionSpace, states: Array, resolution: float) -> int:
+    """How many states :func:`densify` would return, without making them."""
+    if len(states) < 2:
+        return len(states)
+    sweeps = segment_lengths(space, states, space.reach)
+    return 1 + int(np.sum(np.maximum(1, np.ceil(sweeps / resolution))))
+
+
+def arc_lengths(space: MotionSpace, states: Array) -> tuple[Array, Array]:
+    """Cumulative travel (mm) and cumulative turn (rad) along states (k, dim); each (k,)."""
+    if len(states) < 2:
+        return np.zeros(len(states)), np.zeros(len(states))
+    travel = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(states[:, :3], axis=0), axis=1))])
+    turn = np.concatenate([[0.0], np.cumsum(space.turns(states[:-1], states[1:]))])
+    return travel, turn
+
+
+__all__ = ["MotionSpace", "SpaceSettings", "arc_lengths", "densify", "frame_count", "segment_lengths",
+           "sweep_bound"]

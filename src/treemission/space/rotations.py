@@ -1,0 +1,148 @@
+"""Unit quaternions (w, x, y, z): products, rotation matrices, angles, SLERP, sampling.
+
+Written out in numpy so that batches (..., 4) and single quaternions (4,) take the same
+path. A quaternion and its negative are the same rotation; :func:`canonical` picks the
+one with w >= 0 (on a tie the first non-zero component positive).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+Array = NDArray[np.float64]
+
+
+def normalise(q: ArrayLike) -> Array:
+    """Unit quaternions of the same direction, (..., 4)."""
+    a = np.asarray(q, dtype=np.float64)
+    unit: Array = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    return unit
+
+
+def canonical(q: ArrayLike) -> Array:
+    """The sign of each quaternion (..., 4) that has w >= 0 (ties: first non-zero > 0)."""
+    a = np.asarray(q, dtype=np.float64)
+    first = np.take_along_axis(a, np.argmax(a != 0.0, axis=-1)[..., None], -1)
+    flip = (a[..., :1] < 0.0) | ((a[..., :1] == 0.0) & (first < 0.0))
+    out: Array = np.where(flip, -a, a)
+    return out
+
+
+def multiply(p: ArrayLike, q: ArrayLike) -> Array:
+    """Hamilton product p q, (..., 4): the rotation q followed by p."""
+    a, b = np.asarray(p, dtype=np.float64), np.asarray(q, dtype=np.float64)
+    w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    return np.stack([
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    ], axis=-1)
+
+
+def to_matrix(q: ArrayLike) -> Array:
+    """Rotation matrices (..., 3, 3) of unit quaternions (..., 4)."""
+    a = np.asarray(q, dtype=np.float64)
+    w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    r = np.empty((*a.shape[:-1], 3, 3))
+    r[..., 0, 0] = 1 - 2 * (y * y + z * z)
+    r[..., 0, 1] = 2 * (x * y - w * z)
+    r[..., 0, 2] = 2 * (x * z + w * y)
+    r[..., 1, 0] = 2 * (x * y + w * z)
+    r[..., 1, 1] = 1 - 2 * (x * x + z * z)
+    r[..., 1, 2] = 2 * (y * z - w * x)
+    r[..., 2, 0] = 2 * (x * z - w * y)
+    r[..., 2, 1] = 2 * (y * z + w * x)
+    r[..., 2, 2] = 1 - 2 * (x * x + y * y)
+    return r
+
+
+def from_matrix(r: ArrayLike) -> Array:
+    """Unit quaternions (..., 4), w >= 0, of rotation matrices (..., 3, 3).
+
+    Shepperd's method: the largest of the four squared components comes from the
+    diagonal and the others from off-diagonal sums, so no branch loses precision.
+    """
+    m = np.asarray(r, dtype=np.float64)
+    m00, m11, m22 = m[..., 0, 0], m[..., 1, 1], m[..., 2, 2]
+    sq = np.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], axis=-1)
+    big = np.argmax(sq, axis=-1)
+    s = 2.0 * np.sqrt(np.maximum(np.take_along_axis(sq, big[..., None], -1)[..., 0], 1e-300))
+    d21, d02, d10 = m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]
+    a01, a02, a12 = m[..., 0, 1] + m[..., 1, 0], m[..., 0, 2] + m[..., 2, 0], m[..., 1, 2] + m[..., 2, 1]
+    candidates = np.stack([
+        np.stack([s / 4, d21 / s, d02 / s, d10 / s], axis=-1),
+        np.stack([d21 / s, s / 4, a01 / s, a02 / s], axis=-1),
+        np.stack([d02 / s, a01 / s, s / 4, a12 / s], axis=-1),
+        np.stack([d10 / s, a02 / s, a12 / s, s / 4], axis=-1),
+    ], axis=-2)
+    q = np.take_along_axis(candidates, big[..., None, None], -2)[..., 0, :]
+    return canonical(normalise(q))
+
+
+def angle_between(p: ArrayLike, q: ArrayLike) -> Array:
+    """Rotation angle (rad, in [0, pi]) of the turn from p to q, (...,); accurate near 0
+    and pi (from the norms of the sum and difference, not an arccos)."""
+    a, b = np.asarray(p, dtype=np.float64), np.asarray(q, dtype=np.float64)
+    dot = np.sum(a * b, axis=-1, keepdims=True)
+    b = np.where(dot < 0.0, -b, b)  # the shorter of the two arcs
+    # |a - b| = 2 sin(alpha / 2), |a + b| = 2 cos(alpha / 2) for the angle alpha between
+    # the 4-vectors; the rotation angle is 2 alpha.
+    angle: Array = 4.0 * np.arctan2(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
+    return angle
+
+
+def angle_one(p: Array, q: Array) -> float:
+    """:func:`angle_between` of two (4,) quaternions, in plain floats."""
+    d = float(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3])
+    s = -1.0 if d < 0.0 else 1.0
+    diff = sum((float(p[i]) - s * float(q[i])) ** 2 for i in range(4))
+    summ = sum((float(p[i]) + s * float(q[i])) ** 2 for i in range(4))
+    return 4.0 * math.atan2(math.sqrt(diff), math.sqrt(summ))
+
+
+def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Array:
+    """Spherical linear interpolation on the shorter arc from p to q at fractions t.
+
+    ``t`` scalar or (k,); returns (4,) or (k, 4) unit quaternions, exactly p at t = 0 and
+    q at t = 1 (the sign of q is kept at t = 1).
+    """
+    a, b = np.asarray(p, dtype=np.float64), np.asarray(q, dtype=np.float64)
+    ts = np.asarray(t, dtype=np.float64)
+    tt = ts[..., None]
+    sign = -1.0 if float(np.dot(a, b)) < 0.0 else 1.0
+    bb = sign * b
+    omega = angle_one(a, b) / 2.0
+    if omega < 1e-9:
+        out = (1.0 - tt) * a + tt * bb
+    else:
+        so = math.sin(omega)
+        out = (np.sin((1.0 - tt) * omega) * a + np.sin(tt * omega) * bb) / so
+    out = out / np.linalg.norm(out, axis=-1, keepdims=True)
+    out = np.where(tt == 0.0, a, out)
+    pinned: Array = np.where(tt == 1.0, b, out)
+    return pinned
+
+
+def uniform(rng: np.random.Generator, n: int | None = None) -> Array:
+    """Rotations uniform on SO(3): normalised Gaussian 4-vectors, canonical sign;
+    (4,) or (n, 4)."""
+    shape = (4,) if n is None else (n, 4)
+    g = rng.standard_normal(shape)
+    return canonical(g / np.maximum(np.linalg.norm(g, axis=-1, keepdims=True), 1e-300))
+
+
+def from_axis_angle(axis: ArrayLike, angle: float) -> Array:
+    """The quaternion (4,) of a turn by ``angle`` (rad) about the unit vector ``axis``."""
+    u = np.asarray(axis, dtype=np.float64)
+    u = u / np.linalg.norm(u)
+    half = angle / 2.0
+    return np.concatenate([[math.cos(half)], math.sin(half) * u])
+
+
+__all__ = ["angle_between", "angle_one", "canonical", "from_axis_angle", "from_matrix", "multiply",
+           "normalise", "slerp", "to_matrix", "uniform"]
