@@ -37,6 +37,11 @@ from .world import FLOOR, obstacle_meshes
 Array = np.ndarray
 
 
+MIN_RESOLUTION = 1.0
+"""mm: the finest collision resolution accepted. Finer sampling makes the check no
+sounder (the margins certify any spacing) and the work grows without bound."""
+
+
 @dataclass(frozen=True)
 class CollisionSettings:
     """Motion checking, lengths in mm.
@@ -51,8 +56,9 @@ class CollisionSettings:
     min_samples: int = 2
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.resolution) and self.resolution > 0):
-            raise InputError(f"collision resolution must be a finite number above 0 mm, got {self.resolution}")
+        if not (math.isfinite(self.resolution) and self.resolution >= MIN_RESOLUTION):
+            raise InputError(f"collision resolution must be a finite number of at least {MIN_RESOLUTION:g} mm, "
+                             f"got {self.resolution}")
         if not 0 < self.fine_margin <= self.resolution / 2:
             raise InputError(f"fine margin must be above 0 and at most half the resolution "
                              f"({self.resolution / 2:g} mm), got {self.fine_margin}")
@@ -263,5 +269,5 @@ def _nearest(regions: tuple[Region, ...], point: Array) -> Region:
     return min(regions, key=gap)
 
 
-__all__ = ["AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order", "check_resolution",
+__all__ = ["MIN_RESOLUTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order", "check_resolution",
            "max_resolution"]

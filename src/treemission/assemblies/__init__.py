@@ -1,0 +1,44 @@
+"""Built-in assemblies by name. Each is made by code of its own package, which is the
+only place that knows its part names."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+from ..assembly.record import Assembly
+from ..errors import InputError
+
+Builder = Callable[[Mapping[str, str]], Assembly]
+
+
+def _sm465(values: Mapping[str, str]) -> Assembly:
+    from .sm465 import assembly_from_settings
+
+    return assembly_from_settings(values)
+
+
+BUILTIN: dict[str, Builder] = {"sm465": _sm465}
+"""Builders of the built-in assemblies, each taking its ``--set`` values as text."""
+
+
+def builtin(name: str, values: Mapping[str, str] | None = None) -> Assembly:
+    """The built-in assembly ``name`` with its parameters set from ``values``."""
+    if name not in BUILTIN:
+        raise InputError(f"unknown assembly {name!r}; built-in assemblies: {', '.join(sorted(BUILTIN))}")
+    return BUILTIN[name](values or {})
+
+
+def parse_settings(items: list[str]) -> dict[str, str]:
+    """``["key=value", ...]`` -> ``{"key": "value"}``; raises :class:`InputError` on a bad item."""
+    out: dict[str, str] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip() or not value.strip():
+            raise InputError(f"a setting must be written key=value, got {item!r}")
+        if key.strip() in out:
+            raise InputError(f"setting {key.strip()!r} is given twice")
+        out[key.strip()] = value.strip()
+    return out
+
+
+__all__ = ["BUILTIN", "builtin", "parse_settings"]

@@ -1,0 +1,18 @@
+"""Collision checking of an assembly's moving part: FCL models built once, pose checks,
+certified motion checks (margin and containment)."""
+
+from __future__ import annotations
+
+from .checker import (
+    AssemblyChecker,
+    CheckCounters,
+    MIN_RESOLUTION,
+    CollisionSettings,
+    bisection_order,
+    check_resolution,
+    max_resolution,
+)
+from .world import FLOOR, floor_slab, obstacle_meshes
+
+__all__ = ["FLOOR", "MIN_RESOLUTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order",
+           "check_resolution", "floor_slab", "max_resolution", "obstacle_meshes"]
