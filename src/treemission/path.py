@@ -1,20 +1,27 @@
-"""The path file, ``treemission.path/1``, and dense sampling of a path.
+"""The path file, ``treemission.path/2`` (``treemission.path/1`` files still load).
 
 A path file is JSON::
 
-    {"format": "treemission.path/1", "units": {"length": "mm", "angle": "rad"},
-     "seed": N, "start": [x, y, z, theta, phi], "goal": [...],
-     "raw": [[x, y, z, theta, phi], ...], "smoothed": [[...], ...], "stats": {...}}
+    {"format": "treemission.path/2", "units": {"length": "mm", "angle": "rad"},
+     "space": "R3xS2", "pose_layout": ["x", "y", "z", "theta", "phi"],
+     "assembly": {"builtin": "sm465", "settings": {}},
+     "seed": N, "start": [...], "goal": [...],
+     "raw": [[...], ...], "smoothed": [[...], ...], "stats": {...}}
 
-Poses are (x, y, z, theta, phi) as in :mod:`treemission.pose`: position of the shaft
-axis midpoint in mm, axis angles in rad. The motion between consecutive waypoints is
-linear in position and SLERP on the axis (:func:`treemission.pose.interpolate`).
+``space`` names the state space (:mod:`treemission.space`) and ``pose_layout`` its pose
+numbers: R3xS2 poses are (x, y, z, theta, phi), the part frame's origin in mm and the
+direction (sin theta cos phi, sin theta sin phi, cos theta) of its symmetry axis; SE3
+poses are (x, y, z, qw, qx, qy, qz), the origin and the unit quaternion of the part's
+orientation. ``assembly`` says which problem was planned: a built-in assembly with its
+settings, or a problem file with the SHA-256 of its bytes. Between consecutive waypoints
+the motion is the space's interpolation (linear in position, SLERP in orientation).
+
+A ``treemission.path/1`` file is an R3xS2 path of the built-in SM-465.
 """
 
 from __future__ import annotations
 
 import hashlib
-import itertools
 import json
 import math
 from dataclasses import dataclass, field
@@ -23,13 +30,17 @@ from typing import Any
 
 import numpy as np
 
+from .assembly.source import AssemblySource
 from .errors import InputError, PathFileError
-from .limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM, count_text
+from .limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM
 from .outputs import shown, write_json_atomic
-from .pose import Array, axis_angle, great_circle_angle, interpolate, to_axis_form, to_pose
+from .pose import Array
 
-FORMAT = "treemission.path/1"
+FORMAT = "treemission.path/2"
+FORMAT_V1 = "treemission.path/1"
 UNITS = {"length": "mm", "angle": "rad"}
+LAYOUTS = {"R3xS2": ("x", "y", "z", "theta", "phi"), "SE3": ("x", "y", "z", "qw", "qx", "qy", "qz")}
+"""The pose layout of each space's path-file poses."""
 
 MAX_PATH_FILE_BYTES = 256 * 2**20
 """A path file larger than this (bytes) is refused unread: the replay and video budgets
@@ -40,12 +51,16 @@ MAX_SEED = 2**63
 
 ENDPOINT_TOLERANCE = 1e-9
 """Relative tolerance when a path file's ``start``/``goal`` are compared with the first
-and last waypoints (position: times max(1 mm, |position|); axis: unit vectors)."""
+and last waypoints (position: times max(1 mm, |position|); orientation: unit vectors)."""
+
+SM465 = AssemblySource(builtin="sm465")
+"""The problem a ``treemission.path/1`` file was planned for."""
 
 
 @dataclass(frozen=True)
 class PathFile:
-    """Contents of a path file. ``raw`` and ``smoothed`` are (k, 5) pose arrays."""
+    """Contents of a path file: ``raw`` and ``smoothed`` are (k, n) pose arrays in the
+    layout of ``space``; ``start`` and ``goal`` are poses (n,)."""
 
     seed: int
     start: tuple[float, ...]
@@ -53,16 +68,26 @@ class PathFile:
     raw: Array
     smoothed: Array
     stats: dict[str, Any] = field(default_factory=dict)
+    space: str = "R3xS2"
+    assembly: AssemblySource = SM465
     source: Path | None = field(default=None, compare=False)
     """The file this was read from (None when made in memory)."""
     sha256: str | None = field(default=None, compare=False, repr=False)
     """Hex SHA-256 of the bytes it was read from (None when made in memory)."""
+
+    @property
+    def pose_layout(self) -> tuple[str, ...]:
+        """Names of a pose's numbers."""
+        return LAYOUTS[self.space]
 
     def to_json(self) -> dict[str, Any]:
         """The JSON document as a dict."""
         return {
             "format": FORMAT,
             "units": dict(UNITS),
+            "space": self.space,
+            "pose_layout": list(self.pose_layout),
+            "assembly": self.assembly.to_json(),
             "seed": int(self.seed),
             "start": [float(v) for v in self.start],
             "goal": [float(v) for v in self.goal],
@@ -82,21 +107,24 @@ def _number(value: object) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def _poses(doc: dict[str, Any], key: str, source: Path) -> Array:
-    """The poses under ``key`` as (k, 5) floats, refusing anything but lists of 5 JSON
-    numbers within the working volume (:data:`MAX_COORDINATE_MM`, :data:`MAX_ANGLE_RAD`)."""
+def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...]) -> Array:
+    """The poses under ``key`` as (k, n) floats, refusing anything but lists of n JSON
+    numbers within the working volume (:data:`MAX_COORDINATE_MM`; R3xS2 angles within
+    :data:`MAX_ANGLE_RAD`; SE3 quaternions of length near 1)."""
+    n = len(layout)
+    names = ", ".join(layout)
     if key not in doc:
         raise PathFileError(f"{shown(source)}: '{key}' is missing")
     value = doc[key]
     single = key in ("start", "goal")
     rows = [value] if single else value
-    shape = "a pose of 5 numbers" if single else "a list of poses of 5 numbers"
+    shape = f"a pose of {n} numbers" if single else f"a list of poses of {n} numbers"
     if not isinstance(rows, list) or not rows or not all(isinstance(r, list) for r in rows):
-        raise PathFileError(f"{shown(source)}: '{key}' must be {shape} (x, y, z, theta, phi)")
+        raise PathFileError(f"{shown(source)}: '{key}' must be {shape} ({names})")
     for i, row in enumerate(rows):
         where = f"'{key}'" if single else f"'{key}'[{i}]"
-        if len(row) != 5:
-            raise PathFileError(f"{shown(source)}: {where} must hold 5 numbers (x, y, z, theta, phi), got {len(row)}")
+        if len(row) != n:
+            raise PathFileError(f"{shown(source)}: {where} must hold {n} numbers ({names}), got {len(row)}")
         for v in row:
             if not _number(v):
                 raise PathFileError(f"{shown(source)}: {where} holds {json.dumps(v)}, which is not a JSON number")
@@ -107,26 +135,46 @@ def _poses(doc: dict[str, Any], key: str, source: Path) -> Array:
             if not math.isfinite(f):
                 raise PathFileError(f"{shown(source)}: {where} holds a non-finite number")
     arr = np.asarray(rows, dtype=np.float64)
-    for columns, limit, what, unit in ((slice(0, 3), MAX_COORDINATE_MM, "a coordinate", "mm"),
-                                       (slice(3, 5), MAX_ANGLE_RAD, "an angle", "rad")):
-        size = np.abs(arr[:, columns])
-        if np.any(size > limit):
+    size = np.abs(arr[:, :3])
+    if np.any(size > MAX_COORDINATE_MM):
+        i = int(np.argmax(np.max(size, axis=1)))
+        where = f"'{key}'" if single else f"'{key}'[{i}]"
+        raise PathFileError(f"{shown(source)}: {where} holds a coordinate of {float(np.max(size)):g} mm, outside "
+                            f"the working volume (|x|, |y|, |z| <= {MAX_COORDINATE_MM:g} mm)")
+    if n == 5:
+        size = np.abs(arr[:, 3:5])
+        if np.any(size > MAX_ANGLE_RAD):
             i = int(np.argmax(np.max(size, axis=1)))
             where = f"'{key}'" if single else f"'{key}'[{i}]"
-            bound = (f"outside the working volume (|x|, |y|, |z| <= {limit:g} mm)" if unit == "mm"
-                     else f"beyond the limit |theta|, |phi| <= {limit:g} rad")
-            raise PathFileError(f"{shown(source)}: {where} holds {what} of {float(np.max(size)):g} {unit}, {bound}")
+            raise PathFileError(f"{shown(source)}: {where} holds an angle of {float(np.max(size)):g} rad, beyond "
+                                f"the limit |theta|, |phi| <= {MAX_ANGLE_RAD:g} rad")
+    else:
+        norms = np.linalg.norm(arr[:, 3:7], axis=1)
+        bad = np.flatnonzero(np.abs(norms - 1.0) > 1e-6)
+        if bad.size:
+            where = f"'{key}'" if single else f"'{key}'[{int(bad[0])}]"
+            raise PathFileError(f"{shown(source)}: {where} holds a quaternion of length {norms[bad[0]]:.9g}, "
+                                "not a unit quaternion")
     return arr
 
 
+def _placement_of(pose: Array, n: int) -> tuple[Array, Array]:
+    """Position (3,) and a representation of the orientation to compare: the axis for
+    R3xS2 poses, the sign-fixed quaternion for SE3."""
+    if n == 5:
+        th, ph = float(pose[3]), float(pose[4])
+        return pose[:3], np.array([math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th)])
+    q = pose[3:7] / np.linalg.norm(pose[3:7])
+    return pose[:3], (q if q[np.argmax(np.abs(q))] > 0 else -q)
+
+
 def _same_pose(a: Array, b: Array) -> bool:
-    """True when poses ``a`` and ``b`` (5,) place the shaft alike within
-    :data:`ENDPOINT_TOLERANCE` (compared in axis form: (theta, phi) and (theta, phi + 2 pi)
-    are one pose)."""
-    qa, qb = to_axis_form(a), to_axis_form(b)
-    scale = max(1.0, float(np.linalg.norm(qa[:3])), float(np.linalg.norm(qb[:3])))
-    return (float(np.linalg.norm(qa[:3] - qb[:3])) <= ENDPOINT_TOLERANCE * scale
-            and float(np.linalg.norm(qa[3:] - qb[3:])) <= ENDPOINT_TOLERANCE)
+    """True when poses ``a`` and ``b`` place the part alike within :data:`ENDPOINT_TOLERANCE`
+    ((theta, phi) and (theta, phi + 2 pi) are one pose; q and -q are one orientation)."""
+    (pa, ra), (pb, rb) = _placement_of(a, len(a)), _placement_of(b, len(b))
+    scale = max(1.0, float(np.linalg.norm(pa)), float(np.linalg.norm(pb)))
+    return (float(np.linalg.norm(pa - pb)) <= ENDPOINT_TOLERANCE * scale
+            and float(np.linalg.norm(ra - rb)) <= ENDPOINT_TOLERANCE)
 
 
 def _check_endpoints(path: PathFile, source: Path) -> None:
@@ -148,10 +196,11 @@ def _reject_constant(name: str) -> float:
 
 
 def load_path(source: Path) -> PathFile:
-    """Read and validate a ``treemission.path/1`` file.
+    """Read and validate a ``treemission.path/2`` (or ``/1``) file.
 
-    Poses must be lists of 5 JSON numbers (not strings, not true/false) within the
-    working volume (:data:`MAX_COORDINATE_MM`, :data:`MAX_ANGLE_RAD`), and ``start`` and
+    Poses must be lists of JSON numbers (not strings, not true/false) in the layout of
+    the file's space, within the working volume (:data:`MAX_COORDINATE_MM`,
+    :data:`MAX_ANGLE_RAD`, unit quaternions), and ``start`` and
     ``goal`` must be the first and last waypoints of ``raw`` and ``smoothed``. The result
     carries the file's name and the SHA-256 of the bytes read. Raises
     :class:`PathFileError` with a one-line reason when the file is missing, is not JSON,
@@ -181,8 +230,22 @@ def load_path(source: Path) -> PathFile:
     except (ValueError, RecursionError) as exc:  # NaN/Infinity, a 5000-digit integer, [[[[...]]]]
         reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
         raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
-    if not isinstance(doc, dict) or doc.get("format") != FORMAT:
+    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
         raise PathFileError(f"{shown(source)}: not a {FORMAT} file (the 'format' field is missing or different)")
+    if doc["format"] == FORMAT_V1:
+        space, assembly = "R3xS2", SM465
+    else:
+        space = doc.get("space")
+        if space not in LAYOUTS:
+            raise PathFileError(f"{shown(source)}: 'space' must be one of {', '.join(LAYOUTS)}, got "
+                                f"{json.dumps(space)[:40]}")
+        if doc.get("pose_layout") != list(LAYOUTS[space]):
+            raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {list(LAYOUTS[space])}")
+        try:
+            assembly = AssemblySource.from_json(doc.get("assembly"))
+        except InputError as exc:
+            raise PathFileError(f"{shown(source)}: {exc}") from None
+    layout = LAYOUTS[space]
     if doc.get("units") != UNITS:
         raise PathFileError(f"{shown(source)}: units must be {UNITS}")
     seed = doc.get("seed")
@@ -193,11 +256,13 @@ def load_path(source: Path) -> PathFile:
         raise PathFileError(f"{shown(source)}: 'stats' must be an object")
     path = PathFile(
         seed=seed,
-        start=tuple(float(v) for v in _poses(doc, "start", source)[0]),
-        goal=tuple(float(v) for v in _poses(doc, "goal", source)[0]),
-        raw=_poses(doc, "raw", source),
-        smoothed=_poses(doc, "smoothed", source),
+        start=tuple(float(v) for v in _poses(doc, "start", source, layout)[0]),
+        goal=tuple(float(v) for v in _poses(doc, "goal", source, layout)[0]),
+        raw=_poses(doc, "raw", source, layout),
+        smoothed=_poses(doc, "smoothed", source, layout),
         stats=stats,
+        space=space,
+        assembly=assembly,
         source=source,
         sha256=hashlib.sha256(data).hexdigest(),
     )
@@ -205,72 +270,5 @@ def load_path(source: Path) -> PathFile:
     return path
 
 
-def sweep_bound(a: Array, b: Array, reach: float) -> float:
-    """Upper bound (mm) on how far any shaft point moves on the motion a -> b (axis
-    form), for a shaft whose points lie within ``reach`` mm of the axis midpoint."""
-    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
-    return math.sqrt(dx * dx + dy * dy + dz * dz) + reach * axis_angle(a[3:6], b[3:6])
-
-
-def _cuts(q: Array, resolution: float, reach: float) -> Array:
-    """Pieces (float, (k - 1,)) each segment of axis-form states ``q`` is cut into so that
-    no shaft point moves more than ``resolution`` mm per piece; at least 1 each."""
-    if q.shape[0] < 2:
-        return np.zeros(0)
-    return np.maximum(1.0, np.ceil(segment_lengths(q, reach) / resolution))
-
-
-def densify_count(poses: Array, resolution: float, reach: float) -> int:
-    """How many states :func:`densify` returns for ``poses`` (k, 5), computed without
-    making them (a float count beyond 2**53 is rounded, never overflowed)."""
-    if not resolution > 0:
-        raise InputError(f"resolution must be more than 0 mm, got {resolution}")
-    q = to_axis_form(np.atleast_2d(np.asarray(poses, dtype=np.float64)))
-    total = 1.0 + float(np.sum(_cuts(q, resolution, reach)))
-    return int(total) if math.isfinite(total) else 2**63
-
-
-def densify(poses: Array, resolution: float, reach: float, max_states: int | None = None) -> Array:
-    """Axis-form states (m, 6) along a waypoint path (k, 5) such that no shaft point
-    moves more than ``resolution`` mm between consecutive states.
-
-    Waypoints are kept exactly; each segment is cut into equal fractions. With
-    ``max_states``, raises :class:`InputError` (naming the count) before allocating
-    anything when more states than that would be needed.
-    """
-    if not resolution > 0:
-        raise InputError(f"resolution must be more than 0 mm, got {resolution}")
-    q = to_axis_form(np.atleast_2d(np.asarray(poses, dtype=np.float64)))
-    if max_states is not None:
-        count = densify_count(poses, resolution, reach)
-        if count > max_states:
-            sweep = float(np.sum(segment_lengths(q, reach))) if q.shape[0] > 1 else 0.0
-            raise InputError(f"sampling this path every {resolution:g} mm of shaft travel takes "
-                             f"{count_text(count)} states, more than the budget of {max_states} "
-                             f"(the path sweeps {sweep:.6g} mm)")
-    cuts = _cuts(q, resolution, reach).astype(np.int64)
-    out = [q[:1]]
-    for (a, b), n in zip(itertools.pairwise(q), cuts, strict=True):
-        out.append(interpolate(a, b, np.arange(1, n + 1) / n))
-    return np.vstack(out)
-
-
-def segment_lengths(states: Array, weight: float) -> Array:
-    """Position change plus ``weight`` times axis turn (mm) of each motion between
-    consecutive axis-form states (k, 6); returns (k - 1,).
-
-    With ``weight`` = w_rot this is the planner's metric; with ``weight`` = the shaft's
-    reach it is :func:`sweep_bound`, the travel bound of the fastest shaft point.
-    """
-    dp = np.linalg.norm(np.diff(states[:, :3], axis=0), axis=1)
-    return np.asarray(dp + weight * great_circle_angle(states[:-1, 3:6], states[1:, 3:6]), dtype=np.float64)
-
-
-def path_length(poses: Array, w_rot: float) -> float:
-    """Length of a waypoint path (k, 5) in the planner's metric, mm."""
-    q = to_axis_form(np.asarray(poses, dtype=np.float64))
-    return float(np.sum(segment_lengths(q, w_rot))) if q.shape[0] > 1 else 0.0
-
-
-__all__ = ["FORMAT", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile", "densify", "densify_count", "load_path",
-           "path_length", "save_path", "segment_lengths", "sweep_bound", "to_pose", "write_json_atomic"]
+__all__ = ["FORMAT", "FORMAT_V1", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile", "load_path",
+           "save_path"]

@@ -4,7 +4,16 @@ SE(3) for any other. :func:`space_for` picks the one an assembly's moving part n
 from __future__ import annotations
 
 from ..assembly.record import Assembly
-from .base import MotionSpace, SpaceSettings, arc_lengths, densify, frame_count, segment_lengths, sweep_bound
+from .base import (
+    MotionSpace,
+    SpaceSettings,
+    arc_lengths,
+    densify,
+    frame_count,
+    path_length,
+    segment_lengths,
+    sweep_bound,
+)
 from .r3s2 import R3S2Space
 from .se3 import SE3Space
 
@@ -27,4 +36,4 @@ def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: s
 
 
 __all__ = ["SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths", "densify",
-           "frame_count", "segment_lengths", "space_for", "sweep_bound"]
+           "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]

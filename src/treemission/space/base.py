@@ -52,8 +52,8 @@ class SpaceSettings:
     @classmethod
     def for_part(cls, volume: Box, reach: float, steps: float = 0.12) -> SpaceSettings:
         """Settings from the problem's scale: the rotation weight is the part's ``reach``
-        (mm, so a turn counts as far as its farthest point travels), a step moves the
-        part ``steps`` times its reach and turns it ``steps`` rad times ... (capped)."""
+        (mm, so a turn counts as far as its farthest point travels); one step moves the
+        part at most ``steps`` times its reach and turns it at most ``steps`` rad."""
         step = steps * reach
         return cls(lower=volume.lower, upper=volume.upper, step_size=step, step_size_rot=step / reach,
                    w_rot=reach)
@@ -141,25 +141,40 @@ def segment_lengths(space: MotionSpace, states: Array, weight: float) -> Array:
     return total
 
 
-def densify(space: MotionSpace, states: Array, resolution: float) -> Array:
-    """States (m, dim) along a waypoint path (k, dim) such that no point of the part
-    moves more than ``resolution`` mm between consecutive states; waypoints kept exactly."""
+def frame_count(space: MotionSpace, states: Array, resolution: float) -> int:
+    """How many states :func:`densify` returns for ``states`` (k, dim), computed without
+    making them (a float count beyond 2**53 is rounded, never overflowed)."""
     if not resolution > 0:
-        raise ValueError(f"resolution must be > 0 mm, got {resolution}")
-    sweeps = segment_lengths(space, states, space.reach) if len(states) > 1 else np.zeros(0)
+        raise InputError(f"resolution must be more than 0 mm, got {resolution}")
+    if len(states) < 2:
+        return len(states)
+    total = 1.0 + float(np.sum(np.maximum(1.0, np.ceil(segment_lengths(space, states, space.reach) / resolution))))
+    return int(total) if math.isfinite(total) else 2**63
+
+
+def densify(space: MotionSpace, states: Array, resolution: float, max_states: int | None = None) -> Array:
+    """States (m, dim) along a waypoint path (k, dim) such that no point of the part
+    moves more than ``resolution`` mm between consecutive states; waypoints are kept
+    exactly and each segment is cut into equal fractions. With ``max_states``, raises
+    :class:`InputError` (naming the count) before allocating anything when more states
+    than that would be needed."""
+    count = frame_count(space, states, resolution)
+    if max_states is not None and count > max_states:
+        sweep = float(np.sum(segment_lengths(space, states, space.reach))) if len(states) > 1 else 0.0
+        raise InputError(f"sampling this path every {resolution:g} mm of point travel takes {count} states, "
+                         f"more than the budget of {max_states} (the path sweeps {sweep:.6g} mm)")
+    if len(states) < 2:
+        return np.array(states, dtype=np.float64)
+    cuts = np.maximum(1.0, np.ceil(segment_lengths(space, states, space.reach) / resolution)).astype(np.int64)
     out = [states[:1]]
-    for (a, b), sweep in zip(zip(states[:-1], states[1:], strict=True), sweeps, strict=True):
-        n = max(1, math.ceil(float(sweep) / resolution))
+    for a, b, n in zip(states[:-1], states[1:], cuts, strict=True):
         out.append(space.interpolate(a, b, np.arange(1, n + 1) / n))
     return np.vstack(out)
 
 
-def frame_count(space: MotionSpace, states: Array, resolution: float) -> int:
-    """How many states :func:`densify` would return, without making them."""
-    if len(states) < 2:
-        return len(states)
-    sweeps = segment_lengths(space, states, space.reach)
-    return 1 + int(np.sum(np.maximum(1, np.ceil(sweeps / resolution))))
+def path_length(space: MotionSpace, states: Array) -> float:
+    """Length of a waypoint path (k, dim) in the space's metric, mm."""
+    return float(np.sum(segment_lengths(space, states, space.settings.w_rot))) if len(states) > 1 else 0.0
 
 
 def arc_lengths(space: MotionSpace, states: Array) -> tuple[Array, Array]:
@@ -171,5 +186,5 @@ def arc_lengths(space: MotionSpace, states: Array) -> tuple[Array, Array]:
     return travel, turn
 
 
-__all__ = ["MotionSpace", "SpaceSettings", "arc_lengths", "densify", "frame_count", "segment_lengths",
-           "sweep_bound"]
+__all__ = ["MotionSpace", "SpaceSettings", "arc_lengths", "densify", "frame_count", "path_length",
+           "segment_lengths", "sweep_bound"]
