@@ -14,7 +14,7 @@ from treemission.collision import (
     max_resolution,
 )
 from treemission.errors import InputError
-from treemission.geometry import Transmission
+from treemission.assemblies.sm465.geometry import Transmission
 from treemission.pose import interpolate, to_axis_form
 from treemission.problem import default_goal, default_start
 

@@ -8,7 +8,7 @@ import pytest
 import trimesh
 
 from treemission.collision.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
-from treemission.geometry import Transmission, planning_shaft
+from treemission.assemblies.sm465.geometry import Transmission, planning_shaft
 
 
 def _box(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:

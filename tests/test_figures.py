@@ -26,7 +26,7 @@ from treemission.figures.canvas import new_figure, pixel_size, save_png
 from treemission.figures.display import display_models, shaft_at
 from treemission.figures.scene import lambert
 from treemission.figures.trees import tree_edges
-from treemission.geometry import Transmission
+from treemission.assemblies.sm465.geometry import Transmission
 from treemission.path import PathFile
 from treemission.pose import to_axis_form
 

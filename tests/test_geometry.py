@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from treemission.geometry import Transmission, TransmissionSpec
-from treemission.geometry.polygons import circumscribed_polygon, inscribed_polygon
+from treemission.assemblies.sm465.geometry import Transmission, TransmissionSpec
+from treemission.assemblies.sm465.geometry.polygons import circumscribed_polygon, inscribed_polygon
 
 
 @pytest.fixture(scope="module")

@@ -19,7 +19,7 @@ from scipy.spatial import ConvexHull
 
 import treemission.mjcf as mjcf
 from treemission.errors import InputError
-from treemission.geometry import Transmission
+from treemission.assemblies.sm465.geometry import Transmission
 from treemission.mjcf import (
     COLLISION_GROUP,
     FREE_JOINT,

@@ -9,7 +9,7 @@ import pytest
 
 from treemission.collision import CollisionSettings, TransmissionCollisionChecker, max_resolution
 from treemission.errors import InputError, PoseInCollisionError
-from treemission.geometry import Transmission
+from treemission.assemblies.sm465.geometry import Transmission
 from treemission.mjcf import MAINSHAFT_BODY, build_model
 from treemission.pipeline import PlanSettings, plan_removal
 from treemission.problem import RemovalProblem, default_goal, default_start

@@ -6,7 +6,7 @@ import importlib
 
 import pytest
 
-MODULES = ["treemission.geometry", "treemission.planner", "treemission.path", "treemission.mjcf",
+MODULES = ["treemission.assemblies.sm465.geometry", "treemission.planner", "treemission.path", "treemission.mjcf",
            "treemission.render", "treemission.figures", "treemission.replay", "treemission.outputs",
            "treemission.limits"]
 

@@ -14,7 +14,7 @@ import pytest
 
 from treemission.collision import TransmissionCollisionChecker
 from treemission.errors import InputError, ModelError
-from treemission.geometry import Transmission
+from treemission.assemblies.sm465.geometry import Transmission
 from treemission.mjcf import FREE_JOINT, build_model, poses_to_qpos
 from treemission.path import PathFile, densify
 from treemission.pose import to_axis_form

@@ -12,10 +12,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .collision import TransmissionCollisionChecker
+from .assembly.record import Assembly
+from .assembly.source import AssemblySource
+from .collision import AssemblyChecker
 from .errors import PlanningFailedError
 from .pipeline import PlanSettings, plan_removal
-from .problem import RemovalProblem, default_goal, default_start
+from .space import space_for
 
 
 @dataclass(frozen=True)
@@ -35,23 +37,25 @@ class BenchRow:
     min_clearance: float = float("nan")
 
 
-def run_bench(seeds: range, settings: PlanSettings | None = None,
+def run_bench(assembly: Assembly, source: AssemblySource, seeds: range, settings: PlanSettings | None = None,
               report: Callable[[BenchRow], None] | None = None, verify: bool = False) -> list[BenchRow]:
-    """Plan the built-in problem once per seed, reusing one collision checker; with
-    ``verify``, also replay each smoothed path in MuJoCo (one model for all seeds)."""
+    """Plan ``assembly`` once per seed, reusing one collision checker; with ``verify``,
+    also replay each smoothed path in MuJoCo (one model for all seeds)."""
     settings = settings or PlanSettings()
-    checker = TransmissionCollisionChecker(settings=settings.collision)
-    problem = RemovalProblem(default_start(), default_goal())
+    space = space_for(assembly)
+    checker = AssemblyChecker(assembly, space, settings.collision)
     model = None
     if verify:
+        from .assembly.decompose import decomposition_error
         from .mjcf import build_model
 
-        model = build_model()
+        model = build_model(assembly)
+        error = decomposition_error(assembly)
     rows = []
     for seed in seeds:
         t0 = time.perf_counter()
         try:
-            path = plan_removal(problem, seed, settings, checker=checker).path
+            path = plan_removal(assembly, space, seed, source, settings, checker=checker).path
             s = path.stats
             row = BenchRow(seed, True, s["plan_seconds"], s["smooth_seconds"], s["plan_collision_checks"],
                            s["plan_fcl_queries"], s["smoothed_length_mm"])
@@ -60,10 +64,10 @@ def run_bench(seeds: range, settings: PlanSettings | None = None,
         if verify and row.success:
             from dataclasses import replace
 
-            from .replay import verify_path
+            from .verify import verify_path
 
             t1 = time.perf_counter()
-            rep = verify_path(path, model=model)
+            rep = verify_path(path, space, model=model, decomposition_error_mm=error)
             row = replace(row, verify_seconds=time.perf_counter() - t1, verify_frames=rep.frames,
                           penetrating_contacts=rep.penetrating_contacts, min_clearance=rep.min_clearance)
         rows.append(row)

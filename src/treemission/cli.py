@@ -1,8 +1,10 @@
 """The ``treemission`` command line.
 
 ``treemission`` alone (or ``treemission run``) plans, smooths, verifies in MuJoCo, draws
-the figures and renders the video for the built-in SM-465 problem. The stages are also
-subcommands: ``plan``, ``verify``, ``render``, ``figures``, ``export``.
+the figures and renders the video for an assembly: the built-in SM-465 by default,
+another built-in one with ``--assembly``/``--set``, or a problem file with ``--problem``.
+The stages are also subcommands: ``plan``, ``verify``, ``render``, ``figures``,
+``export``, ``bench``.
 
 Exit codes: 0 success; 1 the work failed (no path found, penetration found);
 2 bad input (arguments, files, poses in collision).
@@ -33,10 +35,12 @@ if TYPE_CHECKING:  # the stages are imported when used, so `treemission plan` st
     from .figures import TreePair
     from .outputs import RunManifest
     from .path import PathFile
+    from .assembly.record import Assembly
+    from .assembly.source import AssemblySource
     from .pipeline import PlanOutcome
-    from .problem import RemovalProblem
     from .render import RenderResult, RenderSettings
-    from .replay import VerificationReport
+    from .space import MotionSpace
+    from .verify import VerificationReport
 
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
@@ -124,19 +128,31 @@ _positive_float = _number(float, 0.0, strict=True)
 _finite = _number(float)
 
 
+def _add_problem_args(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("problem")
+    g.add_argument("--assembly", default="sm465", metavar="NAME",
+                   help="built-in assembly to take apart (default sm465)")
+    g.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="settings",
+                   help="a parameter of the built-in assembly, e.g. bearing_radius=26 (repeatable)")
+    g.add_argument("--problem", type=_path, default=None, metavar="FILE",
+                   help="a problem file instead: treemission TOML (.toml) or OMPL.app rigid-body (.cfg)")
+
+
 def _add_plan_args(p: argparse.ArgumentParser) -> None:
+    _add_problem_args(p)
     g = p.add_argument_group("planning")
     g.add_argument("--seed", type=_seed, default=None,
                    help="seed of the random generator (default: a random one, printed and saved)")
     g.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most (default 30000)")
-    g.add_argument("--start", type=_finite, nargs=5, metavar=("X", "Y", "Z", "THETA", "PHI"),
-                   help="start pose, mm and rad (default: assembled pose lifted 10 mm: 80 0 237.5 1.5708 0)")
-    g.add_argument("--goal", type=_finite, nargs=5, metavar=("X", "Y", "Z", "THETA", "PHI"),
-                   help="goal pose, mm and rad (default: upright above the open top: 0 0 500 0 0)")
+    g.add_argument("--start", type=_finite, nargs="+", metavar="N",
+                   help="start pose in the space's layout: X Y Z THETA PHI (mm, rad) for a part with an axis of "
+                        "symmetry, X Y Z QW QX QY QZ otherwise (default: the assembly's start; -v says why)")
+    g.add_argument("--goal", type=_finite, nargs="+", metavar="N",
+                   help="goal pose, as --start (default: the assembly's goal)")
     g.add_argument("--smooth-attempts", type=_non_negative, default=200,
                    help="shortcut attempts when smoothing (default 200; 0 turns smoothing off)")
     g.add_argument("--resolution", type=_positive_float, default=5.0,
-                   help="mm any shaft point may move between collision samples (default 5)")
+                   help="mm any point of the part may move between collision samples (default 5)")
 
 
 def _add_output_args(p: argparse.ArgumentParser, default_dir: str = "renders") -> None:
@@ -159,7 +175,8 @@ def _add_render_args(p: argparse.ArgumentParser) -> None:
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with all subcommands."""
     parser = _TopParser(prog="treemission", description=(
-        "Plan the removal of the SM-465 mainshaft and prove it in MuJoCo. "
+        "Plan how to take a rigid part out of an assembly (by default the built-in SM-465) and prove it in "
+        "MuJoCo. "
         "Without a subcommand: run (plan, verify, figures, video)."))
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     run = sub.add_parser("run", help="plan, smooth, verify in MuJoCo, draw figures, render the video (default)")
@@ -174,7 +191,7 @@ def build_parser() -> argparse.ArgumentParser:
     verify = sub.add_parser("verify", help="replay a path in MuJoCo and report penetration and clearance")
     verify.add_argument("path_json", type=_path, metavar="PATH_JSON")
     verify.add_argument("--resolution", type=_positive_float, default=0.5,
-                        help="mm any shaft point may move between replay frames (default 0.5)")
+                        help="mm any point of the part may move between replay frames (default 0.5)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
     render = sub.add_parser("render", help="render a path as an MP4 video and a still")
@@ -185,9 +202,12 @@ def build_parser() -> argparse.ArgumentParser:
     figures.add_argument("path_json", type=_path, metavar="PATH_JSON")
     figures.add_argument("--out-dir", type=_path, default=None, help="folder (default: next to the path)")
     export = sub.add_parser("export", help="write the MJCF model folder (Menagerie layout)")
-    export.add_argument("--out-dir", type=_path, default=Path("models/sm465"), help="folder (default models/sm465)")
+    _add_problem_args(export)
+    export.add_argument("--out-dir", type=_path, default=None,
+                        help="folder (default models/NAME, NAME the assembly's)")
     export.add_argument("--no-thumbnail", action="store_true", help="do not render thumbnail.png")
     bench = sub.add_parser("bench", help="plan seeds 1..N and print success rate, times and checks")
+    _add_problem_args(bench)
     bench.add_argument("--seeds", type=_count, default=20, help="how many seeds, from 1 (default 20)")
     bench.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most")
     bench.add_argument("--verify", action="store_true", help="also replay each path in MuJoCo")
@@ -199,28 +219,63 @@ def _say(args: argparse.Namespace, text: str) -> None:
         print(text, flush=True)
 
 
-def _problem(args: argparse.Namespace) -> RemovalProblem:
-    from .problem import (
-        START_LIFT,
-        START_REASON,
-        RemovalProblem,
-        default_goal,
-        default_start,
-        parse_pose,
-    )
+def _assembly(args: argparse.Namespace) -> tuple[Assembly, AssemblySource]:
+    """The assembly the arguments name (built-in with settings, or a problem file), with
+    --start/--goal put in its place; and where it came from."""
+    from .assemblies import parse_settings
+    from .assembly.source import AssemblySource, load_assembly, problem_source
+    from .errors import InputError
 
-    start = parse_pose(args.start, "--start") if args.start else default_start()
-    goal = parse_pose(args.goal, "--goal") if args.goal else default_goal()
-    for option, pose in (("--start", start), ("--goal", goal)):
-        worst = max(abs(pose[3]), abs(pose[4]))
-        if worst > MAX_ANGLE_RAD:  # the path file could not hold it (treemission.path)
-            from .errors import InputError
+    if args.problem is not None:
+        if args.settings or args.assembly != "sm465":
+            raise InputError("--problem takes the whole problem from its file; drop --assembly and --set")
+        source = problem_source(args.problem)
+    else:
+        _advise(lambda: parse_settings(args.settings), "write each --set as KEY=VALUE")
+        source = AssemblySource(builtin=args.assembly, settings=tuple(sorted(parse_settings(args.settings).items())))
+    assembly = load_assembly(source)
+    return _with_poses(args, assembly), source
 
-            raise InputError(f"{option} has an angle of {worst:g} rad; THETA and PHI must lie within "
-                             f"+-{MAX_ANGLE_RAD:g} rad")
-    if args.verbose and not args.start:
-        print(START_REASON.format(lift=START_LIFT))
-    return RemovalProblem(start=start, goal=goal)
+
+def _with_poses(args: argparse.Namespace, assembly: Assembly) -> Assembly:
+    """``assembly`` with the start and goal given by --start/--goal, if any."""
+    if not (getattr(args, "start", None) or getattr(args, "goal", None)):
+        return assembly
+    from dataclasses import replace
+
+    import numpy as np
+
+    from .assembly.record import Placement
+    from .errors import InputError
+    from .space import space_for
+
+    space = space_for(assembly)
+    layout = " ".join(name.upper() for name in space.pose_layout)
+    changes: dict[str, Placement] = {}
+    for option, values in (("--start", args.start), ("--goal", args.goal)):
+        if not values:
+            continue
+        if len(values) != len(space.pose_layout):
+            raise InputError(f"{option} needs {len(space.pose_layout)} numbers for the {space.name} space of "
+                             f"{assembly.moving.name} ({layout}), got {len(values)}")
+        if space.name == "R3xS2" and max(abs(values[3]), abs(values[4])) > MAX_ANGLE_RAD:
+            raise InputError(f"{option} has an angle beyond +-{MAX_ANGLE_RAD:g} rad")
+        if space.name == "SE3" and not np.linalg.norm(values[3:7]) > 0:
+            raise InputError(f"{option} has a zero quaternion")
+        state = space.from_poses(np.asarray([values], dtype=np.float64))[0]
+        quat = space.quaternions(state[None, :])[0]
+        changes[option[2:]] = Placement((float(state[0]), float(state[1]), float(state[2])),
+                                        (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])))
+    return replace(assembly, **changes)
+
+
+def _path_problem(path_file: PathFile) -> tuple[Assembly, MotionSpace]:
+    """The assembly a path file was planned for, and its space."""
+    from .assembly.source import load_assembly
+    from .space import space_for
+
+    assembly = load_assembly(path_file.assembly)
+    return assembly, space_for(assembly, kind=path_file.space)
 
 
 def check_manifest_slot(folder: Path) -> None:
@@ -266,29 +321,33 @@ RUN_RESOLUTION = 0.5
 """mm: the replay resolution of ``run`` (``verify --resolution`` for other values)."""
 
 
-def _planned(args: argparse.Namespace) -> PlanOutcome:
+def _planned(args: argparse.Namespace, assembly: Assembly, source: AssemblySource) -> PlanOutcome:
     """Plan and smooth for ``plan``/``run``: the work, after every check has passed."""
-    from .collision import CollisionSettings
+    import numpy as np
+
+    from .collision import MIN_RESOLUTION, CollisionSettings, check_resolution, max_resolution
     from .pipeline import PlanSettings, plan_removal
     from .planner import PlannerSettings
     from .progress import ProgressLine
     from .smoothing import SmoothingSettings
-
-    problem = _problem(args)
-    import numpy as np
-
-    from .collision import MIN_RESOLUTION, check_resolution, max_resolution
-    from .geometry import Transmission
+    from .space import space_for
 
     seed = args.seed if args.seed is not None else int(np.random.SeedSequence().generate_state(1)[0])
-    advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(Transmission()):g} mm"
+    advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(assembly.moving):g} mm"
     _advise(lambda: CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)), advice)
-    _advise(lambda: check_resolution(args.resolution, Transmission()), advice)
+    _advise(lambda: check_resolution(args.resolution, assembly.moving), advice)
     settings = PlanSettings(
         planner=PlannerSettings(max_iterations=args.iterations),
         collision=CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)),
         smoothing=SmoothingSettings(attempts=args.smooth_attempts),
     )
+    space = space_for(assembly)
+    if args.verbose:
+        note = assembly.note("start")
+        if note and not args.start:
+            print(note)
+        print(f"assembly {assembly.name}: {len(assembly.static)} static parts, moving part {assembly.moving.name} "
+              f"in {space.name}")
     _say(args, f"seed {seed}")
     line = ProgressLine(enabled=None if not args.quiet else False)
 
@@ -296,13 +355,13 @@ def _planned(args: argparse.Namespace) -> PlanOutcome:
         line.update(f"planning: iteration {k}/{args.iterations}, trees {n_start} + {n_goal} nodes")
 
     try:
-        outcome = plan_removal(problem, seed, settings, progress=progress)
+        outcome = plan_removal(assembly, space, seed, source, settings, progress=progress)
     finally:
         line.done()
     s = outcome.path.stats
     _say(args, (f"path found: {s['iterations']} iterations, {s['plan_collision_checks']} collision checks, "
                 f"{s['plan_seconds'] * 1e3:.0f} ms; smoothed {s['raw_waypoints']} -> {s['smoothed_waypoints']} "
-                f"waypoints, {s['raw_length_mm']:.0f} -> {s['smoothed_length_mm']:.0f} mm "
+                f"waypoints, {s['raw_length_mm']:.0f} -> {s['smoothed_length_mm']:.0f} mm (planner metric) "
                 f"in {s['smooth_seconds'] * 1e3:.0f} ms"))
     return outcome
 
@@ -330,15 +389,17 @@ def _plan_summary(path: PathFile) -> str:
             f"{s.get('smoothed_length_mm', float('nan')):.0f} mm)")
 
 
-def _verify(path_file: PathFile, resolution: float, out: Path, quiet: bool,
-            model: mujoco.MjModel | None = None) -> VerificationReport:
+def _verify(path_file: PathFile, assembly: Assembly, space: MotionSpace, resolution: float, out: Path,
+            quiet: bool, model: mujoco.MjModel) -> VerificationReport:
+    from .assembly.decompose import decomposition_error
     from .progress import ProgressLine, bar
-    from .replay import ReplaySettings, verify_path, write_report
+    from .verify import ReplaySettings, verify_path, write_report
 
     line = ProgressLine(enabled=None if not quiet else False)
     try:
-        report = verify_path(path_file, ReplaySettings(resolution=resolution), model=model,
-                             progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"))
+        report = verify_path(path_file, space, model=model, settings=ReplaySettings(resolution=resolution),
+                             progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"),
+                             decomposition_error_mm=decomposition_error(assembly))
     finally:
         line.done()
     write_report(report, out, path_file)
@@ -359,21 +420,20 @@ def _check_video(model: mujoco.MjModel, settings: RenderSettings) -> None:
     _advise(lambda: check_image_size(model, settings.width, settings.height), "lower --width/--height")
 
 
-def _check_video_frames(path_file: PathFile, settings: RenderSettings, model: mujoco.MjModel) -> None:
-    from .mjcf import body_reach_mm
+def _check_video_frames(path_file: PathFile, space: MotionSpace, settings: RenderSettings) -> None:
     from .render.video import check_frame_budget
 
-    _advise(lambda: check_frame_budget(path_file, settings, body_reach_mm(model)), "lower --fps")
+    _advise(lambda: check_frame_budget(path_file, space, settings), "lower --fps")
 
 
-def _check_replay_frames(path_file: PathFile, resolution: float, model: mujoco.MjModel) -> None:
-    from .replay import ReplaySettings, check_budget
+def _check_replay_frames(path_file: PathFile, space: MotionSpace, resolution: float) -> None:
+    from .verify import ReplaySettings, check_budget
 
-    _advise(lambda: check_budget(path_file, ReplaySettings(resolution=resolution), model),
+    _advise(lambda: check_budget(path_file, space, ReplaySettings(resolution=resolution)),
             "pass a larger --resolution")
 
 
-def _render(path_file: PathFile, args: argparse.Namespace, out: Path,
+def _render(path_file: PathFile, assembly: Assembly, space: MotionSpace, args: argparse.Namespace, out: Path,
             model: mujoco.MjModel | None = None) -> RenderResult:
     from .progress import ProgressLine, bar
     from .render import render_video
@@ -381,16 +441,34 @@ def _render(path_file: PathFile, args: argparse.Namespace, out: Path,
     settings = _render_settings(args)
     line = ProgressLine(enabled=None if not getattr(args, "quiet", False) else False)
     try:
-        return render_video(path_file, out, settings, model=model,
+        return render_video(path_file, assembly, space, out, settings, model=model,
                             progress=lambda i, n: line.update(f"rendering {bar(i, n)} frame {i}/{n}"))
     finally:
         line.done()
 
 
-def _figures(path_file: PathFile, out_dir: Path, trees: TreePair | None = None) -> list[Path]:
+def _figures(path_file: PathFile, assembly: Assembly, space: MotionSpace, out_dir: Path,
+             trees: TreePair | None = None) -> list[Path]:
     from .figures import draw_figures
 
-    return draw_figures(out_dir, path_file, trees=trees)
+    return draw_figures(out_dir, path_file, assembly, space, trees=trees)
+
+
+def _keyframes(assembly: Assembly) -> dict[str, Any]:
+    """The keyframes of the assembly's MuJoCo model: the start, and the goal when it is
+    one placement (a goal region has none)."""
+    from .assembly.record import Placement
+
+    frames: dict[str, Any] = {"start": assembly.start}
+    if isinstance(assembly.goal, Placement):
+        frames["goal"] = assembly.goal
+    return frames
+
+
+def _model(assembly: Assembly) -> mujoco.MjModel:
+    from .mjcf import build_model
+
+    return build_model(assembly, _keyframes(assembly))
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -410,33 +488,36 @@ def _cmd_run(args: argparse.Namespace) -> int:
         files += [*figure_files(trees=True), VIDEO_FILE, still_path(Path(VIDEO_FILE)).name]
     _check_outputs("--out-dir", out_dir, [out_dir / name for name in files])
     _advise(lambda: check_manifest_slot(out_dir), "choose another --out-dir")
+    assembly, source = _assembly(args)
+    from .space import space_for
+
+    space = space_for(assembly)
     model = None
     if not (args.no_verify and args.no_viz):
-        from .mjcf import build_model
-
-        model = build_model()  # one compiled model for the replay and the video
+        model = _model(assembly)  # one compiled model for the replay and the video
     if settings is not None and model is not None:
         _check_video(model, settings)
-    outcome = _planned(args)
+    outcome = _planned(args, assembly, source)
     if model is not None and not args.no_verify:
-        _check_replay_frames(outcome.path, RUN_RESOLUTION, model)
-    if model is not None and settings is not None:
-        _check_video_frames(outcome.path, settings, model)
+        _check_replay_frames(outcome.path, space, RUN_RESOLUTION)
+    if settings is not None:
+        _check_video_frames(outcome.path, space, settings)
     manifest, path_file = _write_path(outcome, out_dir)
     _say(args, f"path: {path_file.source}")
     verdict = "MuJoCo check skipped (--no-verify)"
     report = None
     if not args.no_verify:
-        report = _verify(path_file, RUN_RESOLUTION, out_dir / VERIFICATION_FILE, args.quiet, model)
+        assert model is not None
+        report = _verify(path_file, assembly, space, RUN_RESOLUTION, out_dir / VERIFICATION_FILE, args.quiet, model)
         manifest.add(out_dir / VERIFICATION_FILE)
         verdict = report.summary_line()
         _say(args, f"verification: {out_dir / VERIFICATION_FILE}")
     if not args.no_viz:
         trees = (outcome.search.start_tree, outcome.search.goal_tree)
-        for f in _figures(path_file, out_dir, trees):
+        for f in _figures(path_file, assembly, space, out_dir, trees):
             manifest.add(f)
             _say(args, f"figure: {f}")
-        video = _render(path_file, args, out_dir / VIDEO_FILE, model)
+        video = _render(path_file, assembly, space, args, out_dir / VIDEO_FILE, model)
         manifest.add(video.mp4)
         manifest.add(video.still)
         _say(args, f"video: {video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB); still: {video.still}")
@@ -451,7 +532,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     out_dir: Path = args.out_dir
     _check_outputs("--out-dir", out_dir, [out_dir / PATH_FILE, out_dir / MANIFEST_NAME])
     _advise(lambda: check_manifest_slot(out_dir), "choose another --out-dir")
-    outcome = _planned(args)
+    assembly, source = _assembly(args)
+    outcome = _planned(args, assembly, source)
     manifest, path_file = _write_path(outcome, out_dir)
     manifest.finish()
     print(_plan_summary(path_file), flush=True)  # the final summary, also with -q
@@ -459,16 +541,16 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
-    from .mjcf import build_model
     from .outputs import update_manifest
     from .path import load_path
 
     path_file = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     _check_outputs("--out", files=[out], inputs=[args.path_json])
-    model = build_model()
-    _check_replay_frames(path_file, args.resolution, model)
-    report = _verify(path_file, args.resolution, out, quiet=False, model=model)
+    assembly, space = _path_problem(path_file)
+    _check_replay_frames(path_file, space, args.resolution)
+    model = _model(assembly)
+    report = _verify(path_file, assembly, space, args.resolution, out, quiet=False, model=model)
     update_manifest([out], path_file.sha256 or "")
     print(f"{report.summary_line()}; report: {out}")
     if not report.ok:
@@ -480,7 +562,6 @@ def _cmd_render(args: argparse.Namespace) -> int:
     from .glbackend import choose_gl_backend
 
     choose_gl_backend()
-    from .mjcf import build_model
     from .outputs import update_manifest
     from .path import load_path
     from .render import still_path
@@ -490,10 +571,11 @@ def _cmd_render(args: argparse.Namespace) -> int:
     out = args.out or args.path_json.with_name(VIDEO_FILE)
     _check_outputs("--out", files=[out], inputs=[args.path_json])
     _check_outputs("--out", files=[still_path(out)], inputs=[args.path_json])
-    model = build_model()
+    assembly, space = _path_problem(path_file)
+    _check_video_frames(path_file, space, settings)
+    model = _model(assembly)
     _check_video(model, settings)
-    _check_video_frames(path_file, settings, model)
-    video = _render(path_file, args, out, model)
+    video = _render(path_file, assembly, space, args, out, model)
     update_manifest([video.mp4, video.still], path_file.sha256 or "")
     print(f"video: {video.mp4} ({video.frames} frames, {video.seconds:.1f} s long, {video.size_bytes / 1e6:.2f} MB; "
           f"rendered in {video.wall_seconds:.1f} s, {video.fps_achieved:.1f} frames/s); still: {video.still}")
@@ -509,7 +591,8 @@ def _cmd_figures(args: argparse.Namespace) -> int:
     out_dir = args.out_dir or args.path_json.parent
     _check_outputs("--out-dir", out_dir, [out_dir / name for name in figure_files(trees=False)],
                    inputs=[args.path_json])
-    written = _figures(path_file, out_dir)
+    assembly, space = _path_problem(path_file)
+    written = _figures(path_file, assembly, space, out_dir)
     update_manifest(written, path_file.sha256 or "")
     for f in written:
         print(f"figure: {f}")
@@ -519,16 +602,14 @@ def _cmd_figures(args: argparse.Namespace) -> int:
 def _cmd_export(args: argparse.Namespace) -> int:
     from .mjcf.export import check_export_folder
 
-    _advise(lambda: check_export_folder(args.out_dir), "choose another --out-dir")
-    if not args.no_thumbnail:
-        from .glbackend import choose_gl_backend
-
-        choose_gl_backend()
+    assembly, _ = _assembly(args)
+    out_dir = args.out_dir or Path("models") / assembly.name
+    _advise(lambda: check_export_folder(out_dir, assembly), "choose another --out-dir")
     from .mjcf import export_model
 
     t0 = time.perf_counter()
-    files = export_model(args.out_dir, thumbnail=not args.no_thumbnail)
-    print(f"model: {len(files)} files in {args.out_dir} ({time.perf_counter() - t0:.1f} s)")
+    files = export_model(out_dir, assembly, _keyframes(assembly), thumbnail=not args.no_thumbnail)
+    print(f"model: {len(files)} files in {out_dir} ({time.perf_counter() - t0:.1f} s)")
     return 0
 
 
@@ -540,7 +621,8 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     from .planner import PlannerSettings
 
     settings = PlanSettings(planner=PlannerSettings(max_iterations=args.iterations))
-    rows = run_bench(range(1, args.seeds + 1), settings, report=lambda r: print(
+    assembly, source = _assembly(args)
+    rows = run_bench(assembly, source, range(1, args.seeds + 1), settings, report=lambda r: print(
         f"seed {r.seed:3d}: {'ok    ' if r.success else 'FAILED'} plan {r.plan_seconds * 1e3:7.1f} ms, "
         f"smooth {r.smooth_seconds * 1e3:7.1f} ms, {r.checks:5d} checks, {r.fcl_queries:5d} FCL queries, "
         f"{r.smoothed_length:6.0f} mm", flush=True), verify=args.verify)
@@ -604,17 +686,17 @@ def _stage_modules(args: argparse.Namespace) -> list[str]:
         if not (args.no_verify and args.no_viz):
             names.append("mjcf")
         if not args.no_verify:
-            names.append("replay")
+            names.append("verify")
         if not args.no_viz:
             names += ["figures", "render"]
         return names
     return {
         "plan": ["pipeline", "path"],
-        "verify": ["path", "replay"],
+        "verify": ["path", "verify"],
         "render": ["path", "render"],
         "figures": ["path", "figures"],
         "export": ["mjcf"],
-        "bench": ["bench", *(["mjcf", "replay"] if getattr(args, "verify", False) else [])],
+        "bench": ["bench", *(["mjcf", "verify"] if getattr(args, "verify", False) else [])],
     }[command]
 
 

@@ -1,7 +1,8 @@
 """Plan and smooth one removal: the work behind ``treemission plan``.
 
-Everything is passed in; the only randomness is the ``np.random.Generator`` made from
-the seed, first used by the planner and then by the smoother.
+Everything is passed in: the assembly, its state space, the settings. The only
+randomness is the ``np.random.Generator`` made from the seed, used first to draw a goal
+from a goal region (if the assembly has one), then by the planner and the smoother.
 """
 
 from __future__ import annotations
@@ -11,21 +12,21 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from .collision import CollisionSettings, TransmissionCollisionChecker
+from .assembly.record import Assembly
+from .assembly.source import AssemblySource
+from .collision import AssemblyChecker, CollisionSettings
 from .errors import PlanningFailedError
-from .path import PathFile, path_length
+from .path import PathFile
 from .planner import PlannerSettings, PlanResult, RRTConnect
-from .pose import to_axis_form, to_pose
-from .problem import RemovalProblem, check_free, check_in_volume
+from .problem import check_free, check_in_volume, goal_state, pose_text
 from .smoothing import SmoothingSettings, shortcut
-from .space import ShaftSpace, ShaftSpaceSettings
+from .space import MotionSpace, path_length
 
 
 @dataclass(frozen=True)
 class PlanSettings:
-    """All settings of one planning run."""
+    """All settings of one planning run (the space's own are the space's)."""
 
-    space: ShaftSpaceSettings = field(default_factory=ShaftSpaceSettings)
     planner: PlannerSettings = field(default_factory=PlannerSettings)
     collision: CollisionSettings = field(default_factory=CollisionSettings)
     smoothing: SmoothingSettings = field(default_factory=SmoothingSettings)
@@ -39,34 +40,34 @@ class PlanOutcome:
     search: PlanResult
 
 
-def plan_removal(problem: RemovalProblem, seed: int, settings: PlanSettings | None = None,
-                 checker: TransmissionCollisionChecker | None = None,
+def plan_removal(assembly: Assembly, space: MotionSpace, seed: int, source: AssemblySource,
+                 settings: PlanSettings | None = None, checker: AssemblyChecker | None = None,
                  progress: Callable[[int, int, int], None] | None = None) -> PlanOutcome:
     """Check start and goal, search with RRT-Connect, smooth by shortcutting.
 
-    Raises :class:`PoseInCollisionError` for a start or goal in collision (the floor
-    included), :class:`InputError` for one outside the working volume, and
+    ``source`` says where the assembly came from; the path file records it. Raises
+    :class:`PoseInCollisionError` for a start or goal in collision (the floor included),
+    :class:`InputError` for one outside the working volume, and
     :class:`PlanningFailedError` when the iteration budget runs out.
     """
     settings = settings or PlanSettings()
-    checker = checker or TransmissionCollisionChecker(settings=settings.collision)
-    for pose, what in ((problem.start, "start"), (problem.goal, "goal")):
-        check_free(checker, pose, what)
-        check_in_volume(pose, settings.space.lower, settings.space.upper, what)
-    space = ShaftSpace(settings.space)
+    checker = checker or AssemblyChecker(assembly, space, settings.collision)
     rng = np.random.default_rng(seed)
+    start = space.from_placement(assembly.start)
+    goal = goal_state(assembly, space, checker, rng)
+    for state, what in ((start, "start"), (goal, "goal")):
+        check_free(checker, state, what, pose_text(space, state))
+        check_in_volume(state, assembly.volume, what)
     c = checker.counters
     checks0, fcl0 = c.poses, c.fcl
-    search = RRTConnect(space, checker, settings.planner).plan(
-        to_axis_form(problem.start), to_axis_form(problem.goal), rng, progress=progress)
+    search = RRTConnect(space, checker, settings.planner).plan(start, goal, rng, progress=progress)
     plan_checks, plan_fcl = c.poses - checks0, c.fcl - fcl0
     if search.path is None:
         raise PlanningFailedError(
             f"no path found in {search.iterations} iterations (trees of {search.start_tree[0].shape[0]} "
             f"and {search.goal_tree[0].shape[0]} nodes)")
     smooth = shortcut(space, checker, search.path, rng, settings.smoothing)
-    raw, smoothed = to_pose(search.path), to_pose(smooth.path)
-    w = settings.space.w_rot
+    raw, smoothed = space.to_poses(search.path), space.to_poses(smooth.path)
     stats = {
         "iterations": search.iterations,
         "start_tree_nodes": int(search.start_tree[0].shape[0]),
@@ -80,11 +81,12 @@ def plan_removal(problem: RemovalProblem, seed: int, settings: PlanSettings | No
         "shortcuts": smooth.shortcuts,
         "raw_waypoints": int(raw.shape[0]),
         "smoothed_waypoints": int(smoothed.shape[0]),
-        "raw_length_mm": path_length(raw, w),
-        "smoothed_length_mm": path_length(smoothed, w),
-        "settings": asdict(settings),
+        "raw_length_mm": path_length(space, search.path),
+        "smoothed_length_mm": path_length(space, smooth.path),
+        "settings": {**asdict(settings), "space": asdict(space.settings)},
     }
-    path = PathFile(seed=seed, start=problem.start, goal=problem.goal, raw=raw, smoothed=smoothed, stats=stats)
+    path = PathFile(seed=seed, start=tuple(float(v) for v in raw[0]), goal=tuple(float(v) for v in raw[-1]),
+                    raw=raw, smoothed=smoothed, stats=stats, space=space.name, assembly=source)
     return PlanOutcome(path=path, search=search)
 
 

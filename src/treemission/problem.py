@@ -1,85 +1,83 @@
-"""The built-in SM-465 removal problem: start and goal poses, and their checks."""
+"""Start and goal of an assembly's removal problem as states, and their checks.
+
+The assembly gives the start as a placement and the goal as a placement or a region
+(the part wholly outside a box); :func:`goal_state` turns a region into one goal state
+drawn with the run's random generator.
+"""
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
 import numpy as np
 
+from .assembly.record import Assembly, Box, OutsideBox, Placement
+from .collision import AssemblyChecker
 from .errors import InputError, PoseInCollisionError
-from .geometry import TransmissionSpec
-from .pose import to_axis_form
+from .space import MotionSpace
 
-if TYPE_CHECKING:  # the checker pulls in FCL; the defaults here must stay light to import
-    from .collision import TransmissionCollisionChecker
+Array = np.ndarray
 
-Pose = tuple[float, float, float, float, float]
-
-START_LIFT = 10.0
-"""mm the start pose is lifted above the assembled pose in +z."""
-
-START_REASON = (
-    "start = assembled pose lifted {lift:g} mm in +z: in the cylinder model the meshing "
-    "gears touch the countershaft at exactly the sum of their tip radii (the contact "
-    "vanishes between 8 and 8.5 mm of lift), so the real shaft first lifts straight up, "
-    "which its 22 mm of play in the bearing hole allows"
-)
+GOAL_DRAWS = 10_000
+"""Random states tried at most when drawing a goal from a goal region."""
 
 
-@dataclass(frozen=True)
-class RemovalProblem:
-    """Start and goal poses (x, y, z, theta, phi), mm and rad."""
-
-    start: Pose
-    goal: Pose
-
-
-def default_start(spec: TransmissionSpec | None = None, lift: float = START_LIFT) -> Pose:
-    """The assembled mainshaft pose lifted ``lift`` mm in +z: (80, 0, 237.5, pi/2, 0)."""
-    x, y, z, th, ph = (spec or TransmissionSpec()).assembled_pose
-    return (x, y, z + lift, th, ph)
-
-
-def default_goal(spec: TransmissionSpec | None = None, clearance: float = 22.5) -> Pose:
-    """Removed: upright (theta = 0) above the middle of the open top, its lower end face
-    ``clearance`` mm above the top of the walls: (0, 0, 500, 0, 0)."""
-    s = spec or TransmissionSpec()
-    z = s.case.top + s.mainshaft.half_length + clearance
-    return (0.0, 0.0, z, 0.0, 0.0)
-
-
-def parse_pose(values: list[float] | tuple[float, ...], what: str) -> Pose:
-    """Validate 5 user numbers as a pose; raises :class:`InputError` with a one-line reason."""
-    if len(values) != 5:
-        raise InputError(f"{what} needs 5 numbers x y z theta phi (mm, mm, mm, rad, rad), got {len(values)}")
-    if not all(math.isfinite(v) for v in values):
-        raise InputError(f"{what} has a non-finite number: {list(values)}")
-    return (float(values[0]), float(values[1]), float(values[2]), float(values[3]), float(values[4]))
-
-
-def check_in_volume(pose: Pose, lower: tuple[float, float, float], upper: tuple[float, float, float],
-                    what: str) -> None:
-    """Raise :class:`InputError` when the pose's position (mm) lies outside the working
-    volume, the box ``lower``..``upper`` the planner samples positions in."""
-    if all(lo <= v <= hi for v, lo, hi in zip(pose[:3], lower, upper, strict=True)):
+def check_in_volume(state: Array, volume: Box, what: str) -> None:
+    """Raise :class:`InputError` when the state's position (mm) lies outside the working
+    volume, the box the planner samples positions in."""
+    if volume.contains(np.asarray(state[:3], dtype=np.float64)):
         return
-    box = ", ".join(f"{axis} {lo:g}..{hi:g}" for axis, lo, hi in zip("xyz", lower, upper, strict=True))
-    shown = ", ".join(f"{v:g}" for v in pose[:3])
+    box = ", ".join(f"{axis} {lo:g}..{hi:g}" for axis, lo, hi in zip("xyz", volume.lower, volume.upper, strict=True))
+    shown = ", ".join(f"{v:g}" for v in state[:3])
     raise InputError(f"{what} position ({shown}) mm lies outside the working volume ({box} mm)")
 
 
-def check_free(checker: TransmissionCollisionChecker, pose: Pose, what: str) -> None:
-    """Raise :class:`PoseInCollisionError` naming the part hit when ``pose`` collides."""
-    q = to_axis_form(np.asarray(pose))
-    if checker.is_valid(q):
+def check_free(checker: AssemblyChecker, state: Array, what: str, shown: str) -> None:
+    """Raise :class:`PoseInCollisionError` naming the part hit when ``state`` collides or
+    keeps less than the fine margin; ``shown`` is the pose as the user wrote it."""
+    if checker.is_valid(state):
         return
-    shown = ", ".join(f"{v:g}" for v in pose)
-    if checker.is_free(q):
+    if checker.is_free(state):
         margin = checker.settings.fine_margin
         raise PoseInCollisionError(
-            f"{what} pose ({shown}) is free but closer than {margin:g} mm to an obstacle, the "
-            f"clearance the planner keeps; move it away from the nearest part")
-    parts = " and ".join(checker.colliding_parts(q)) or "an obstacle"
-    raise PoseInCollisionError(f"{what} pose ({shown}) is in collision with the {parts}; choose a free pose")
+            f"{what} pose ({shown}) is free but closer than {margin:g} mm to an obstacle, the clearance the "
+            f"planner keeps")
+    parts = " and ".join(checker.colliding_parts(state)) or "an obstacle"
+    raise PoseInCollisionError(f"{what} pose ({shown}) is in collision with the {parts}")
+
+
+def _outside(space: MotionSpace, assembly: Assembly, state: Array, box: Box) -> bool:
+    """True when every collision-mesh vertex of the part at ``state`` lies outside ``box``
+    (for a box region that means the solid is outside too, as the box is convex and the
+    part's surface does not cross it... checked by vertices and by the box's corners)."""
+    verts = np.asarray(assembly.moving.collision.vertices) @ space.rotation(state).T + state[:3]
+    lo, hi = np.asarray(box.lower), np.asarray(box.upper)
+    inside = np.all((verts >= lo) & (verts <= hi), axis=1)
+    if inside.any():
+        return False
+    # No vertex inside: the part could still straddle the box with a face; its bounding
+    # box disjoint from the box settles it.
+    return bool(np.any(verts.max(axis=0) < lo) or np.any(verts.min(axis=0) > hi))
+
+
+def goal_state(assembly: Assembly, space: MotionSpace, checker: AssemblyChecker,
+               rng: np.random.Generator) -> Array:
+    """The goal as a state: the goal placement's, or for an :class:`OutsideBox` region
+    the first of up to :data:`GOAL_DRAWS` random states that is valid and wholly
+    outside the box (its bounding box disjoint from it)."""
+    goal = assembly.goal
+    if isinstance(goal, Placement):
+        return space.from_placement(goal)
+    assert isinstance(goal, OutsideBox)
+    for _ in range(GOAL_DRAWS):
+        q = space.sample(rng)
+        if _outside(space, assembly, q, goal.box) and checker.is_valid(q):
+            return q
+    raise InputError(f"no valid state wholly outside the goal box was found in {GOAL_DRAWS} draws; "
+                     "the goal region may not fit in the working volume")
+
+
+def pose_text(space: MotionSpace, state: Array) -> str:
+    """A state as the numbers of its path-file pose, e.g. ``80, 0, 237.5, 1.5708, 0``."""
+    return ", ".join(f"{v:g}" for v in space.to_poses(np.asarray(state)[None, :])[0])
+
+
+__all__ = ["GOAL_DRAWS", "check_free", "check_in_volume", "goal_state", "pose_text"]

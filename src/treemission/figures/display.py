@@ -6,7 +6,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..geometry import Transmission, case_mesh, planning_shaft
+from ..assemblies.sm465.geometry import Transmission, case_mesh, planning_shaft
 from ..pose import Array, rotation_from_axis, to_axis_form
 from .scene import feature_edges, mesh_triangles, place
 

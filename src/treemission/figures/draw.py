@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..path import PathFile
 from . import models, overview, path_figure, sequence
 from . import trees as trees_figure

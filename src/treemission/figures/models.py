@@ -7,7 +7,7 @@ import trimesh
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import Axes3D
 
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..pose import rotation_from_axis
 from .canvas import new_figure
 from .panels import light_direction, rgba, style_axes

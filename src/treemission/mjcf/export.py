@@ -15,7 +15,7 @@ from pathlib import Path
 import mujoco
 
 from ..errors import InputError, ModelError
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..outputs import check_folder, shown, write_bytes_atomic
 from .readme import readme_text
 from .scene import MODEL_FILE, SCENE_FILE, compile_files, model_files

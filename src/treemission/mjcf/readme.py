@@ -5,7 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..units import STEEL_DENSITY, mm_to_m
 from .scene import CAMERAS, MODEL_FILE, SCENE_FILE
 from .spec import (

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..units import mm_to_m
 from .spec import MESHDIR, MODEL_NAME, build_spec
 

@@ -27,7 +27,7 @@ import mujoco
 import numpy as np
 import trimesh
 
-from ..geometry import Transmission
+from ..assemblies.sm465.geometry import Transmission
 from ..limits import OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
 from ..pose import to_axis_form
 from ..problem import START_LIFT, default_goal, default_start

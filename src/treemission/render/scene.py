@@ -1,5 +1,7 @@
 """What the renderer needs from a MuJoCo model, and extras drawn into its scene.
 
+Written for the model :func:`treemission.mjcf.build_model` makes of any assembly: the
+moving part is the body named after it, with a free joint; cameras are the assembly's.
 Lengths handed in are mm (the planner's unit); MuJoCo gets metres through
 :mod:`treemission.units`.
 """
@@ -13,16 +15,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError, ModelError
-from ..mjcf import MAINSHAFT_BODY, quat_from_matrix
-from ..pose import Array
+from ..space.base import Array
 from ..units import mm_to_m
-
-SHAFT_BODY = MAINSHAFT_BODY
-"""Body that moves along the path; it must have a free joint."""
 
 PATH_LINE_SEGMENTS = 1000
 """Most segments of the path line drawn into a frame: a path of any number of waypoints
 is drawn from a polyline decimated to this many (a picture, not the path itself)."""
+
+Camera = int | mujoco.MjvCamera
+"""A camera to film with: a model camera's id, or a free camera."""
 
 
 def camera_names(model: mujoco.MjModel) -> list[str]:
@@ -49,25 +50,37 @@ def check_image_size(model: mujoco.MjModel, width: int, height: int) -> None:
         )
 
 
-def free_joint_qposadr(model: mujoco.MjModel, body: str = SHAFT_BODY) -> int:
+def resolve_camera(model: mujoco.MjModel, name: str | None) -> Camera:
+    """The camera called ``name`` (:func:`camera_id`); with None, the model's first
+    camera, or when it has none a free camera that frames the whole model (MuJoCo's
+    default view of its extent)."""
+    if name is not None:
+        return camera_id(model, name)
+    if model.ncam > 0:
+        return 0
+    free = mujoco.MjvCamera()
+    mujoco.mjv_defaultFreeCamera(model, free)
+    return free
+
+
+def free_joint_qposadr(model: mujoco.MjModel, body: str) -> int:
     """qpos address of the free joint of ``body``; ModelError if there is none."""
     bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)
     if bid < 0:
-        raise ModelError(f"the model has no body '{body}'; build it with treemission.mjcf")
+        raise ModelError(f"the model has no body '{body}'; build it with treemission.mjcf.build_model")
     jid = int(model.body_jntadr[bid])
     if jid < 0 or model.jnt_type[jid] != mujoco.mjtJoint.mjJNT_FREE:
         raise ModelError(f"body '{body}' of the model has no free joint to move it along the path")
     return int(model.jnt_qposadr[jid])
 
 
+def moving_body(model: mujoco.MjModel, name: str) -> tuple[int, float]:
+    """(qpos address of its free joint, reach in mm) of the moving body ``name``: the
+    largest distance from its origin of any point of its geoms, visual and collision
+    alike (what the video shows)."""
+    from ..mjcf.reach import body_reach_mm
 
-
-def free_joint_qpos(positions_mm: ArrayLike, rotations: ArrayLike) -> Array:
-    """Free-joint qpos (n, 7): position in metres and unit quaternion (w, x, y, z),
-    from positions (n, 3) mm and rotation matrices (n, 3, 3) (the body frame is the
-    shaft frame, as in :mod:`treemission.mjcf.qpos`)."""
-    pos = mm_to_m(np.asarray(positions_mm, dtype=np.float64))
-    return np.concatenate([pos, quat_from_matrix(rotations)], axis=1)
+    return free_joint_qposadr(model, name), body_reach_mm(model, name)
 
 
 def decimate_polyline(points: ArrayLike, max_segments: int) -> Array:

@@ -1,43 +1,54 @@
-"""Shaft states along a path at constant speed, with a roll that does not spin."""
+"""States of the moving part along a path at constant point speed, and their free-joint qpos.
+
+Works on the states of any :class:`~treemission.space.MotionSpace`: the spacing is the
+space's own bound on point travel (:func:`treemission.space.segment_lengths` with the
+part's reach as the weight of a turn), the motion inside a segment is the space's own
+interpolation, and the orientation shown is :meth:`MotionSpace.display_rotations`
+(parallel transport of the part frame along the axis for R3 x S2, so that a part shown
+with a detailed, not quite symmetric mesh does not spin about its axis).
+"""
 
 from __future__ import annotations
 
 import math
 
 import numpy as np
-from numpy.typing import ArrayLike
 
-from ..path import segment_lengths
-from ..pose import Array, interpolate, to_axis_form, transported_rotations
+from ..space import MotionSpace, segment_lengths
+from ..space.base import Array
+from ..space.rotations import from_matrix
+from ..units import mm_to_m
 
 
-def motion_frame_count(poses: ArrayLike, step_mm: float, reach_mm: float) -> int:
-    """How many states :func:`constant_speed_states` returns, computed without making them
-    (as a float first, so a path far longer than ``step_mm`` gives a huge number, not an
-    overflow)."""
-    q = to_axis_form(np.atleast_2d(np.asarray(poses, dtype=np.float64)))
+def motion_frame_count(space: MotionSpace, states: Array, step_mm: float, reach_mm: float) -> int:
+    """How many states :func:`constant_speed_states` returns for waypoint states (k, dim),
+    computed without making them (as a float first, so a path far longer than
+    ``step_mm`` gives a huge number, not an overflow)."""
+    q = np.atleast_2d(np.asarray(states, dtype=np.float64))
     if q.shape[0] < 2:
         return 1
-    total = float(segment_lengths(q, reach_mm).sum())
+    total = float(segment_lengths(space, q, reach_mm).sum())
     if total <= 0.0:
         return 1
     count = math.ceil(total / step_mm) + 1 if math.isfinite(total / step_mm) else 2**63
     return int(count)
 
 
-def constant_speed_states(poses: ArrayLike, step_mm: float, reach_mm: float) -> Array:
-    """Axis-form states (n, 6) along waypoints (k, 5) spaced evenly in shaft travel.
+def constant_speed_states(space: MotionSpace, states: Array, step_mm: float, reach_mm: float) -> Array:
+    """States (n, dim) along waypoint states (k, dim) spaced evenly in point travel.
 
     Consecutive states are the same travel apart (at most ``step_mm``, measured by
-    :func:`treemission.path.segment_lengths` with the shaft's reach); the first and last states are the first and last
-    waypoints. The motion inside a segment is :func:`treemission.pose.interpolate`,
-    whose travel grows linearly with the fraction, so equal fractions of travel are
-    equal fractions of time. A path without length gives its one start state.
+    :func:`treemission.space.segment_lengths` with weight ``reach_mm``: the travel of the
+    frame origin plus reach times the turn); the first and last states are the first and
+    last waypoints. Inside a segment the motion is ``space.interpolate``, linear in
+    position and at constant angular rate, so its travel grows linearly with the
+    fraction and equal fractions of travel are equal fractions of time. A path without
+    length gives its one start state.
     """
-    q = to_axis_form(np.atleast_2d(np.asarray(poses, dtype=np.float64)))
+    q = np.atleast_2d(np.asarray(states, dtype=np.float64))
     if q.shape[0] < 2:
         return q[:1].copy()
-    lengths = segment_lengths(q, reach_mm)
+    lengths = segment_lengths(space, q, reach_mm)
     total = float(lengths.sum())
     if total <= 0.0:
         return q[:1].copy()
@@ -47,21 +58,31 @@ def constant_speed_states(poses: ArrayLike, step_mm: float, reach_mm: float) -> 
     seg = np.clip(np.searchsorted(ends, travel, side="right") - 1, 0, len(lengths) - 1)
     frac = np.clip((travel - ends[seg]) / np.where(lengths[seg] > 0, lengths[seg], 1.0), 0, 1)
     frac[-1] = 1.0
-    out = np.empty((count + 1, 6))
+    out = np.empty((count + 1, q.shape[1]))
     for i in np.unique(seg):
         mask = seg == i
-        out[mask] = interpolate(q[i], q[i + 1], frac[mask])
+        out[mask] = space.interpolate(q[i], q[i + 1], frac[mask])
     return out
 
 
-def shaft_frames(states: Array) -> tuple[Array, Array]:
-    """Positions (n, 3) mm and rotations (n, 3, 3) for axis-form states (n, 6).
+def display_frames(space: MotionSpace, states: Array) -> tuple[Array, Array]:
+    """Positions (n, 3) mm and rotations (n, 3, 3) that show the part at states (n, dim),
+    in order along a motion (:meth:`MotionSpace.display_rotations`)."""
+    q = np.atleast_2d(np.asarray(states, dtype=np.float64))
+    return q[:, :3].copy(), space.display_rotations(q)
 
-    The rotations follow the axes by parallel transport
-    (:func:`treemission.pose.transported_rotations`), so a shaft that is not
-    symmetric keeps its roll instead of spinning where the axis passes the pole.
-    """
-    return states[:, :3].copy(), transported_rotations(states[:, 3:6])
+
+def free_joint_qpos(positions_mm: Array, rotations: Array) -> Array:
+    """Free-joint qpos (n, 7): position in metres and unit quaternion (w, x, y, z), w >= 0,
+    from positions (n, 3) mm and rotation matrices (n, 3, 3). The moving body's frame is
+    the part frame, so these place the body where the part is."""
+    pos = mm_to_m(np.asarray(positions_mm, dtype=np.float64))
+    return np.concatenate([pos, from_matrix(rotations)], axis=1)
+
+
+def display_qpos(space: MotionSpace, states: Array) -> Array:
+    """Free-joint qpos (n, 7) of the moving body at states (n, dim) along a motion."""
+    return free_joint_qpos(*display_frames(space, states))
 
 
 def frame_schedule(motion_frames: int, hold_frames: int) -> Array:

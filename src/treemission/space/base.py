@@ -111,6 +111,12 @@ class MotionSpace(Protocol):
         """Orientations (n, 4) (w, x, y, z), w >= 0, of states (n, dim)."""
         ...
 
+    def display_rotations(self, states: Array) -> Array:
+        """Rotations (n, 3, 3) to show the part at a sequence of states (n, dim) along a
+        motion: :meth:`rotations` where the state fixes the orientation; for a part whose
+        roll is not part of the state, frames that follow the states without spinning."""
+        ...
+
     def to_poses(self, states: Array) -> Array:
         """Path-file poses (n, len(pose_layout)) of states (n, dim)."""
         ...

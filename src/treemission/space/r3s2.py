@@ -26,6 +26,7 @@ from ..pose import (
     sample_axes,
     to_axis_form,
     to_pose,
+    transported_rotations,
 )
 from . import rotations
 from .base import Array, SpaceSettings
@@ -94,6 +95,18 @@ class R3S2Space:
     def quaternions(self, states: Array) -> Array:
         """Orientations (n, 4), w >= 0."""
         return rotations.from_matrix(self.rotations(states))
+
+    def display_rotations(self, states: Array) -> Array:
+        """Rotations (n, 3, 3) that follow the axes of a sequence of states without
+        spinning: the first is :meth:`rotation`, each next one the previous turned by the
+        smallest rotation between consecutive axes (parallel transport). The part's +z
+        always lies on the state's axis; the roll about it, which the state leaves open,
+        changes only as the axis turns, so a part that is not quite symmetric (a detailed
+        visual mesh) does not flip where the axis passes the pole."""
+        if len(states) == 0:
+            return np.empty((0, 3, 3))
+        axes = states[:, 3:6] / np.linalg.norm(states[:, 3:6], axis=1, keepdims=True)
+        return transported_rotations(axes)
 
     def to_poses(self, states: Array) -> Array:
         """(x, y, z, theta, phi) poses (n, 5)."""

@@ -92,6 +92,10 @@ class SE3Space:
         """Orientations (n, 4), w >= 0."""
         return rotations.canonical(rotations.normalise(states[:, 3:7]))
 
+    def display_rotations(self, states: Array) -> Array:
+        """The states' own rotations (n, 3, 3): an SE(3) state fixes the orientation."""
+        return self.rotations(states)
+
     def to_poses(self, states: Array) -> Array:
         """(x, y, z, qw, qx, qy, qz) poses (n, 7)."""
         return np.array(states, dtype=np.float64)

@@ -31,9 +31,9 @@ from ...assembly.record import (
     StaticPart,
 )
 from ...errors import InputError
-from ...geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
-from ...mjcf.inertia import shaft_inertia
-from ...mjcf.meshes import shaft_collision_prisms
+from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
+from .inertia import shaft_inertia
+from .prisms import shaft_collision_prisms
 from ...pose import rotation_from_axis, to_axis_form
 from ...space.rotations import from_matrix
 from ...units import m_to_mm

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from ..units import STEEL_DENSITY, mm_to_m
+from ...units import STEEL_DENSITY, mm_to_m
 
 
 @dataclass(frozen=True)
@@ -54,3 +54,6 @@ def shaft_inertia(mesh_mm: trimesh.Trimesh, density: float = STEEL_DENSITY) -> S
         transverse=_round(0.5 * float(tensor[0, 0] + tensor[1, 1])),
         axial=_round(float(tensor[2, 2])),
     )
+
+
+__all__ = ["ShaftInertia", "shaft_inertia"]

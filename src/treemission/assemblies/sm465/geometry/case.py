@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 
-from ..errors import InputError
+from ....errors import InputError
 from .polygons import Array, inscribed_polygon
 from .solids import box, prism, to_trimesh, union
 from .spec import CaseSpec, Tessellation

@@ -14,7 +14,7 @@ from __future__ import annotations
 import manifold3d as mf
 import trimesh
 
-from ..errors import InputError
+from ....errors import InputError
 from .polygons import (
     circumscribed_polygon,
     collar_profile,
