@@ -243,7 +243,7 @@ def test_a_bad_output_location_fails_before_the_work(planned: Path, tmp_path: Pa
     (("--width", "4000"), "--width: must be an even whole number from 2 to 1920, got 4000"),
     (("--height", "1082"), "--height: must be an even whole number from 2 to 1080"),
     (("--fps", "1000"), "--fps: must be a whole number from 1 to 240"),
-    (("--goal", "0", "0", "500", "0", "1e300"), "--goal has an angle of 1e+300 rad"),  # no path file could hold it
+    (("--goal", "0", "0", "500", "0", "1e300"), "--goal has an angle beyond +-1000 rad"),  # no path file holds it
 ])
 def test_every_setting_is_checked_before_planning(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                                   args: tuple[str, ...], message: str) -> None:
@@ -368,10 +368,33 @@ def test_export_refuses_a_folder_with_other_files_before_any_work(tmp_path: Path
     assert sorted(p.name for p in tmp_path.iterdir()) == ["important.txt", "sm465.xml"]
 
 
-@pytest.mark.parametrize("resolution", ["0.5", "36.5", "1000"])
+@pytest.mark.parametrize("resolution", ["0.5", "100.5", "1000"])
 def test_a_resolution_the_geometry_cannot_certify_is_refused_before_planning(
         capsys: pytest.CaptureFixture[str], tmp_path: Path, resolution: str) -> None:
     code, out, err = _main(capsys, "plan", "--seed", "1", "--resolution", resolution, "--out-dir", str(tmp_path))
     assert code == 2 and out == ""
-    assert err.count("\n") == 1 and "pass a --resolution from 1 to 36 mm" in err
+    assert err.count("\n") == 1 and "pass a --resolution from 1 to 100 mm" in err
     assert not any(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("--assembly", "nosuch"), "unknown assembly 'nosuch'; built-in assemblies: sm465"),
+    (("--set", "nosuch=1"), "unknown sm465 setting 'nosuch'"),
+    (("--set", "bearing_radius"), "a setting must be written key=value"),
+    (("--start", "1", "2", "3"), "--start needs 5 numbers for the R3xS2 space"),
+    (("--problem", "nosuch.toml"), "cannot read the problem file"),
+])
+def test_a_bad_problem_choice_is_one_line_before_planning(capsys: pytest.CaptureFixture[str], tmp_path: Path,
+                                                          args: tuple[str, ...], message: str) -> None:
+    code, out, err = _main(capsys, "plan", "--seed", "1", *args, "--out-dir", str(tmp_path))
+    assert code == 2 and "path found" not in out
+    assert err.count("\n") == 1 and message in err, err
+    assert not (tmp_path / "path.json").exists()
+
+
+def test_a_v2_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    assert _main(capsys, "plan", "--seed", "1", "--out-dir", str(tmp_path))[0] == 0
+    doc = json.loads((tmp_path / "path.json").read_text())
+    assert doc["format"] == "treemission.path/2" and doc["space"] == "R3xS2"
+    assert doc["pose_layout"] == ["x", "y", "z", "theta", "phi"]
+    assert doc["assembly"] == {"builtin": "sm465", "settings": {}}

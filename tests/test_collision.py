@@ -6,22 +6,23 @@ import fcl
 import numpy as np
 import pytest
 
-from treemission.collision import (
-    OBSTACLES,
-    CollisionSettings,
-    TransmissionCollisionChecker,
-    bisection_order,
-    max_resolution,
-)
+from treemission.assemblies import builtin
+from treemission.collision import AssemblyChecker, CollisionSettings, bisection_order, max_resolution
 from treemission.errors import InputError
-from treemission.assemblies.sm465.geometry import Transmission
 from treemission.pose import interpolate, to_axis_form
-from treemission.problem import default_goal, default_start
+from treemission.space import space_for
+
+SM465 = builtin("sm465")
+SPACE = space_for(SM465)
+
+
+def Checker(settings: CollisionSettings | None = None) -> AssemblyChecker:  # noqa: N802 (reads as a class)
+    return AssemblyChecker(SM465, SPACE, settings)
 
 
 @pytest.fixture(scope="module")
-def checker() -> TransmissionCollisionChecker:
-    return TransmissionCollisionChecker()
+def checker() -> AssemblyChecker:
+    return Checker()
 
 
 def q(*p: float) -> np.ndarray:
@@ -35,35 +36,37 @@ def lifted(dz: float) -> np.ndarray:
     return q(ASSEMBLED[0], 0.0, ASSEMBLED[2] + dz, np.pi / 2, 0.0)
 
 
-def test_assembled_pose_touches_and_lifted_pose_is_free(checker: TransmissionCollisionChecker) -> None:
+def test_assembled_pose_touches_and_lifted_pose_is_free(checker: AssemblyChecker) -> None:
     assert checker.colliding_parts(lifted(0.0)) == ["countershaft"]
     assert checker.is_free(lifted(10.0)) and checker.is_valid(lifted(10.0))
 
 
-def test_contact_vanishes_between_8_and_8_5_mm_of_lift(checker: TransmissionCollisionChecker) -> None:
+def test_contact_vanishes_between_8_and_8_5_mm_of_lift(checker: AssemblyChecker) -> None:
     assert not checker.is_free(lifted(8.0))
     assert checker.is_free(lifted(8.5))
 
 
-def test_named_parts(checker: TransmissionCollisionChecker) -> None:
+def test_named_parts(checker: AssemblyChecker) -> None:
     assert checker.colliding_parts(lifted(-2.0)) == ["countershaft"]
     assert checker.colliding_parts(lifted(25.0)) == ["case (end wall +x)"]  # tail hits the bearing hole
     assert "case (base plate)" in checker.colliding_parts(q(0, 0, 100, 0, 0))
     assert checker.colliding_parts(q(0, 150, 200, 0, 0)) == ["case (side wall +y)"]
 
 
-def test_default_start_and_goal_are_free(checker: TransmissionCollisionChecker) -> None:
-    assert default_start() == (80.0, 0.0, 237.5, np.pi / 2, 0.0)
-    for p in (default_start(), default_goal()):
-        assert checker.is_valid(to_axis_form(np.array(p)))
+def test_default_start_and_goal_are_free(checker: AssemblyChecker) -> None:
+    start, goal = SPACE.from_placement(SM465.start), SPACE.from_placement(SM465.goal)
+    assert np.allclose(SPACE.to_poses(start[None])[0], (80.0, 0.0, 237.5, np.pi / 2, 0.0))
+    assert np.allclose(SPACE.to_poses(goal[None])[0], (0.0, 0.0, 500.0, 0.0, 0.0))
+    for state in (start, goal):
+        assert checker.is_valid(state)
 
 
-def test_fine_margin_rejects_close_but_free_poses(checker: TransmissionCollisionChecker) -> None:
+def test_fine_margin_rejects_close_but_free_poses(checker: AssemblyChecker) -> None:
     close = lifted(8.6)  # free by a few tenths of a mm
     assert checker.is_free(close) and not checker.is_valid(close)
 
 
-def test_motion_check_rejects_a_motion_through_the_wall(checker: TransmissionCollisionChecker) -> None:
+def test_motion_check_rejects_a_motion_through_the_wall(checker: AssemblyChecker) -> None:
     a, b = q(0, 0, 500, 0, 0), q(0, 300, 200, 0, 0)
     assert checker.is_valid(a) and checker.is_valid(b)
     assert not checker.is_motion_valid(a, b)
@@ -72,11 +75,11 @@ def test_motion_check_rejects_a_motion_through_the_wall(checker: TransmissionCol
 def test_motion_check_catches_a_graze_between_its_samples() -> None:
     """The shaft lies across the case (axis +y) and slides along x over the +x end wall;
     only its 1st gear (r 65) dips 0.1 mm below the wall top, over about 32 mm of the
-    slide. Samples 36 mm apart (the largest resolution accepted) straddle that stretch,
+    slide. Samples 36 mm apart straddle that stretch,
     yet the margin-grown check finds it."""
     z = 312.5 + 65.0 - 0.1
     a, b = q(134.0, 0.0, z, np.pi / 2, np.pi / 2), q(170.0, 0.0, z, np.pi / 2, np.pi / 2)
-    coarse = TransmissionCollisionChecker(settings=CollisionSettings(resolution=36.0, fine_margin=1.0, min_samples=1))
+    coarse = Checker(CollisionSettings(resolution=36.0, fine_margin=1.0, min_samples=1))
     assert coarse.sample_count(a, b) == 1
     plain = [coarse.is_free(s) for s in (a, b)]
     assert plain == [True, True]  # plain sampling at the same spacing misses it
@@ -87,7 +90,7 @@ def test_motion_check_catches_a_graze_between_its_samples() -> None:
     assert coarse.is_motion_valid(*raised)  # 2.9 mm clear: the same slide passes
 
 
-def test_a_motion_from_a_colliding_state_is_refused(checker: TransmissionCollisionChecker) -> None:
+def test_a_motion_from_a_colliding_state_is_refused(checker: AssemblyChecker) -> None:
     """A motion may start anywhere (smoothing cuts segments at arbitrary points), so
     the first state is certified too: here it collides and the rest is free."""
     a, b = lifted(8.0), lifted(20.0)
@@ -97,7 +100,7 @@ def test_a_motion_from_a_colliding_state_is_refused(checker: TransmissionCollisi
     assert checker.is_motion_valid(lifted(10.0), b)
 
 
-def test_sample_count_bounds_point_displacement(checker: TransmissionCollisionChecker) -> None:
+def test_sample_count_bounds_point_displacement(checker: AssemblyChecker) -> None:
     a, b = q(0, 0, 500, 0, 0), q(0, 0, 500, np.pi / 2, 0)  # pure rotation: the centre stays put
     n = checker.sample_count(a, b)
     assert n * checker.settings.resolution >= checker.reach * np.pi / 2
@@ -105,7 +108,7 @@ def test_sample_count_bounds_point_displacement(checker: TransmissionCollisionCh
 
 
 def test_floor_on_samples() -> None:
-    c = TransmissionCollisionChecker(settings=CollisionSettings(min_samples=7))
+    c = Checker(CollisionSettings(min_samples=7))
     a = q(0, 0, 500, 0, 0)
     assert c.sample_count(a, a) == 7
 
@@ -127,23 +130,25 @@ def test_settings_are_validated() -> None:
 
 
 def test_resolution_is_bounded_by_the_geometry() -> None:
-    tr = Transmission()
-    assert max_resolution(tr) == 36.0
-    TransmissionCollisionChecker(tr, CollisionSettings(resolution=36.0))
-    with pytest.raises(InputError, match="at most 36 mm"):
-        TransmissionCollisionChecker(tr, CollisionSettings(resolution=36.5))
-    with pytest.raises(InputError, match="at most 36 mm"):
-        TransmissionCollisionChecker(tr, CollisionSettings(resolution=1000.0))
+    """Twice the radius of the largest ball about the axis midpoint inside the shaft:
+    the midpoint lies in the 1-2 collar, 50 mm from the nearest face."""
+    limit = max_resolution(SM465.moving)
+    assert limit == pytest.approx(100.0, abs=1e-6)
+    Checker(CollisionSettings(resolution=limit))
+    with pytest.raises(InputError, match="at most 100 mm"):
+        Checker(CollisionSettings(resolution=limit + 0.5))
+    with pytest.raises(InputError, match="at most 100 mm"):
+        Checker(CollisionSettings(resolution=1000.0))
 
 
-def test_the_floor_is_an_obstacle(checker: TransmissionCollisionChecker) -> None:
-    assert checker.obstacle_names == OBSTACLES == ("countershaft", "case", "floor")
+def test_the_floor_is_an_obstacle(checker: AssemblyChecker) -> None:
+    assert checker.obstacle_names == ("countershaft", "case", "floor")
     beside = q(0.0, 400.0, 60.0, np.pi / 2, 0.0)  # lying beside the case, 7.5 mm above the floor
     assert checker.is_free(beside) and checker.is_valid(beside)
     assert checker.colliding_parts(q(0.0, 400.0, 40.0, np.pi / 2, 0.0)) == ["floor"]  # crosses the floor plane
 
 
-def test_a_shaft_buried_in_the_floor_collides(checker: TransmissionCollisionChecker) -> None:
+def test_a_shaft_buried_in_the_floor_collides(checker: AssemblyChecker) -> None:
     """Wholly inside the floor slab: no surfaces cross, so FCL alone calls it free."""
     buried = q(0.0, 0.0, -300.0, 0.0, 0.0)
     shaft = checker._true.obj
@@ -156,10 +161,10 @@ def test_a_shaft_buried_in_the_floor_collides(checker: TransmissionCollisionChec
 
 
 def test_the_countershaft_inside_a_grown_shaft_collides() -> None:
-    """At the largest resolution the coarse copy is grown 18 mm. Placed coaxially over
+    """At a resolution of 36 mm the coarse copy is grown 18 mm. Placed coaxially over
     the countershaft it swallows whole gears that FCL's surface test cannot see."""
-    c = TransmissionCollisionChecker(settings=CollisionSettings(resolution=36.0))
-    x, y, z, th, ph = Transmission().spec.countershaft_pose
-    over = q(x, y, z, th, ph)
+    c = Checker(CollisionSettings(resolution=36.0))
+    placement = SM465.static[0].placement  # the countershaft's
+    over = np.concatenate([placement.position, placement.rotation()[:, 2]])
     assert not c.is_free(over)
     assert c._hits(c._coarse, over)

@@ -19,11 +19,11 @@ from treemission.errors import InputError, PlanningFailedError, RenderBackendErr
 from treemission.figures.settings import FigureSettings
 from treemission.pipeline import PlanSettings, plan_removal
 from treemission.planner import PlannerSettings
-from treemission.problem import RemovalProblem, default_goal, default_start
+from treemission.assembly.source import AssemblySource
 from treemission.render import RenderSettings
-from treemission.replay import ReplaySettings
 from treemission.smoothing import SmoothingSettings
-from treemission.space import ShaftSpaceSettings
+from treemission.space import SpaceSettings
+from treemission.verify import ReplaySettings
 
 PACKAGE = Path(treemission.__file__).parent
 FLAG = re.compile(r"(?<![\w-])--[a-z][a-z-]*")
@@ -42,7 +42,8 @@ BAD_SETTINGS: dict[str, Callable[[], object]] = {
     "figure alpha": lambda: FigureSettings(case_alpha=2.0),
     "render width": lambda: RenderSettings(width=0),
     "collision resolution": lambda: CollisionSettings(resolution=0.0),
-    "space box": lambda: ShaftSpaceSettings(lower=(0.0, 0.0, 0.0), upper=(0.0, 0.0, 0.0)),
+    "space box": lambda: SpaceSettings(lower=(0.0, 0.0, 0.0), upper=(0.0, 0.0, 0.0), step_size=1.0,
+                                       step_size_rot=0.1, w_rot=1.0),
 }
 
 
@@ -80,10 +81,10 @@ def test_settings_checks_raise_only_input_error() -> None:
     assert found == []
 
 
-def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice() -> None:
+def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice(sm465, sm465_space) -> None:  # noqa: ANN001
     settings = PlanSettings(planner=PlannerSettings(max_iterations=3))
     with pytest.raises(PlanningFailedError) as caught:
-        plan_removal(RemovalProblem(default_start(), default_goal()), 1, settings)
+        plan_removal(sm465, sm465_space, 1, AssemblySource(builtin="sm465"), settings)
     assert "3 iterations" in str(caught.value) and not FLAG.search(str(caught.value))
     line = cli._error_line(caught.value)
     assert line.startswith("treemission: error: no path found") and "--iterations" in line and "\n" not in line

@@ -3,67 +3,85 @@ planned at any resolution the checker accepts is clean in MuJoCo."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import mujoco
 import numpy as np
 import pytest
 
-from treemission.collision import CollisionSettings, TransmissionCollisionChecker, max_resolution
+from treemission.assembly.record import Assembly, Placement
+from treemission.assembly.source import AssemblySource
+from treemission.collision import AssemblyChecker, CollisionSettings, max_resolution
 from treemission.errors import InputError, PoseInCollisionError
-from treemission.assemblies.sm465.geometry import Transmission
-from treemission.mjcf import MAINSHAFT_BODY, build_model
+from treemission.mjcf import build_model
 from treemission.pipeline import PlanSettings, plan_removal
-from treemission.problem import RemovalProblem, default_goal, default_start
-from treemission.replay import verify_path
+from treemission.space import MotionSpace
+from treemission.space.rotations import from_matrix
+from treemission.verify import verify_path
+
+SOURCE = AssemblySource(builtin="sm465")
 
 
 @pytest.fixture(scope="module")
-def model() -> mujoco.MjModel:
-    return build_model()
+def model(sm465: Assembly) -> mujoco.MjModel:
+    return build_model(sm465)
 
 
-def _mujoco_obstacles(model: mujoco.MjModel) -> set[str]:
+def _mujoco_obstacles(model: mujoco.MjModel, moving: str) -> set[str]:
     """Names of what the moving body can collide with: each body holding a colliding
     geom, and each colliding geom of the world body by its own name (the floor)."""
     names: set[str] = set()
-    moving = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, MAINSHAFT_BODY)
+    moving_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, moving)
     for g in range(model.ngeom):
         if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0:
             continue
         body = int(model.geom_bodyid[g])
-        if body == moving:
+        if body == moving_id:
             continue
         names.add(model.geom(g).name if body == 0 else model.body(body).name)
     return names
 
 
-def test_both_engines_hold_the_same_obstacles(model: mujoco.MjModel) -> None:
-    checker = TransmissionCollisionChecker()
-    assert _mujoco_obstacles(model) == set(checker.obstacle_names) == {"countershaft", "case", "floor"}
+def test_both_engines_hold_the_same_obstacles(model: mujoco.MjModel, sm465: Assembly,
+                                              sm465_checker: AssemblyChecker) -> None:
+    assert _mujoco_obstacles(model, sm465.moving.name) == set(sm465_checker.obstacle_names) == set(
+        sm465.obstacle_names)
+    assert "floor" in sm465.obstacle_names
 
 
-def test_the_floors_agree(model: mujoco.MjModel) -> None:
+def test_the_floors_agree(model: mujoco.MjModel, sm465: Assembly) -> None:
     floor = model.geom("floor")
     assert floor.type[0] == mujoco.mjtGeom.mjGEOM_PLANE
-    top = float(Transmission().floor.bounds[1, 2])
-    assert floor.pos[2] * 1000.0 == pytest.approx(top) == Transmission().spec.case.bottom
+    assert sm465.floor is not None
+    assert floor.pos[2] * 1000.0 == pytest.approx(sm465.floor.height)
+
+
+def _goal(space: MotionSpace, pose: tuple[float, ...]) -> Placement:
+    state = space.from_poses(np.asarray([pose]))[0]
+    quat = from_matrix(space.rotation(state))
+    return Placement(tuple(state[:3]), tuple(float(v) for v in quat))  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("goal", [(0.0, 0.0, -300.0, 0.0, 0.0), (0.0, 250.0, 40.0, np.pi / 2, 0.0)])
-def test_a_goal_in_the_floor_is_refused(goal: tuple[float, float, float, float, float]) -> None:
+def test_a_goal_in_the_floor_is_refused(sm465: Assembly, sm465_space: MotionSpace,
+                                        goal: tuple[float, ...]) -> None:
+    problem = replace(sm465, goal=_goal(sm465_space, goal))
     with pytest.raises(PoseInCollisionError, match="floor"):
-        plan_removal(RemovalProblem(default_start(), goal), seed=1)
+        plan_removal(problem, sm465_space, 1, SOURCE)
 
 
-def test_a_goal_outside_the_working_volume_is_refused() -> None:
+def test_a_goal_outside_the_working_volume_is_refused(sm465: Assembly, sm465_space: MotionSpace) -> None:
+    problem = replace(sm465, goal=_goal(sm465_space, (0.0, 0.0, 5000.0, 0.0, 0.0)))
     with pytest.raises(InputError, match="outside the working volume"):
-        plan_removal(RemovalProblem(default_start(), (0.0, 0.0, 5000.0, 0.0, 0.0)), seed=1)
+        plan_removal(problem, sm465_space, 1, SOURCE)
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
-def test_a_path_at_the_largest_resolution_is_clean_in_mujoco(model: mujoco.MjModel, seed: int) -> None:
-    resolution = max_resolution(Transmission())
+def test_a_path_at_the_largest_resolution_is_clean_in_mujoco(model: mujoco.MjModel, sm465: Assembly,
+                                                             sm465_space: MotionSpace, seed: int) -> None:
+    resolution = max_resolution(sm465.moving)
     settings = PlanSettings(collision=CollisionSettings(resolution=resolution))
-    outcome = plan_removal(RemovalProblem(default_start(), default_goal()), seed, settings)
-    report = verify_path(outcome.path, model=model)
+    outcome = plan_removal(sm465, sm465_space, seed, SOURCE, settings)
+    report = verify_path(outcome.path, sm465_space, model=model)
     assert report.ok, report.failure_message()
     assert report.min_clearance > 0.9  # the planner's 1 mm margin, less MuJoCo's polygon slack

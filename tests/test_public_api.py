@@ -6,9 +6,11 @@ import importlib
 
 import pytest
 
-MODULES = ["treemission.assemblies.sm465.geometry", "treemission.planner", "treemission.path", "treemission.mjcf",
-           "treemission.render", "treemission.figures", "treemission.replay", "treemission.outputs",
-           "treemission.limits"]
+MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemission.assemblies.sm465.geometry",
+           "treemission.assembly.source", "treemission.space", "treemission.space.rotations", "treemission.collision",
+           "treemission.collision.containment", "treemission.planner", "treemission.path", "treemission.mjcf",
+           "treemission.render", "treemission.figures", "treemission.verify", "treemission.outputs",
+           "treemission.limits", "treemission.problem"]
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -5,18 +5,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import InputError
-from ..pose import W_ROT
 
 RGB = tuple[float, float, float]
+
+MESHES = ("visual", "collision")
+"""Which mesh of a part the scene figures draw."""
 
 
 @dataclass(frozen=True)
 class Palette:
-    """Colours (RGB in 0..1) of the figures."""
+    """Colours (RGB in 0..1) of what is not a part (parts have their own ``rgba``)."""
 
-    case: RGB = (0.25, 0.45, 0.85)
-    countershaft: RGB = (1.0, 0.55, 0.1)
-    mainshaft: RGB = (0.85, 0.1, 0.1)
     start: RGB = (0.1, 0.7, 0.2)
     goal: RGB = (0.9, 0.05, 0.05)
     third: RGB = (0.95, 0.75, 0.05)
@@ -34,21 +33,27 @@ class FigureSettings:
 
     ``dpi`` and ``panel_inches`` fix the pixel size: each figure is a fixed number of
     panels wide and high (its module's ``PANELS``), a panel being ``panel_inches``
-    square, so a figure is ``PANELS * panel_inches * dpi`` pixels. ``display_segments``
-    is the polygon count of circles in the display meshes (decimated; the models figure
-    shows the real planning mesh). ``w_rot`` (mm/rad) is the metric weight used to place
-    poses along a path by arc length. Alphas are the opacities of the see-through bodies.
+    square, so a figure is ``PANELS * panel_inches * dpi`` pixels. ``mesh``: the scenes
+    show each part's ``"visual"`` mesh (its collision mesh where it has none) or its
+    ``"collision"`` mesh. ``max_faces``: a part's mesh with more triangles is drawn
+    decimated to at most that many (matplotlib sorts every triangle in Python), the
+    models figure allows four times as many. Static parts are drawn see-through: their
+    colour's alpha times ``static_alpha`` (times ``faint_alpha`` in the diagram figures
+    that put them in the background); see-through parts (alpha below 1) are outlined by
+    the creases of their collision mesh, edges where faces meet at more than
+    ``crease_deg``, drawn at ``edge_alpha``. ``ambient``: the darkest a face gets from
+    the light. ``elev_deg``/``azim_deg``: the 3-D view.
     """
 
     dpi: int = 120
     panel_inches: float = 4.0
-    display_segments: int = 32
-    case_alpha: float = 0.12
-    countershaft_alpha: float = 0.35
-    context_alpha: float = 0.06
+    mesh: str = "visual"
+    max_faces: int = 6000
+    static_alpha: float = 0.35
+    faint_alpha: float = 0.15
     edge_alpha: float = 0.45
+    crease_deg: float = 30.0
     ambient: float = 0.35
-    w_rot: float = W_ROT
     elev_deg: float = 18.0
     azim_deg: float = -70.0
     palette: Palette = Palette()
@@ -57,8 +62,12 @@ class FigureSettings:
         if self.dpi < 20 or self.panel_inches <= 0:
             raise InputError(f"dpi must be >= 20 and panel_inches > 0, got dpi {self.dpi}, "
                              f"panel_inches {self.panel_inches}")
-        if self.display_segments < 6:
-            raise InputError(f"display_segments must be >= 6, got {self.display_segments}")
-        alphas = (self.case_alpha, self.countershaft_alpha, self.context_alpha, self.edge_alpha)
+        if self.mesh not in MESHES:
+            raise InputError(f"mesh must be one of {', '.join(MESHES)}, got {self.mesh!r}")
+        if not isinstance(self.max_faces, int) or self.max_faces < 100:
+            raise InputError(f"max_faces must be an integer >= 100, got {self.max_faces!r}")
+        if not 0.0 < self.crease_deg < 180.0:
+            raise InputError(f"crease_deg must lie between 0 and 180, got {self.crease_deg}")
+        alphas = (self.static_alpha, self.faint_alpha, self.edge_alpha)
         if not all(0.0 <= a <= 1.0 for a in (*alphas, self.ambient)):
             raise InputError("alphas and ambient must lie in [0, 1]")

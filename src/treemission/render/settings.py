@@ -35,24 +35,24 @@ class RenderSettings:
 
     ``width``/``height``: pixels, even (H.264 yuv420p halves the chroma planes).
     ``fps``: frames per second of the video, 1 to :data:`treemission.limits.MAX_FPS`.
-    ``camera``: name of a camera in the model.
-    ``speed``: mm/s of the fastest-moving shaft point (position change plus reach times
-    axis turn, the bound of :func:`treemission.path.sweep_bound`), so turns count too;
-    120 mm/s makes 6.5-9 s of motion of the planner's smoothed paths (780-1060 mm).
+    ``camera``: name of a camera in the model (the assembly's cameras); None films with
+    the model's first camera, or a free camera framing the model if it has none.
+    ``speed``: mm/s of the fastest-moving point of the part (travel of its frame origin
+    plus its reach times its turn, the bound of :func:`treemission.space.sweep_bound`),
+    so turns take time too.
     ``hold_seconds``: still frames at the start and at the end. ``crf``: libx264
     constant rate factor, 0 (lossless) .. 51 (worst); 18-23 looks good.
-    ``path_width_px``/``path_rgba``: the line drawn along the path of the shaft axis
-    midpoint (pixels wide, RGBA in [0, 1]).
+    ``path_width_px``/``path_rgba``: the line drawn along the path of the part frame's
+    origin (pixels wide, RGBA in [0, 1]).
     ``shadows``/``reflections``: MuJoCo's shadow-map and floor-mirror passes. Each
     redraws the scene; on a software renderer (llvmpipe) shadows halve the frame rate
-    and reflections cost another fifth, for effects barely visible in this scene, so
-    both are off by default.
+    and reflections cost another fifth, so both are off by default.
     """
 
     width: int = 1280
     height: int = 720
     fps: int = 30
-    camera: str = "overview"
+    camera: str | None = None
     speed: float = 120.0
     hold_seconds: float = 1.0
     crf: int = 20
@@ -75,7 +75,7 @@ class RenderSettings:
         for name in ("shadows", "reflections"):
             if not isinstance(getattr(self, name), bool):
                 raise InputError(f"render {name} must be True or False, got {getattr(self, name)!r}")
-        if not isinstance(self.camera, str) or not self.camera:
+        if self.camera is not None and (not isinstance(self.camera, str) or not self.camera):
             raise InputError(f"render camera must be a camera name, got {self.camera!r}")
         rgba = tuple(self.path_rgba)
         if len(rgba) != 4 or not all(isinstance(c, int | float) and 0 <= c <= 1 for c in rgba):
@@ -88,7 +88,7 @@ class RenderSettings:
 
     @property
     def step_mm(self) -> float:
-        """Largest shaft-point travel between consecutive frames, mm."""
+        """Largest travel of any point of the part between consecutive frames, mm."""
         return self.speed / self.fps
 
 

@@ -13,24 +13,24 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from ..assembly.record import Assembly
 from ..errors import InputError, RenderBackendError
 from ..limits import MAX_RENDER_FRAMES, count_text
-from ..mjcf import body_reach_mm, build_model
 from ..path import PathFile
-from ..pose import to_axis_form
+from ..space import MotionSpace
+from ..space.base import Array
 from .encode import Frame, mp4_writer, write_png
 from .scene import (
     PATH_LINE_SEGMENTS,
-    SHAFT_BODY,
+    Camera,
     add_polyline,
-    camera_id,
     check_image_size,
     decimate_polyline,
-    free_joint_qpos,
-    free_joint_qposadr,
+    moving_body,
+    resolve_camera,
 )
 from .settings import RenderResult, RenderSettings
-from .trajectory import constant_speed_states, frame_schedule, motion_frame_count, shaft_frames
+from .trajectory import constant_speed_states, display_qpos, frame_schedule, motion_frame_count
 
 Progress = Callable[[int, int], None]
 """Called as progress(frames_done, frames_total) after each frame."""
@@ -45,17 +45,28 @@ def still_path(out_mp4: Path) -> Path:
     return out_mp4.with_name(f"{out_mp4.stem}_still.png")
 
 
-def video_frames(path: PathFile, settings: RenderSettings, reach_mm: float) -> int:
-    """Frames of the video of ``path``: the motion at ``settings.step_mm`` per frame plus
-    the held frames at both ends, computed without making them (``hold_frames`` is an exact
-    Python int for any finite ``hold_seconds``)."""
-    return motion_frame_count(path.smoothed, settings.step_mm, reach_mm) + 2 * settings.hold_frames
+def path_states(path: PathFile, space: MotionSpace) -> Array:
+    """The smoothed path's waypoints as states (k, dim) of ``space``; InputError if the
+    path was planned in another space."""
+    if path.space != space.name:
+        raise InputError(f"the path is a {path.space} path but the part moves in {space.name}; "
+                         "render it with the space it was planned in")
+    return space.from_poses(np.asarray(path.smoothed, dtype=np.float64))
 
 
-def check_frame_budget(path: PathFile, settings: RenderSettings, reach_mm: float,
+def video_frames(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float) -> int:
+    """Frames of the video of ``path``: the motion at ``settings.step_mm`` per frame (of a
+    part that reaches ``reach_mm`` from its frame origin) plus the held frames at both
+    ends, computed without making them (``hold_frames`` is an exact Python int for any
+    finite ``hold_seconds``)."""
+    states = path_states(path, space)
+    return motion_frame_count(space, states, settings.step_mm, reach_mm) + 2 * settings.hold_frames
+
+
+def check_frame_budget(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float,
                        budget: int = MAX_RENDER_FRAMES) -> int:
     """:func:`video_frames`; :class:`InputError` with the numbers when over ``budget``."""
-    frames = video_frames(path, settings, reach_mm)
+    frames = video_frames(path, space, settings, reach_mm)
     if frames > budget:
         raise InputError(f"the video of this path takes {count_text(frames)} frames at {settings.fps} frames/s and "
                          f"{settings.speed:g} mm/s, more than the budget of {budget} frames")
@@ -79,15 +90,15 @@ def _scene_option() -> mujoco.MjvOption:
 
 
 class _FrameSource:
-    """Renders the shaft at a given qpos, with the path line drawn in."""
+    """Renders the moving body at a given qpos, with the path line drawn in."""
 
-    def __init__(self, renderer: mujoco.Renderer, settings: RenderSettings,
+    def __init__(self, renderer: mujoco.Renderer, settings: RenderSettings, camera: Camera,
                  qposadr: int, line_mm: np.ndarray) -> None:
         self._renderer, self._settings = renderer, settings
         self._model = renderer.model
         self._data = mujoco.MjData(self._model)
         self._adr, self._line = qposadr, line_mm
-        self._camera = camera_id(self._model, settings.camera)
+        self._camera = camera
         self._option = _scene_option()
         flags = renderer.scene.flags  # kept by update_scene
         flags[mujoco.mjtRndFlag.mjRND_SHADOW] = settings.shadows
@@ -126,39 +137,46 @@ def _encode(source: _FrameSource, qpos: np.ndarray, schedule: np.ndarray,
 
 def render_video(
     path: PathFile,
+    assembly: Assembly,
+    space: MotionSpace,
     out_mp4: Path,
     settings: RenderSettings | None = None,
     model: mujoco.MjModel | None = None,
     progress: Progress | None = None,
 ) -> RenderResult:
-    """Render the smoothed path of ``path`` to an H.264 MP4 at ``out_mp4``.
+    """Render the smoothed path of ``path`` (planned in ``space`` for ``assembly``) to an
+    H.264 MP4 at ``out_mp4``.
 
-    The mainshaft body moves along the path at ``settings.speed`` (mm/s of the
-    fastest shaft point), held still for ``settings.hold_seconds`` at both ends; the
-    trajectory of its axis midpoint is drawn as a line. ``model`` defaults to
-    :func:`treemission.mjcf.build_model`. Also writes the middle frame as a PNG
-    (:func:`still_path`). Raises InputError for a camera the model lacks or a size
-    beyond its offscreen buffer or a video of more than ``MAX_RENDER_FRAMES`` frames
-    (checked before anything is allocated), RenderBackendError if no GL context can be
-    made. The path line is drawn from at most ``PATH_LINE_SEGMENTS`` segments, so a path
-    of any number of waypoints renders.
+    The moving part's body moves along the path at ``settings.speed`` (mm/s of its
+    fastest point, with the reach of the body's geoms in the model), held still for
+    ``settings.hold_seconds`` at both ends; the trajectory of its frame origin is drawn
+    as a line. Orientations are ``space.display_rotations``. ``model`` defaults to
+    :func:`treemission.mjcf.build_model` of ``assembly``. Also writes the middle frame
+    as a PNG (:func:`still_path`). Raises InputError for a path of another space, a
+    camera the model lacks, a size beyond its offscreen buffer or a video of more than
+    ``MAX_RENDER_FRAMES`` frames (checked before anything is allocated),
+    RenderBackendError if no GL context can be made. The path line is drawn from at
+    most ``PATH_LINE_SEGMENTS`` segments, so a path of any number of waypoints renders.
     """
     settings = RenderSettings() if settings is None else settings
-    model = build_model() if model is None else model
+    waypoints = path_states(path, space)
+    if model is None:
+        from ..mjcf import build_model
+
+        model = build_model(assembly)
     check_image_size(model, settings.width, settings.height)
-    camera_id(model, settings.camera)
-    adr = free_joint_qposadr(model)
-    reach = body_reach_mm(model, SHAFT_BODY)
-    check_frame_budget(path, settings, reach)
-    states = constant_speed_states(path.smoothed, settings.step_mm, reach)
-    qpos = free_joint_qpos(*shaft_frames(states))
+    camera = resolve_camera(model, settings.camera)
+    adr, reach = moving_body(model, assembly.moving.name)
+    check_frame_budget(path, space, settings, reach)
+    states = constant_speed_states(space, waypoints, settings.step_mm, reach)
+    qpos = display_qpos(space, states)
     schedule = frame_schedule(len(qpos), settings.hold_frames)
-    line = decimate_polyline(to_axis_form(path.smoothed)[:, :3], PATH_LINE_SEGMENTS)
+    line = decimate_polyline(waypoints[:, :3], PATH_LINE_SEGMENTS)
     out_mp4, still = Path(out_mp4), still_path(out_mp4)
     started = time.perf_counter()
     renderer = _open_renderer(model, settings)
     try:
-        source = _FrameSource(renderer, settings, adr, line)
+        source = _FrameSource(renderer, settings, camera, adr, line)
         with mp4_writer(out_mp4, settings.fps, settings.crf) as append:
             middle = _encode(source, qpos, schedule, append, progress)
             write_png(middle, still)  # before the MP4 appears under its name

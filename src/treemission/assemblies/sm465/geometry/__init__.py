@@ -8,7 +8,7 @@ from functools import cached_property
 import numpy as np
 import trimesh
 
-from .case import PLATE_LABELS, ConvexPiece, case_mesh, case_pieces, plate_boxes
+from .case import PLATE_LABELS, ConvexPiece, case_mesh, case_pieces, lid_opening, plate_boxes
 from .floor import FLOOR_DEPTH, FLOOR_HALF_EXTENT, floor_slab
 from .shafts import detailed_shaft, planning_shaft
 from .spec import (
@@ -40,6 +40,7 @@ __all__ = [
     "case_pieces",
     "detailed_shaft",
     "floor_slab",
+    "lid_opening",
     "planning_shaft",
     "plate_boxes",
 ]

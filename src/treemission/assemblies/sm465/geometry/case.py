@@ -1,11 +1,11 @@
-"""The open-top case: as one boolean-built mesh, and as disjoint convex pieces.
+"""The case: as one boolean-built mesh, and as disjoint convex pieces.
 
 :func:`case_mesh` builds the five plates and cuts the bearing holes (inscribed
-polygons) and the PTO windows with manifold3d; FCL collides against it.
-:func:`case_pieces` splits the same solid into convex pieces built from the same
-parameters (a fan of prisms around each inscribed hole polygon, plus boxes), for
-physics engines that collide meshes as convex hulls. The two describe one solid;
-the tests compare them. All lengths mm, world frame.
+polygons) and the PTO windows with manifold3d, and adds the lid with its opening when
+the case has one; FCL collides against it. :func:`case_pieces` splits the same solid
+into convex pieces built from the same parameters (a fan of prisms around each
+inscribed hole polygon, plus boxes), for physics engines that collide meshes as convex
+hulls. The two describe one solid; the tests compare them. All lengths mm, world frame.
 """
 
 from __future__ import annotations
@@ -44,19 +44,51 @@ PLATE_LABELS = {
     "end_nx": "end wall -x",
     "side_ny": "side wall -y",
     "side_py": "side wall +y",
+    "lid": "lid",
 }
 """Readable names of the plates, keyed as in :func:`plate_boxes`."""
 
 
 def plate_boxes(c: CaseSpec) -> dict[str, Box3]:
-    """The five plates as ``(lo, hi)`` boxes (mm), before any holes are cut."""
+    """The five plates, and the lid when the case has one, as ``(lo, hi)`` boxes (mm),
+    before any holes are cut."""
     ix, ox, iy, oy = c.inner_half_x, c.outer_half_x, c.inner_half_y, c.half_y
-    return {
+    boxes = {
         "base": ((-ix, -oy, c.bottom), (ix, oy, c.base_top)),
         "end_px": ((ix, -oy, c.bottom), (ox, oy, c.top)),
         "end_nx": ((-ox, -oy, c.bottom), (-ix, oy, c.top)),
         "side_ny": ((-ix, -oy, c.base_top), (ix, -iy, c.top)),
         "side_py": ((-ix, iy, c.base_top), (ix, oy, c.top)),
+    }
+    if c.lid:
+        boxes["lid"] = ((-ox, -oy, c.top), (ox, oy, c.lid_top))
+    return boxes
+
+
+def lid_opening(c: CaseSpec) -> Box3:
+    """The lid's centred rectangular opening as a ``(lo, hi)`` box through the lid (mm).
+
+    Raises :class:`InputError` when the case has no lid, or when the opening does not
+    leave a rim of lid on every side."""
+    if not c.lid:
+        raise InputError("the case has no lid")
+    ax, ay = c.lid_opening[0] / 2.0, c.lid_opening[1] / 2.0
+    if not (0 < ax < c.outer_half_x and 0 < ay < c.half_y and c.lid_thickness > 0):
+        raise InputError(f"the lid opening {c.lid_opening[0]:g} x {c.lid_opening[1]:g} mm must fit inside the "
+                         f"{2 * c.outer_half_x:g} x {2 * c.half_y:g} mm lid, and the lid needs a thickness above 0")
+    return ((-ax, -ay, c.top), (ax, ay, c.lid_top))
+
+
+def _lid_frame(c: CaseSpec) -> dict[str, Box3]:
+    """The lid minus its opening as four disjoint boxes: the ends in x, as wide as the
+    lid, and the two strips between them beside the opening."""
+    (x0, y0, z0), (x1, y1, z1) = plate_boxes(c)["lid"]
+    (ax0, ay0, _), (ax1, ay1, _) = lid_opening(c)
+    return {
+        "nx": ((x0, y0, z0), (ax0, y1, z1)),
+        "px": ((ax1, y0, z0), (x1, y1, z1)),
+        "ny": ((ax0, y0, z0), (ax1, ay0, z1)),
+        "py": ((ax0, ay1, z0), (ax1, y1, z1)),
     }
 
 
@@ -67,8 +99,9 @@ def _hole_polygon(c: CaseSpec, tess: Tessellation, z_centre: float) -> Array:
 
 
 def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
-    """The case as one watertight mesh: plates minus bearing holes minus PTO windows."""
-    plates = union([box(lo, hi) for lo, hi in plate_boxes(c).values()])
+    """The case as one watertight mesh: plates minus bearing holes minus PTO windows,
+    plus the lid minus its opening when the case has one."""
+    plates = union([box(lo, hi) for key, (lo, hi) in plate_boxes(c).items() if key != "lid"])
     ox = c.outer_half_x + 1.0
     cutters = []
     for zc in c.bearing_centres_z:
@@ -79,7 +112,14 @@ def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
     wy = c.half_y + 1.0  # one window cutter goes through both side walls
     (x0, x1), (z0, z1) = c.pto_x, c.pto_z
     cutters.append(box((x0, -wy, z0), (x1, wy, z1)))
-    return to_trimesh(plates - union(cutters))
+    solid = plates - union(cutters)
+    if c.lid:
+        # the lid is cut on its own, so an opening wider than the interior leaves the
+        # walls below it whole
+        (lx0, ly0, lz0), (lx1, ly1, lz1) = lid_opening(c)
+        opening = box((lx0, ly0, lz0 - 1.0), (lx1, ly1, lz1 + 1.0))
+        solid = solid + (box(*plate_boxes(c)["lid"]) - opening)
+    return to_trimesh(solid)
 
 
 # Row-major 3x4 affine: world = M @ [u, v, w, 1]; sends local (u, v, w) to (w, u, v).
@@ -176,4 +216,6 @@ def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
             "lintel": ((wx0, y0, wz1), (wx1, y1, z1)),
         }
         pieces += [ConvexPiece(f"{wall}_{k}", _box_mesh(*b), True) for k, b in frame.items()]
+    if c.lid:
+        pieces += [ConvexPiece(f"lid_{k}", _box_mesh(*b), True) for k, b in _lid_frame(c).items()]
     return pieces

@@ -97,8 +97,10 @@ COUNTERSHAFT = ShaftSpec(
 
 @dataclass(frozen=True)
 class CaseSpec:
-    """The open-top case: base plate, two end walls with bearing holes, two side walls
-    with PTO windows. Lengths in mm."""
+    """The case: base plate, two end walls with bearing holes, two side walls with PTO
+    windows, open at the top unless ``lid``: then a plate ``lid_thickness`` thick lies on
+    the walls, as long and wide as the case, with a centred rectangular opening
+    ``lid_opening`` (x, y) wide. Lengths in mm."""
 
     wall: float = 25.0
     inner_length: float = 280.0
@@ -110,6 +112,9 @@ class CaseSpec:
     counter_bearing_height: float = 100.0
     pto_x: tuple[float, float] = (-119.0, -21.0)
     pto_z: tuple[float, float] = (35.0, 170.0)
+    lid: bool = False
+    lid_thickness: float = 25.0
+    lid_opening: tuple[float, float] = (200.0, 150.0)
 
     @property
     def base_top(self) -> float:
@@ -145,6 +150,11 @@ class CaseSpec:
     def top(self) -> float:
         """z of the top edge of the walls (312.5)."""
         return self.base_top + self.wall_height
+
+    @property
+    def lid_top(self) -> float:
+        """z of the case's highest face: the top of the lid, or of the walls without one."""
+        return self.top + self.lid_thickness if self.lid else self.top
 
     @property
     def main_bearing_z(self) -> float:
