@@ -42,7 +42,13 @@ def test_assembled_pose_touches_and_lifted_pose_is_free(checker: AssemblyChecker
 
 
 def test_contact_vanishes_between_8_and_8_5_mm_of_lift(checker: AssemblyChecker) -> None:
-    assert not checker.is_free(lifted(8.0))
+    """Lifted, the meshing gears clear at once, but at the shared face plane x = 6 the
+    2nd gear (r 53) and the counter 3rd gear (r 70) overlap radially up to 8 mm of lift:
+    there they only touch face to face, so the verdict is tested with the shaft shifted
+    0.05 mm into the counter gear."""
+    assert not checker.is_free(lifted(-0.5))  # the meshing gears overlap
+    assert not checker.is_free(q(79.95, 0.0, 227.5 + 7.9, np.pi / 2, 0.0))
+    assert checker.is_free(q(79.95, 0.0, 227.5 + 8.5, np.pi / 2, 0.0))
     assert checker.is_free(lifted(8.5))
 
 
@@ -92,12 +98,13 @@ def test_motion_check_catches_a_graze_between_its_samples() -> None:
 
 def test_a_motion_from_a_colliding_state_is_refused(checker: AssemblyChecker) -> None:
     """A motion may start anywhere (smoothing cuts segments at arbitrary points), so
-    the first state is certified too: here it collides and the rest is free."""
-    a, b = lifted(8.0), lifted(20.0)
+    the first state is certified too: here only the first state collides (its 2nd gear
+    0.05 mm into the counter 3rd gear) and the shaft slides out along its axis."""
+    a, b = q(79.95, 0.0, 235.4, np.pi / 2, 0.0), q(85.0, 0.0, 235.4, np.pi / 2, 0.0)
     assert not checker.is_free(a)
-    assert checker.is_valid(lifted(10.0)) and checker.is_valid(b)
+    assert checker.is_valid(b)
     assert not checker.is_motion_valid(a, b)
-    assert checker.is_motion_valid(lifted(10.0), b)
+    assert checker.is_motion_valid(SPACE.interpolate(a, b, 0.5), b)
 
 
 def test_sample_count_bounds_point_displacement(checker: AssemblyChecker) -> None:

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import trimesh
 
+from treemission.assembly.record import Assembly
 from treemission.collision.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
-from treemission.assemblies.sm465.geometry import Transmission, planning_shaft
 
 
 def _box(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
@@ -29,9 +29,16 @@ def _fcl_crosses(a: trimesh.Trimesh, b: trimesh.Trimesh) -> bool:
     return bool(fcl.collide(_bvh(a), _bvh(b), fcl.CollisionRequest(), fcl.CollisionResult()))
 
 
+def _mesh(assembly: Assembly, which: str) -> trimesh.Trimesh:
+    """The collision mesh (part frame) of the assembly's part named ``which``."""
+    if which == assembly.moving.name:
+        return assembly.moving.collision
+    return next(p.collision for p in assembly.static if p.name == which)
+
+
 @pytest.mark.parametrize("which", ["case", "mainshaft", "countershaft"])
-def test_point_in_solid_agrees_with_trimesh(which: str) -> None:
-    mesh = getattr(Transmission(), which)
+def test_point_in_solid_agrees_with_trimesh(sm465: Assembly, which: str) -> None:
+    mesh = _mesh(sm465, which)
     inside = SolidInterior(mesh)
     rng = np.random.default_rng(7)
     lo, hi = mesh.bounds
@@ -54,11 +61,11 @@ def test_points_on_axis_aligned_faces_and_edges() -> None:
     assert not inside.contains(np.array([11.0, 5.0, 5.0]))
 
 
-def test_a_thin_plate_inside_a_grown_shaft_is_nested() -> None:
+def test_a_thin_plate_inside_a_grown_shaft_is_nested(sm465: Assembly) -> None:
     """A 2 mm plate in the 18 mm margin of a grown shaft: no surfaces cross, yet the
     solids overlap."""
-    tr = Transmission()
-    grown = planning_shaft(tr.spec.mainshaft, tr.spec.tessellation, 18.0)
+    assert sm465.moving.grow is not None
+    grown = sm465.moving.grow(18.0)
     plate = _box((-5, 20, -150), (5, 22, -140))  # beside the bare core (r 18), under the margin (r 36)
     assert not _fcl_crosses(grown, plate)
     test = NestingTest(Solid(grown), Solid(plate))
@@ -66,11 +73,11 @@ def test_a_thin_plate_inside_a_grown_shaft_is_nested() -> None:
     assert not test.nested(np.eye(3), np.array([0.0, 200.0, 0.0]))  # moved away: apart
 
 
-def test_a_shaft_inside_a_thick_block_is_nested() -> None:
-    tr = Transmission()
+def test_a_shaft_inside_a_thick_block_is_nested(sm465: Assembly) -> None:
+    shaft = sm465.moving.collision
     block = _box((-500, -500, -500), (500, 500, 500))
-    test = NestingTest(Solid(tr.mainshaft), Solid(block))
-    assert not _fcl_crosses(tr.mainshaft, block)
+    test = NestingTest(Solid(shaft), Solid(block))
+    assert not _fcl_crosses(shaft, block)
     assert test.nested(np.eye(3), np.zeros(3))
     turned = trimesh.transformations.rotation_matrix(1.0, (1, 1, 0))[:3, :3]
     assert test.nested(turned, np.array([100.0, -50.0, 30.0]))

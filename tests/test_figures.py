@@ -1,4 +1,5 @@
-"""The report figures: real matplotlib PNGs from a small hand-made path and trees."""
+"""The report figures: real matplotlib PNGs of the SM-465 (the sample path, a small hand-made
+path, random trees) and of a small SE(3) assembly built in the tests."""
 
 from __future__ import annotations
 
@@ -14,6 +15,8 @@ import pytest
 from matplotlib.image import imread
 
 import treemission.figures as figures
+from treemission.assembly.record import Assembly
+from treemission.assembly.source import AssemblySource
 from treemission.errors import InputError
 from treemission.figures import FigureSettings, draw_figures, draw_overview
 from treemission.figures import models as models_fig
@@ -21,14 +24,13 @@ from treemission.figures import overview as overview_fig
 from treemission.figures import path_figure as path_fig
 from treemission.figures import sequence as sequence_fig
 from treemission.figures import trees as trees_fig
-from treemission.figures.along import states_at_fractions
+from treemission.figures.along import along_path, states_at_fractions
 from treemission.figures.canvas import new_figure, pixel_size, save_png
-from treemission.figures.display import display_models, shaft_at
-from treemission.figures.scene import lambert
+from treemission.figures.display import display_models, part_at
+from treemission.figures.scene import lambert, reduce_faces
 from treemission.figures.trees import tree_edges
-from treemission.assemblies.sm465.geometry import Transmission
-from treemission.path import PathFile
-from treemission.pose import to_axis_form
+from treemission.path import PathFile, load_path
+from treemission.space import MotionSpace, R3S2Space, SE3Space, SpaceSettings, space_for
 
 H = math.pi / 2
 START = (80.0, 0.0, 237.5, H, 0.0)
@@ -38,32 +40,40 @@ RAW = np.array([START, (60.0, 0.0, 260.0, H, 0.0), (40.0, 10.0, 320.0, 1.2, 0.1)
 SMOOTHED = RAW[[0, 2, 5]]
 SETTINGS = FigureSettings(dpi=45, panel_inches=3.0)
 MODULES = {m.FILENAME: m for m in (overview_fig, models_fig, path_fig, trees_fig, sequence_fig)}
+SAMPLE = Path(__file__).parents[1] / "renders" / "sample_path.json"
 
 
 def _path() -> PathFile:
     return PathFile(seed=7, start=START, goal=GOAL, raw=RAW.copy(), smoothed=SMOOTHED.copy())
 
 
-def _tree(root: tuple[float, ...], n: int,
+def _tree(space: MotionSpace, root: np.ndarray, n: int, spread: float,
           rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """A random tree of n nodes around ``root``: each node hangs off an earlier one."""
-    nodes = np.repeat(to_axis_form(root)[None, :], n, axis=0)
-    nodes[1:, :3] += rng.normal(0.0, 60.0, (n - 1, 3))
+    """A random tree of n states around ``root``: each node hangs off an earlier one."""
+    nodes = np.repeat(np.asarray(root, dtype=float)[None, :], n, axis=0)
+    nodes[1:, :3] += rng.normal(0.0, spread, (n - 1, 3))
     parents = np.array([-1, *(rng.integers(0, k) for k in range(1, n))])
     return nodes, parents
 
 
-@pytest.fixture(scope="module")
-def transmission() -> Transmission:
-    return Transmission()
+def _metric_space(w_rot: float) -> R3S2Space:
+    """An R3xS2 space whose metric weighs a turn by ``w_rot`` mm/rad."""
+    return R3S2Space(SpaceSettings((-500.0,) * 3, (500.0,) * 3, 20.0, 0.15, w_rot), reach=170.0)
 
 
 @pytest.fixture(scope="module")
-def drawn(tmp_path_factory: pytest.TempPathFactory, transmission: Transmission) -> list[Path]:
+def sample() -> PathFile:
+    return load_path(SAMPLE)
+
+
+@pytest.fixture(scope="module")
+def drawn(tmp_path_factory: pytest.TempPathFactory, sm465: Assembly, sm465_space: MotionSpace,
+          sample: PathFile) -> list[Path]:
     rng = np.random.default_rng(3)
-    trees = (_tree(START, 15, rng), _tree(GOAL, 40, rng))
+    ends = sm465_space.from_poses(np.array([sample.start, sample.goal]))
+    trees = (_tree(sm465_space, ends[0], 15, 60.0, rng), _tree(sm465_space, ends[1], 40, 60.0, rng))
     out = tmp_path_factory.mktemp("figs")
-    return draw_figures(out, _path(), transmission, trees, SETTINGS)
+    return draw_figures(sm465, sm465_space, sample, out, trees, SETTINGS)
 
 
 def _rgb(png: Path) -> np.ndarray:
@@ -103,74 +113,130 @@ def test_overview_shows_green_start_below_red_goal(drawn: list[Path]) -> None:
     green, red = _mask(rgb, "green"), _mask(rgb, "red")
     assert green.mean() > 0.005 and red.mean() > 0.005
     # The start lies in the case (z 237.5), the goal stands above it (z 500): the green
-    # shaft's pixels sit lower in the picture than the red one's (rows grow downwards).
+    # part's pixels sit lower in the picture than the red one's (rows grow downwards).
     rows = np.arange(rgb.shape[0])[:, None]
     assert (rows * green).sum() / green.sum() > (rows * red).sum() / red.sum() + 20
 
 
-def test_overview_red_comes_from_the_goal_pose(tmp_path: Path,
-                                               transmission: Transmission) -> None:
-    """Recolour the goal pose blue and the red pixels go: they are the goal shaft."""
+def test_overview_red_comes_from_the_goal_pose(tmp_path: Path, sm465: Assembly,
+                                               sm465_space: MotionSpace) -> None:
+    """Recolour the goal pose blue and the red pixels go: they are the part at the goal."""
     path = _path()
-    png = draw_overview(tmp_path, path, transmission, SETTINGS)
+    png = draw_overview(sm465, sm465_space, path, tmp_path, SETTINGS)
     assert _mask(_rgb(png), "red").mean() > 0.005
     blue_goal = FigureSettings(dpi=SETTINGS.dpi, panel_inches=SETTINGS.panel_inches,
                                palette=figures.Palette(goal=(0.2, 0.2, 0.9)))
-    png = draw_overview(tmp_path, path, transmission, blue_goal)
+    png = draw_overview(sm465, sm465_space, path, tmp_path, blue_goal)
     assert _mask(_rgb(png), "red").mean() < 0.0005
 
 
-def test_without_trees_the_trees_figure_is_skipped(tmp_path: Path,
-                                                   transmission: Transmission) -> None:
-    written = draw_figures(tmp_path, _path(), transmission, None, SETTINGS)
+def test_without_trees_the_trees_figure_is_skipped(tmp_path: Path, sm465: Assembly,
+                                                   sm465_space: MotionSpace) -> None:
+    written = draw_figures(sm465, sm465_space, _path(), tmp_path, None, SETTINGS)
     assert [p.name for p in written] == ["overview.png", "models.png", "path.png", "sequence.png"]
     assert not (tmp_path / "trees.png").exists()
 
 
-def test_out_dir_that_is_a_file_is_an_input_error(tmp_path: Path) -> None:
+def test_out_dir_that_is_a_file_is_an_input_error(tmp_path: Path, sm465: Assembly,
+                                                  sm465_space: MotionSpace) -> None:
     target = tmp_path / "not_a_dir"
     target.write_text("x")
     with pytest.raises(InputError, match="not a directory"):
-        draw_figures(target, _path(), settings=SETTINGS)
+        draw_figures(sm465, sm465_space, _path(), target, settings=SETTINGS)
+
+
+def test_a_path_of_another_space_is_an_input_error(tmp_path: Path, sm465: Assembly) -> None:
+    with pytest.raises(InputError, match="R3xS2 path but the part moves in SE3"):
+        draw_figures(sm465, space_for(sm465, kind="SE3"), _path(), tmp_path, settings=SETTINGS)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_states_at_fractions_follow_arc_length_in_the_metric() -> None:
     # Segment 1: 100 mm of pure translation; segment 2: a quarter turn = 165 * pi/2 mm.
-    poses = np.array([(0.0, 0.0, 0.0, H, 0.0), (100.0, 0.0, 0.0, H, 0.0),
-                      (100.0, 0.0, 0.0, 0.0, 0.0)])
+    space = _metric_space(165.0)
+    poses = space.from_poses(np.array([(0.0, 0.0, 0.0, H, 0.0), (100.0, 0.0, 0.0, H, 0.0),
+                                       (100.0, 0.0, 0.0, 0.0, 0.0)]))
     turn = 165.0 * H
     total = 100.0 + turn
-    q = states_at_fractions(poses, [0.0, 50.0 / total, (100.0 + turn / 3) / total, 1.0], 165.0)
-    np.testing.assert_allclose(q[0], to_axis_form(poses[0]), atol=1e-12)
+    along = along_path(space, poses, [0.0, 50.0 / total, (100.0 + turn / 3) / total, 1.0])
+    q = along.states
+    np.testing.assert_allclose(q[0], poses[0], atol=1e-12)
     np.testing.assert_allclose(q[1, :3], [50.0, 0.0, 0.0], atol=1e-9)
     np.testing.assert_allclose(q[1, 3:], [1.0, 0.0, 0.0], atol=1e-12)
     angle = np.arccos(np.clip(q[2, 3:] @ np.array([1.0, 0.0, 0.0]), -1, 1))
     assert angle == pytest.approx(H / 3, abs=1e-9)
-    np.testing.assert_allclose(q[3], to_axis_form(poses[2]), atol=1e-12)
+    np.testing.assert_allclose(q[3], poses[2], atol=1e-12)
+    # Travel and turn up to each point, and the metric they make.
+    np.testing.assert_allclose(along.travel, [0.0, 50.0, 100.0, 100.0], atol=1e-9)
+    np.testing.assert_allclose(along.turn, [0.0, 0.0, H / 3, H], atol=1e-9)
+    np.testing.assert_allclose(along.metric, along.travel + 165.0 * along.turn, atol=1e-9)
+    assert along.metric[-1] == pytest.approx(total)
+
+
+def test_states_at_fractions_in_se3_turn_at_the_metric_rate() -> None:
+    space = SE3Space(SpaceSettings((-500.0,) * 3, (500.0,) * 3, 20.0, 0.15, 50.0), reach=60.0)
+    quarter = (math.cos(math.pi / 4), 0.0, 0.0, math.sin(math.pi / 4))  # 90 degrees about z
+    poses = space.from_poses(np.array([(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, *quarter)]))
+    along = along_path(space, poses, [0.5])
+    assert along.turn[0] == pytest.approx(math.pi / 4)
+    np.testing.assert_allclose(space.rotations(along.states)[0][:, 0],
+                               [math.cos(math.pi / 4), math.sin(math.pi / 4), 0.0], atol=1e-12)
 
 
 def test_states_at_fractions_of_a_single_pose_repeat_it() -> None:
-    q = states_at_fractions(np.array([START]), [0.0, 0.5, 1.0], 165.0)
-    np.testing.assert_allclose(q, np.repeat(to_axis_form(START)[None], 3, axis=0))
+    space = _metric_space(165.0)
+    one = space.from_poses(np.array([START]))
+    q = states_at_fractions(space, one, [0.0, 0.5, 1.0])
+    np.testing.assert_allclose(q, np.repeat(one, 3, axis=0))
 
 
-def test_shaft_at_places_the_mesh_on_its_axis(transmission: Transmission) -> None:
-    shown = display_models(transmission, 12)
-    q = to_axis_form(GOAL)
-    pts = shaft_at(shown, q).reshape(-1, 3)
-    # Upright at (0, 0, 500): the 330 mm shaft spans z 335..665 and stays within r 65.
+def test_the_part_is_placed_on_its_axis(sm465: Assembly, sm465_space: MotionSpace) -> None:
+    shown = display_models(sm465, FigureSettings(mesh="collision"))
+    q = sm465_space.from_poses(np.array([GOAL]))[0]
+    pts = part_at(shown, sm465_space, q).reshape(-1, 3)
+    # Upright at (0, 0, 500): the 330 mm shaft spans z 335..665 and stays within r 65
+    # (its planning mesh circumscribes the circles).
     assert pts[:, 2].min() == pytest.approx(335.0) and pts[:, 2].max() == pytest.approx(665.0)
     assert np.hypot(pts[:, 0], pts[:, 1]).max() < 65.0 / math.cos(math.pi / 12) + 1e-9
 
 
-def test_display_case_keeps_the_holes(transmission: Transmission) -> None:
-    shown = display_models(transmission, 16)
-    edges = shown.case_edges.reshape(-1, 3)
+def test_static_parts_are_shown_at_their_placements_in_their_colours(sm465: Assembly) -> None:
+    shown = display_models(sm465, SETTINGS)
+    assert [p.name for p in shown.static] == [p.name for p in sm465.static]
+    for part, drawn in zip(sm465.static, shown.static, strict=True):
+        assert drawn.rgba == part.rgba
+        mesh = part.visual if part.visual is not None else part.collision
+        world = mesh.vertices @ part.placement.rotation().T + np.asarray(part.placement.position)
+        lo, hi = drawn.triangles.reshape(-1, 3).min(axis=0), drawn.triangles.reshape(-1, 3).max(axis=0)
+        span = np.ptp(world, axis=0)
+        # within the grid cells of the display decimation
+        np.testing.assert_allclose(lo, world.min(axis=0), atol=0.02 * span.max())
+        np.testing.assert_allclose(hi, world.max(axis=0), atol=0.02 * span.max())
+    # The view box holds every static part and lies within where the part can reach.
+    assert np.all(shown.view[0] >= np.asarray(sm465.volume.lower) - sm465.moving.reach - 1e-9)
+    assert np.all(shown.view[1] <= np.asarray(sm465.volume.upper) + sm465.moving.reach + 1e-9)
+
+
+def test_see_through_parts_keep_their_creases(sm465: Assembly) -> None:
+    shown = display_models(sm465, FigureSettings(max_faces=20_000))
+    see_through = [p for p in shown.static if p.see_through]
+    assert see_through, "the SM-465 has a see-through part (its case)"
+    radius = 40.0  # the reference bearing hole
+    edges = np.concatenate([p.edges for p in see_through]).reshape(-1, 3)
     # Rims of the bearing holes: crease points at radius 40 around (y, z) = (0, 227.5).
-    rim = np.abs(np.hypot(edges[:, 1], edges[:, 2] - 227.5) - 40.0) < 1e-6
+    rim = np.abs(np.hypot(edges[:, 1], edges[:, 2] - 227.5) - radius) < 1e-6
     assert rim.sum() >= 4 * 16
     # The PTO window's corners are creases too.
     assert np.any(np.all(np.isclose(edges, [-119.0, -105.0, 35.0]), axis=1))
+
+
+def test_a_large_mesh_is_decimated_within_the_budget(sm465: Assembly) -> None:
+    mesh = sm465.moving.visual
+    assert mesh is not None and len(mesh.faces) > 6000
+    small = reduce_faces(mesh, 3000)
+    assert 0 < len(small.faces) <= 3000
+    np.testing.assert_allclose(small.bounds, mesh.bounds, atol=0.02 * float(np.ptp(mesh.bounds, axis=0).max()))
+    assert reduce_faces(small, 3000) is small
 
 
 def test_lambert_is_brightest_facing_the_light_and_two_sided() -> None:
@@ -183,7 +249,7 @@ def test_lambert_is_brightest_facing_the_light_and_two_sided() -> None:
 
 
 def test_tree_edges_join_children_to_parents() -> None:
-    nodes = np.arange(18, dtype=float).reshape(3, 6)
+    nodes = np.arange(21, dtype=float).reshape(3, 7)  # any state width: SE3 here
     edges = tree_edges((nodes, np.array([-1, 0, 1])))
     np.testing.assert_array_equal(edges[:, 0], nodes[1:, :3])
     np.testing.assert_array_equal(edges[:, 1], nodes[:2, :3])
@@ -197,7 +263,11 @@ def test_settings_are_validated() -> None:
     with pytest.raises(InputError, match="dpi"):
         FigureSettings(dpi=5)
     with pytest.raises(InputError, match="alpha"):
-        FigureSettings(case_alpha=1.5)
+        FigureSettings(static_alpha=1.5)
+    with pytest.raises(InputError, match="mesh"):
+        FigureSettings(mesh="detailed")
+    with pytest.raises(InputError, match="max_faces"):
+        FigureSettings(max_faces=10)
 
 
 def test_public_names_exist() -> None:
@@ -205,19 +275,19 @@ def test_public_names_exist() -> None:
         assert hasattr(figures, name), name
 
 
-def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path,
-                                                        transmission: Transmission) -> None:
+def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path, sm465: Assembly,
+                                                        sm465_space: MotionSpace) -> None:
     one = np.array([START])
     path = PathFile(seed=0, start=START, goal=START, raw=one, smoothed=one)
-    root = (to_axis_form(one), np.array([-1]))
-    written = draw_figures(tmp_path, path, transmission, (root, root), SETTINGS)
+    root = (sm465_space.from_poses(one), np.array([-1]))
+    written = draw_figures(sm465, sm465_space, path, tmp_path, (root, root), SETTINGS)
     assert len(written) == 5 and all(_rgb(p).std() > 0.05 for p in written)
 
 
-def test_pngs_get_ordinary_file_permissions(tmp_path: Path, transmission: Transmission) -> None:
+def test_pngs_get_ordinary_file_permissions(tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace) -> None:
     old = os.umask(0o077)  # the one rule of treemission.outputs: 0644 whatever the umask
     try:
-        png = draw_overview(tmp_path, _path(), transmission, SETTINGS)
+        png = draw_overview(sm465, sm465_space, _path(), tmp_path, SETTINGS)
     finally:
         os.umask(old)
     assert stat.S_IMODE(png.stat().st_mode) == 0o644
@@ -239,10 +309,37 @@ def test_a_failed_write_leaves_neither_target_nor_temporary(tmp_path: Path) -> N
 def test_drawing_does_not_load_pyplot() -> None:
     code = ("import sys; from pathlib import Path; import tempfile; import numpy as np; "
             "import treemission.figures as f; from treemission.path import PathFile; "
+            "from treemission.assemblies import builtin; from treemission.space import space_for; "
+            "a = builtin('sm465'); s = space_for(a); "
             "p = np.array([[80, 0, 237.5, 1.5708, 0], [0, 0, 500, 0, 0]], float); "
             "d = tempfile.mkdtemp(); "
-            "f.draw_path(Path(d), PathFile(0, tuple(p[0]), tuple(p[1]), p, p), "
-            "settings=f.FigureSettings(dpi=30, panel_inches=2)); "
+            "f.draw_path(a, s, PathFile(0, tuple(p[0]), tuple(p[1]), p, p), Path(d), "
+            "settings=f.FigureSettings(dpi=30, panel_inches=2, max_faces=500)); "
             "print('matplotlib.pyplot' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+# --- any assembly, any space (issue 7) -------------------------------------------------------
+
+def test_every_figure_of_an_se3_assembly_is_drawn(tmp_path: Path, slot: Assembly) -> None:
+    space = space_for(slot)
+    assert space.name == "SE3"
+    ends = np.stack([space.from_placement(slot.start), space.from_placement(slot.goal)])
+    poses = space.to_poses(ends)
+    path = PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses,
+                    space="SE3", assembly=AssemblySource(problem=Path("slot.toml")))
+    rng = np.random.default_rng(5)
+    trees = (_tree(space, ends[0], 8, 10.0, rng), _tree(space, ends[1], 8, 10.0, rng))
+    written = draw_figures(slot, space, path, tmp_path, trees, SETTINGS)
+    assert [p.name for p in written] == figures.figure_files(True)
+    for png in written:
+        rgb = _rgb(png)
+        assert rgb.shape[:2] == pixel_size(MODULES[png.name].PANELS, SETTINGS)[::-1], png.name
+        assert rgb.std() > 0.05, f"{png.name} is (nearly) blank"
+        saturation = rgb.max(axis=2) - rgb.min(axis=2)
+        assert np.mean(saturation > 0.3) > 0.005, f"{png.name} has almost no coloured pixels"
+    # The part at the goal is the SE(3) state turned a quarter about z, not an axis pose.
+    shown = display_models(slot, SETTINGS)
+    foot = part_at(shown, space, ends[1]).reshape(-1, 3)
+    assert foot[:, 1].max() == pytest.approx(30.0 + 15.0) and foot[:, 0].max() == pytest.approx(3.0)

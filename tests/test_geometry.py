@@ -141,3 +141,69 @@ def test_spec_is_parametric() -> None:
     spec = TransmissionSpec()
     wide = Transmission(replace(spec, case=replace(spec.case, width=250.0)))
     assert wide.case.bounds[1][1] == pytest.approx(125.0)
+
+
+def _variant(**case: object) -> Transmission:
+    from dataclasses import replace
+
+    spec = TransmissionSpec()
+    return Transmission(replace(spec, case=replace(spec.case, **case)))  # type: ignore[arg-type]
+
+
+@pytest.fixture(scope="module")
+def lidded() -> Transmission:
+    return _variant(lid=True, lid_thickness=25.0, lid_opening=(200.0, 150.0))
+
+
+def test_no_lid_by_default(tr: Transmission) -> None:
+    from treemission.assemblies.sm465.geometry import plate_boxes
+
+    assert "lid" not in plate_boxes(tr.spec.case) and tr.spec.case.lid_top == tr.spec.case.top
+    assert not any(p.name.startswith("lid") for p in tr.case_pieces)
+
+
+def test_lid_volume_is_the_plate_minus_its_opening(tr: Transmission, lidded: Transmission) -> None:
+    case = lidded.case
+    assert case.is_watertight and case.is_volume
+    np.testing.assert_allclose(case.bounds, [[-165, -105, -12.5], [165, 105, 337.5]], atol=1e-9)
+    lid = 330 * 210 * 25 - 200 * 150 * 25
+    assert case.volume == pytest.approx(tr.case.volume + lid, rel=1e-9)
+
+
+def test_lid_pieces_cover_the_case(lidded: Transmission) -> None:
+    pieces = lidded.case_pieces
+    assert sorted(p.name for p in pieces if p.name.startswith("lid")) == ["lid_nx", "lid_ny", "lid_px", "lid_py"]
+    assert all(p.mesh.is_convex and p.mesh.is_volume for p in pieces)
+    assert sum(p.mesh.volume for p in pieces) == pytest.approx(lidded.case.volume, rel=1e-9)
+    rng = np.random.default_rng(2)
+    pts = rng.uniform([-170, -110, 280], [170, 110, 345], size=(3000, 3))
+    counts = sum(trimesh.Trimesh(p.mesh.vertices, p.mesh.faces).contains(pts).astype(int) for p in pieces)
+    assert np.array_equal(counts, lidded.case.contains(pts).astype(int))
+
+
+def test_an_opening_wider_than_the_interior_leaves_the_walls_whole() -> None:
+    wide = _variant(lid=True, lid_thickness=10.0, lid_opening=(300.0, 190.0)).case
+    assert wide.contains(np.array([[150.0, 0.0, 310.0], [0.0, 90.0, 310.0]])).all()  # wall tops under the opening
+    assert not wide.contains(np.array([[150.0, 0.0, 315.0], [0.0, 90.0, 315.0]])).any()  # the opening above them
+    assert wide.contains(np.array([[160.0, 0.0, 315.0], [0.0, 100.0, 315.0]])).all()  # the rim
+
+
+def test_an_opening_outside_the_lid_is_refused() -> None:
+    from treemission.assemblies.sm465.geometry import lid_opening
+    from treemission.errors import InputError
+
+    with pytest.raises(InputError, match="must fit inside the 330 x 210 mm lid"):
+        lid_opening(_variant(lid=True, lid_opening=(200.0, 210.0)).spec.case)
+
+
+@pytest.mark.parametrize("radius", [22.0, 30.0])
+def test_bearing_holes_follow_the_radius(radius: float) -> None:
+    case = _variant(bearing_radius=radius).case
+    n = TransmissionSpec().tessellation.hole_segments
+    inradius = radius * np.cos(np.pi / n)
+    ang = np.linspace(0, 2 * np.pi, 200, endpoint=False)
+    for zc in (227.5, 112.5):
+        def ring(r: float, zc: float = zc) -> np.ndarray:
+            return np.column_stack([np.full_like(ang, 152.5), r * np.cos(ang), zc + r * np.sin(ang)])
+        assert not case.contains(ring(inradius - 0.01)).any()
+        assert case.contains(ring(radius + 0.01)).all()

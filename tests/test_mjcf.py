@@ -1,11 +1,14 @@
-"""The MJCF model: layout, units, collision geometry against the planning geometry,
-the committed folder against the generator, loading and simulating in real MuJoCo."""
+"""The MJCF model of any assembly: layout, units, collision geometry against the planning
+geometry, the committed SM-465 folder against the generator, loading and simulating in
+real MuJoCo, and a small imported-style assembly whose static part CoACD decomposes."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import stat
+import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -18,23 +21,34 @@ import trimesh
 from scipy.spatial import ConvexHull
 
 import treemission.mjcf as mjcf
-from treemission.errors import InputError
 from treemission.assemblies.sm465.geometry import Transmission
+from treemission.assembly import decompose as decompose_module
+from treemission.assembly.decompose import THRESHOLD, decompose, decomposition_error, hausdorff_mm, is_convex
+from treemission.assembly.record import (
+    Assembly,
+    Box,
+    ConvexPiece,
+    Decomposition,
+    Floor,
+    MassProperties,
+    MovingPart,
+    OutsideBox,
+    Placement,
+    StaticPart,
+)
+from treemission.errors import InputError
 from treemission.mjcf import (
     COLLISION_GROUP,
-    FREE_JOINT,
-    KEY_ASSEMBLED,
-    KEY_REMOVED,
     VISUAL_GROUP,
     build_model,
     build_spec,
+    default_keyframes,
     export_model,
-    pose_to_qpos,
-    poses_to_qpos,
+    free_joint_name,
 )
 from treemission.mjcf import export as export_module
 from treemission.mjcf.export import check_export_folder, foreign_entries
-from treemission.pose import rotation_from_axis, sample_axes, to_axis_form
+from treemission.space import MotionSpace
 from treemission.units import STEEL_DENSITY, mm_to_m
 
 COMMITTED = Path(__file__).parents[1] / "models" / "sm465"
@@ -48,14 +62,19 @@ def transmission() -> Transmission:
 
 
 @pytest.fixture(scope="module")
-def model() -> mujoco.MjModel:
-    return build_model()
+def keys(sm465: Assembly) -> dict[str, Placement]:
+    return {"start": sm465.start, "goal": sm465.goal}  # type: ignore[dict-item]
 
 
 @pytest.fixture(scope="module")
-def generated(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def model(sm465: Assembly) -> mujoco.MjModel:
+    return build_model(sm465)
+
+
+@pytest.fixture(scope="module")
+def generated(tmp_path_factory: pytest.TempPathFactory, sm465: Assembly, keys: dict[str, Placement]) -> Path:
     out = tmp_path_factory.mktemp("export") / "sm465"
-    export_model(out, thumbnail=False)
+    export_model(out, sm465, keys, thumbnail=False)
     return out
 
 
@@ -76,12 +95,16 @@ def _world_points(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> np.ndar
 
 
 def _body_points(model: mujoco.MjModel, g: int) -> np.ndarray:
-    """Vertices (m) of a mesh geom in its body frame."""
-    mesh = model.geom_dataid[g]
-    adr, num = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+    """Vertices (m) of a box or mesh geom in its body frame."""
+    if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX:
+        local = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, -1).T * model.geom_size[g]
+    else:
+        mesh = model.geom_dataid[g]
+        adr, num = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        local = model.mesh_vert[adr:adr + num].astype(np.float64)
     rot = np.empty(9)
     mujoco.mju_quat2Mat(rot, model.geom_quat[g])
-    return model.geom_pos[g] + model.mesh_vert[adr:adr + num].astype(np.float64) @ rot.reshape(3, 3).T
+    return model.geom_pos[g] + local @ rot.reshape(3, 3).T
 
 
 def _winding_number(mesh: trimesh.Trimesh, points: np.ndarray, chunk: int = 1000) -> np.ndarray:
@@ -108,38 +131,38 @@ def _max_plane_distance(points: np.ndarray, hulls: list[ConvexHull], chunk: int 
     return np.vstack(parts).T
 
 
+def _manifold(mesh: trimesh.Trimesh) -> mf.Manifold:
+    return mf.Manifold(mf.Mesh(vert_properties=np.asarray(mesh.vertices, dtype=np.float32),
+                               tri_verts=np.asarray(mesh.faces, dtype=np.uint32)))
+
+
+def _trimesh(solid: mf.Manifold) -> trimesh.Trimesh:
+    mesh = solid.to_mesh64()
+    return trimesh.Trimesh(np.asarray(mesh.vert_properties)[:, :3], np.asarray(mesh.tri_verts), process=False)
+
+
+def _assert_collision_meshes_convex(model: mujoco.MjModel) -> None:
+    for g in range(model.ngeom):
+        if model.geom_group[g] != COLLISION_GROUP or model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH:
+            continue
+        mesh = model.geom_dataid[g]
+        adr, num = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
+        tri = trimesh.Trimesh(_body_points(model, g), model.mesh_face[adr:adr + num], process=False)
+        assert tri.volume == pytest.approx(tri.convex_hull.volume, rel=1e-9), model.geom(g).name
+
+
 def test_public_names_exist() -> None:
     for name in mjcf.__all__:
         assert hasattr(mjcf, name), name
 
 
-# --- qpos conversion -------------------------------------------------------------------
+def test_importing_the_mesh_helpers_does_not_import_mujoco() -> None:
+    import subprocess
+    import sys
 
-def test_quaternion_reproduces_rotation_from_axis() -> None:
-    rng = np.random.default_rng(3)
-    axes = np.vstack([sample_axes(rng, 200), np.eye(3), -np.eye(3), [[1e-13, 0, 1], [0, 1e-9, -1]]])
-    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
-    states = np.column_stack([rng.uniform(-300, 300, (len(axes), 3)), axes])
-    qpos = poses_to_qpos(states)
-    assert qpos.shape == (len(axes), 7)
-    np.testing.assert_allclose(np.linalg.norm(qpos[:, 3:], axis=1), 1.0, atol=1e-12)
-    assert np.all(qpos[:, 3] >= 0.0)
-    np.testing.assert_allclose(qpos[:, :3], states[:, :3] * 1e-3, rtol=1e-15)
-    for q, u in zip(qpos, axes, strict=True):
-        mat = np.empty(9)
-        mujoco.mju_quat2Mat(mat, q[3:])
-        np.testing.assert_allclose(mat.reshape(3, 3), rotation_from_axis(u), atol=1e-12)
-
-
-def test_pose_to_qpos_single_and_errors() -> None:
-    q = to_axis_form(LIFTED)
-    np.testing.assert_allclose(pose_to_qpos(q), [0.08, 0.0, 0.2375, math.sqrt(0.5), 0.0, math.sqrt(0.5), 0.0],
-                               atol=1e-15)
-    np.testing.assert_array_equal(pose_to_qpos(q), poses_to_qpos(q[None])[0])
-    with pytest.raises(ValueError, match="axis-form"):
-        pose_to_qpos(LIFTED)
-    with pytest.raises(ValueError, match="axis-form"):
-        poses_to_qpos(q)
+    code = "import sys, treemission.mjcf.meshes, treemission.mjcf; print('mujoco' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
 
 
 # --- the committed folder --------------------------------------------------------------
@@ -159,6 +182,7 @@ def test_committed_folder_is_what_the_generator_writes(generated: Path) -> None:
 def test_folder_layout_is_menagerie_style(generated: Path) -> None:
     text = (generated / "sm465.xml").read_text()
     root = ET.fromstring(text)
+    assert root.get("model") == "sm465"
     order = [child.tag for child in root if child.tag in ("compiler", "default", "asset", "worldbody", "keyframe")]
     assert order == ["compiler", "default", "asset", "worldbody", "keyframe"]
     assert root.find("compiler").get("meshdir") == "assets"
@@ -173,7 +197,9 @@ def test_folder_layout_is_menagerie_style(generated: Path) -> None:
     assert {c.get("name") for c in scene.iter("camera")} == {"overview", "side"}
     meshes = {m.get("file") for m in root.iter("mesh")}
     assert meshes == {p.name for p in (generated / "assets").iterdir()}
-    assert "uv run treemission export" in (generated / "README.md").read_text()
+    readme = (generated / "README.md").read_text()
+    assert "uv run treemission export" in readme
+    assert "Decomposition error: 0 mm" in readme
 
 
 def test_scene_loads_from_any_directory_without_output(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
@@ -196,20 +222,30 @@ def test_in_memory_model_equals_the_folder(model: mujoco.MjModel) -> None:
 
 # --- bodies, classes, keyframes --------------------------------------------------------
 
-def test_bodies_and_mainshaft_inertia(model: mujoco.MjModel, transmission: Transmission) -> None:
+def test_bodies_and_mainshaft_inertia(model: mujoco.MjModel, sm465: Assembly) -> None:
     for static in ("case", "countershaft"):
         body = model.body(static)
         assert body.jntnum[0] == 0 and model.body_weldid[body.id] == 0 and body.parentid[0] == 0
     shaft = model.body("mainshaft")
-    joint = model.joint(FREE_JOINT)
+    joint = model.joint("mainshaft_free")
+    assert free_joint_name(sm465) == "mainshaft_free"
     assert joint.type[0] == mujoco.mjtJoint.mjJNT_FREE and joint.bodyid[0] == shaft.id
     assert model.nq == 7 and model.body_mocapid[shaft.id] == -1
-    detailed = transmission.mainshaft_detailed
+    detailed = sm465.moving.visual
     assert shaft.mass[0] == pytest.approx(detailed.volume * 1e-9 * STEEL_DENSITY, rel=1e-6)
     com = detailed.center_mass * 1e-3
     np.testing.assert_allclose(shaft.ipos, [0.0, 0.0, com[2]], atol=1e-6)
     moments = detailed.moment_inertia * 1e-15 * STEEL_DENSITY  # mm^5 * kg/m^3 -> kg m^2
     np.testing.assert_allclose(shaft.inertia, [moments[0, 0], moments[1, 1], moments[2, 2]], rtol=1e-5)
+
+
+def test_static_bodies_sit_at_their_placements(model: mujoco.MjModel, sm465: Assembly) -> None:
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    for part in sm465.static:
+        body = model.body(part.name).id
+        np.testing.assert_allclose(data.xpos[body], mm_to_m(part.placement.position), atol=1e-9)
+        np.testing.assert_allclose(data.xmat[body].reshape(3, 3), part.placement.rotation(), atol=1e-6)
 
 
 def test_geom_classes(model: mujoco.MjModel) -> None:
@@ -225,22 +261,37 @@ def test_geom_classes(model: mujoco.MjModel) -> None:
     for name in ("mainshaft_gear_1st", "countershaft_counter_3rd", "case_end_px_main_07", "case_base",
                  "mainshaft_visual", "countershaft_visual", "case_visual"):
         model.geom(name)  # KeyError if missing
+    assert model.geom("floor").type[0] == mujoco.mjtGeom.mjGEOM_PLANE
+    assert model.geom("floor").pos[2] == pytest.approx(-0.0125)
 
 
 def test_collision_meshes_are_convex(model: mujoco.MjModel) -> None:
-    for g in range(model.ngeom):
-        if model.geom_group[g] != COLLISION_GROUP or model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH:
-            continue
-        mesh = model.geom_dataid[g]
-        adr, num = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
-        tri = trimesh.Trimesh(_body_points(model, g), model.mesh_face[adr:adr + num], process=False)
-        assert tri.volume == pytest.approx(tri.convex_hull.volume, rel=1e-9), model.geom(g).name
+    _assert_collision_meshes_convex(model)
 
 
-def test_keyframes(model: mujoco.MjModel) -> None:
-    np.testing.assert_allclose(model.key(KEY_ASSEMBLED).qpos, pose_to_qpos(to_axis_form(LIFTED)), atol=1e-6)
-    np.testing.assert_allclose(model.key(KEY_REMOVED).qpos, pose_to_qpos(to_axis_form(GOAL)), atol=1e-6)
-    np.testing.assert_allclose(model.qpos0, model.key(KEY_ASSEMBLED).qpos, atol=1e-6)
+def test_keyframes(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace) -> None:
+    """The keyframes are the start and goal, and MuJoCo's qpos turns the part as the
+    planner's state space does."""
+    assert [model.key(k).name for k in range(model.nkey)] == ["start", "goal"]
+    states = sm465_space.from_poses(np.array([LIFTED, GOAL]))
+    for key, state, quat in zip(("start", "goal"), states, sm465_space.quaternions(states), strict=True):
+        qpos = model.key(key).qpos
+        np.testing.assert_allclose(qpos[:3], state[:3] * 1e-3, atol=1e-12)
+        np.testing.assert_allclose(qpos[3:], quat, atol=1e-6)
+        mat = np.empty(9)
+        mujoco.mju_quat2Mat(mat, qpos[3:])
+        np.testing.assert_allclose(mat.reshape(3, 3), sm465_space.rotation(state), atol=1e-6)
+    np.testing.assert_allclose(model.qpos0, model.key("start").qpos, atol=1e-6)
+    assert set(default_keyframes(sm465)) == {"start", "goal"}
+    outside = dataclasses.replace(sm465, goal=OutsideBox(Box((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))))
+    assert list(default_keyframes(outside)) == ["start"]
+
+
+def test_keyframes_must_be_placements(sm465: Assembly) -> None:
+    with pytest.raises(InputError, match="keyframe 'goal' must be a placement"):
+        build_spec(sm465, {"goal": OutsideBox(Box((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)))})  # type: ignore[dict-item]
+    with pytest.raises(InputError, match="cannot name"):
+        build_spec(sm465, {"lifted start": sm465.start})
 
 
 # --- collision geometry against the planning geometry -----------------------------------
@@ -273,27 +324,32 @@ def test_case_pieces_cover_the_case_exactly(model: mujoco.MjModel, transmission:
 
 
 @pytest.mark.parametrize("shaft", ["mainshaft", "countershaft"])
-def test_shaft_collision_geoms_are_the_planning_mesh(model: mujoco.MjModel, transmission: Transmission,
-                                                     shaft: str) -> None:
+def test_shaft_collision_geoms_are_the_planning_mesh(model: mujoco.MjModel, sm465: Assembly, shaft: str) -> None:
     pieces = [mf.Manifold.hull_points(_body_points(model, g) * 1e3)
               for g in _geom_ids(model, shaft, COLLISION_GROUP)]
     union = mf.Manifold.batch_boolean(pieces, mf.OpType.Add)
-    mesh = getattr(transmission, shaft)
-    planning = mf.Manifold(mf.Mesh(vert_properties=np.asarray(mesh.vertices, dtype=np.float32),
-                                   tri_verts=np.asarray(mesh.faces, dtype=np.uint32)))
+    part = sm465.moving if shaft == sm465.moving.name else next(p for p in sm465.static if p.name == shaft)
+    mesh = part.collision
+    planning = _manifold(mesh)
     assert union.volume() == pytest.approx(mesh.volume, rel=1e-6)
     assert (union - planning).volume() < 1e-6 * mesh.volume
     assert (planning - union).volume() < 1e-6 * mesh.volume
 
 
+def test_sm465_pieces_are_exact(sm465: Assembly) -> None:
+    assert decomposition_error(sm465) == 0.0
+    assert all(p.pieces is not None and p.pieces.exact for p in (*sm465.static, sm465.moving))
+
+
 # --- simulation --------------------------------------------------------------------------
 
-def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel) -> None:
+def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel, sm465: Assembly,
+                                                    keys: dict[str, Placement]) -> None:
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(KEY_REMOVED).id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("goal").id)
     mujoco.mj_forward(model, data)
     assert data.ncon == 0  # although the floor touches the base plate's bottom face
-    spec = build_spec()
+    spec = build_spec(sm465, keys)
     spec.body("countershaft").pos = [0.0, 0.0, 0.0]  # sunk into the base plate
     spec.body("mainshaft").pos = [0.0, 0.0, 0.5]
     sunk = spec.compile()
@@ -302,13 +358,14 @@ def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel) -> No
     assert sunk_data.ncon == 0
 
 
-@pytest.mark.parametrize("start", ["removed", "dropped"])
-def test_mainshaft_simulates_under_gravity(model: mujoco.MjModel, start: str) -> None:
+@pytest.mark.parametrize("start", ["goal", "dropped"])
+def test_mainshaft_simulates_under_gravity(model: mujoco.MjModel, sm465_space: MotionSpace, start: str) -> None:
     data = mujoco.MjData(model)
-    if start == "removed":
-        mujoco.mj_resetDataKeyframe(model, data, model.key(KEY_REMOVED).id)
+    if start == "goal":
+        mujoco.mj_resetDataKeyframe(model, data, model.key("goal").id)
     else:  # tilted above the case, falls onto the walls and the countershaft
-        data.qpos[:] = pose_to_qpos(to_axis_form((20.0, 10.0, 420.0, 1.2, 0.4)))
+        state = sm465_space.from_poses(np.array([(20.0, 10.0, 420.0, 1.2, 0.4)]))
+        data.qpos[:] = np.concatenate([state[0, :3] * 1e-3, sm465_space.quaternions(state)[0]])
     z0 = data.qpos[2]
     while data.time < 1.0:
         mujoco.mj_step(model, data)
@@ -320,16 +377,17 @@ def test_mainshaft_simulates_under_gravity(model: mujoco.MjModel, start: str) ->
 
 # --- export ------------------------------------------------------------------------------
 
-def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, sm465: Assembly,
+                                            keys: dict[str, Placement]) -> None:
     foreign = tmp_path / "notes"
     foreign.mkdir()
     (foreign / "todo.txt").write_text("keep me")
     with pytest.raises(InputError, match=r"holds files an export does not write \(todo.txt\)"):
-        export_model(foreign, thumbnail=False)
+        export_model(foreign, sm465, keys, thumbnail=False)
     assert (foreign / "todo.txt").read_text() == "keep me"
 
     out = tmp_path / "model"
-    files = export_model(out, thumbnail=False)
+    files = export_model(out, sm465, keys, thumbnail=False)
     assert files == sorted(files) and all(f.is_file() for f in files)
     assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "README.md", "mainshaft_gear_1st.stl"}
     assert {stat.S_IMODE(f.stat().st_mode) for f in files} == {0o644}
@@ -340,28 +398,30 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
 
     monkeypatch.setattr(export_module, "render_thumbnail", broken)
     with pytest.raises(RuntimeError, match="renderer died"):
-        export_model(out, thumbnail=True)
+        export_model(out, sm465, keys, thumbnail=True)
     assert (out / "assets" / "renamed_part.stl").exists()  # a failed export leaves the old folder alone
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model", "notes"]  # no staging left over
     monkeypatch.undo()
-    export_model(out, thumbnail=False)  # a previous export (its meshes included) is replaced whole
+    export_model(out, sm465, keys, thumbnail=False)  # a previous export (its meshes included) is replaced whole
     assert not (out / "assets" / "renamed_part.stl").exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["model", "notes"]
 
 
-def test_export_never_deletes_a_file_it_did_not_write(tmp_path: Path) -> None:
+def test_export_never_deletes_a_file_it_did_not_write(tmp_path: Path, sm465: Assembly,
+                                                      keys: dict[str, Placement]) -> None:
     """A model folder that also holds a user's files is refused, naming them (it was
     replaced whole, and important.txt lost)."""
     out = tmp_path / "model"
-    export_model(out, thumbnail=False)
+    export_model(out, sm465, keys, thumbnail=False)
     (out / "important.txt").write_text("mine")
     (out / "assets" / "notes.md").write_text("mine too")
     (out / "drafts").mkdir()
-    assert foreign_entries(out) == ["assets/notes.md", "drafts/", "important.txt"]
+    (out / "other.xml").write_text("<mujoco/>")  # not the model file the scene includes
+    assert foreign_entries(out) == ["assets/notes.md", "drafts/", "important.txt", "other.xml"]
     before = sorted(p.relative_to(out) for p in out.rglob("*"))
     with pytest.raises(InputError, match=r"holds files an export does not write \(assets/notes.md, drafts/, "
-                                         r"important.txt\)") as info:
-        export_model(out, thumbnail=False)
+                                         r"important.txt, other.xml\)") as info:
+        export_model(out, sm465, keys, thumbnail=False)
     assert "\n" not in str(info.value) and info.value.exit_code == 2
     assert sorted(p.relative_to(out) for p in out.rglob("*")) == before
     assert (out / "important.txt").read_text() == "mine"
@@ -378,10 +438,151 @@ def test_export_checks_its_folder_before_any_work(tmp_path: Path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]
 
 
-def test_export_renders_a_thumbnail(tmp_path: Path) -> None:
-    files = export_model(tmp_path / "sm465", thumbnail=True)
+def test_export_renders_a_thumbnail(tmp_path: Path, sm465: Assembly, keys: dict[str, Placement]) -> None:
+    files = export_model(tmp_path / "sm465", sm465, keys, thumbnail=True)
     thumb = tmp_path / "sm465" / "thumbnail.png"
     assert thumb in files
     image = iio.imread(thumb)
     assert image.shape == (480, 640, 3)
     assert image.reshape(-1, 3).std(axis=0).min() > 10  # a picture, not a blank frame
+
+
+# --- decomposition -----------------------------------------------------------------------
+
+BLOCK = (60.0, 60.0, 20.0)
+"""mm: the test block, with a 20 mm round hole (32-gon) through it along z."""
+HOLE_RADIUS = 10.0
+
+
+def _block_with_hole() -> trimesh.Trimesh:
+    block = mf.Manifold.cube(BLOCK, center=True)
+    hole = mf.Manifold.cylinder(BLOCK[2] + 10.0, HOLE_RADIUS, HOLE_RADIUS, 32, center=True)
+    return _trimesh(block - hole)
+
+
+def test_a_convex_mesh_is_its_own_exact_piece() -> None:
+    box = trimesh.creation.box((10.0, 20.0, 30.0))
+    rod = trimesh.creation.cylinder(radius=4.0, height=40.0, sections=16)
+    assert is_convex(box) and is_convex(rod) and not is_convex(_block_with_hole())
+    for mesh, is_box in ((box, True), (rod, False)):
+        result = decompose(mesh, "part")
+        assert result.exact and result.error_mm == 0.0
+        assert [(p.name, p.is_box) for p in result.pieces] == [("part_00", is_box)]
+        np.testing.assert_array_equal(result.pieces[0].mesh.vertices, mesh.vertices)
+    with pytest.raises(InputError, match="not closed"):
+        decompose(trimesh.Trimesh(box.vertices, box.faces[:-2], process=False), "open")
+
+
+def test_hausdorff_estimate_against_known_distances() -> None:
+    """Exact pieces measure 0; a single hull that fills the hole strays by the hole's
+    apothem (the axis is that far from the wall); pieces that miss half a block miss it
+    by the half's width."""
+    slab = trimesh.creation.box(bounds=((-30.0, -30.0, -10.0), (30.0, 30.0, 10.0)))
+    halves = (ConvexPiece("a", trimesh.creation.box(bounds=((-30.0, -30.0, -10.0), (0.0, 30.0, 10.0)))),
+              ConvexPiece("b", trimesh.creation.box(bounds=((0.0, -30.0, -10.0), (30.0, 30.0, 10.0)))))
+    assert hausdorff_mm(slab, halves, samples=2000) < 1e-6
+    assert hausdorff_mm(slab, halves[:1], samples=2000) == pytest.approx(30.0, abs=1e-6)
+    holed = _block_with_hole()
+    apothem = HOLE_RADIUS * math.cos(math.pi / 32)
+    filled = hausdorff_mm(holed, (ConvexPiece("hull", holed.convex_hull),), samples=20_000)
+    assert apothem - 0.7 < filled <= apothem + 1e-6
+
+
+@pytest.fixture(scope="module")
+def holed() -> Assembly:
+    """An imported-style problem: a 60 x 60 x 20 mm block with a 20 mm hole, given without
+    convex pieces (so CoACD splits it), a 6 mm rod (convex: its own piece) to take out of
+    the hole, no cameras (the scene makes one) and a goal region."""
+    block = _block_with_hole()
+    rod = trimesh.creation.cylinder(radius=3.0, height=40.0, sections=24)
+    mass = 7850.0 * rod.volume * 1e-9
+    inertia = tuple(float(v) for v in np.diag(rod.moment_inertia) * 7850.0 * 1e-15)
+    return Assembly(
+        name="holed_block",
+        static=(StaticPart("block", block, placement=Placement((0.0, 0.0, 10.0)), rgba=(0.3, 0.5, 0.9, 0.5)),),
+        moving=MovingPart("rod", rod, MassProperties(mass, (0.0, 0.0, 0.0), inertia), axis=(0.0, 0.0, 1.0)),
+        start=Placement((0.0, 0.0, 25.0)),
+        goal=OutsideBox(Box((-40.0, -40.0, -1.0), (40.0, 40.0, 45.0))),
+        volume=Box((-80.0, -80.0, 0.0), (80.0, 80.0, 120.0)),
+        floor=Floor(0.0),
+        description="A rod in a round hole through a block (a test problem).",
+    )
+
+
+@pytest.fixture(scope="module")
+def holed_pieces(holed: Assembly) -> tuple[Decomposition, float]:
+    """CoACD's decomposition of the block, and the seconds it took (pieces and error)."""
+    t0 = time.perf_counter()
+    result = decompose(holed.static[0].collision, "block")
+    return result, time.perf_counter() - t0
+
+
+def test_coacd_decomposes_an_imported_part(holed: Assembly, holed_pieces: tuple[Decomposition, float]) -> None:
+    """CoACD stops splitting when each piece is within its concavity threshold of its
+    hull, measured on the mesh scaled to unit size, so the hulls should stray no more
+    than about THRESHOLD x the largest extent (0.05 x 60 mm = 3 mm); the measured error
+    must be above 0 (hulls of pieces of a round hole bridge the 32-gon's chords) and
+    within that."""
+    result, seconds = holed_pieces
+    block = holed.static[0].collision
+    assert not result.exact and len(result.pieces) >= 4
+    assert 0.0 < result.error_mm < THRESHOLD * max(BLOCK)
+    assert all(is_convex(p.mesh) for p in result.pieces)
+    assert all(re.fullmatch(r"block_\d\d", p.name) for p in result.pieces)
+    union = mf.Manifold.batch_boolean([_manifold(p.mesh) for p in result.pieces], mf.OpType.Add)
+    assert union.volume() == pytest.approx(block.volume, rel=0.05)
+    print(f"CoACD: {len(result.pieces)} pieces, error {result.error_mm:.3f} mm, {seconds:.1f} s")
+
+
+def test_decomposition_is_deterministic(holed: Assembly, holed_pieces: tuple[Decomposition, float],
+                                        monkeypatch: pytest.MonkeyPatch) -> None:
+    first, _ = holed_pieces
+    monkeypatch.setattr(decompose_module, "_cache", type(decompose_module._cache)())
+    again = decompose(holed.static[0].collision, "block")
+    assert again is not first and again.error_mm == first.error_mm
+    assert [p.name for p in again.pieces] == [p.name for p in first.pieces]
+    for a, b in zip(again.pieces, first.pieces, strict=True):
+        np.testing.assert_array_equal(a.mesh.vertices, b.mesh.vertices)
+
+
+def test_model_of_an_imported_assembly(holed: Assembly, holed_pieces: tuple[Decomposition, float],
+                                       tmp_path: Path) -> None:
+    pieces, _ = holed_pieces
+    assert decomposition_error(holed) == pieces.error_mm  # the same (cached) decomposition
+    keys = default_keyframes(holed)
+    assert list(keys) == ["start"]
+    files = export_model(tmp_path / "holed", holed, keys, thumbnail=True)
+    names = {f.relative_to(tmp_path / "holed").as_posix() for f in files}
+    assert {"holed_block.xml", "scene.xml", "README.md", "thumbnail.png", "assets/block_visual.stl",
+            "assets/rod_visual.stl", "assets/rod_00.stl"} <= names
+    assert {f"assets/{p.name}.stl" for p in pieces.pieces} <= names
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "holed" / "scene.xml"))
+    block, rod = model.body("block"), model.body("rod")
+    assert block.jntnum[0] == 0 and model.body_weldid[block.id] == 0 and block.parentid[0] == 0
+    np.testing.assert_allclose(block.pos, [0.0, 0.0, 0.01])
+    joint = model.joint("rod_free")
+    assert joint.type[0] == mujoco.mjtJoint.mjJNT_FREE and joint.bodyid[0] == rod.id
+    assert rod.mass[0] == pytest.approx(holed.moving.mass.mass, rel=1e-5)
+    np.testing.assert_allclose(model.key("start").qpos, [0.0, 0.0, 0.025, 1.0, 0.0, 0.0, 0.0])
+    assert model.geom("floor").pos[2] == 0.0 and model.camera("overview").id == 0
+    assert len(_geom_ids(model, "block", COLLISION_GROUP)) == len(pieces.pieces)
+    assert len(_geom_ids(model, "rod", COLLISION_GROUP)) == 1
+    assert len(_geom_ids(model, "block", VISUAL_GROUP)) == len(_geom_ids(model, "rod", VISUAL_GROUP)) == 1
+    _assert_collision_meshes_convex(model)
+    readme = (tmp_path / "holed" / "README.md").read_text()
+    assert f"within {pieces.error_mm:.3g} mm" in readme and f"Decomposition error: {pieces.error_mm:.3g} mm" in readme
+    assert "A rod in a round hole through a block" in readme
+    image = iio.imread(tmp_path / "holed" / "thumbnail.png")
+    assert image.reshape(-1, 3).std(axis=0).min() > 10
+    # In the hole the rod stands free; dropped from above onto the block it comes to rest on it.
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    mujoco.mj_forward(model, data)
+    assert data.ncon == 0
+    data.qpos[:] = [0.02, 0.0, 0.04, math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0]  # lying along y, above the top
+    while data.time < 1.0:
+        mujoco.mj_step(model, data)
+    assert data.qpos[2] == pytest.approx(0.02 + 0.003, abs=5e-4)  # on the top face (z = 20 mm)
+    # Without a floor the scene has none; static names may not clash with the floor geom.
+    bare = build_model(dataclasses.replace(holed, floor=None))
+    assert mujoco.mj_name2id(bare, mujoco.mjtObj.mjOBJ_GEOM, "floor") == -1

@@ -7,7 +7,9 @@ import importlib
 import pytest
 
 MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemission.assemblies.sm465.geometry",
-           "treemission.assembly.source", "treemission.space", "treemission.space.rotations", "treemission.collision",
+           "treemission.assembly.source", "treemission.assembly.toml_problem",
+           "treemission.assembly.ompl_cfg", "treemission.assembly.meshes", "treemission.assembly.examples",
+           "treemission.space", "treemission.space.rotations", "treemission.collision",
            "treemission.collision.containment", "treemission.planner", "treemission.path", "treemission.mjcf",
            "treemission.render", "treemission.figures", "treemission.verify", "treemission.outputs",
            "treemission.limits", "treemission.problem"]

@@ -17,9 +17,16 @@
   </default>
 
   <asset>
-    <material name="case" shininess="0.6" rgba="0.35 0.55 0.85 0.3"/>
     <material name="countershaft" shininess="0.6" rgba="0.95 0.55 0.15 1"/>
+    <material name="case" shininess="0.6" rgba="0.35 0.55 0.85 0.3"/>
     <material name="mainshaft" shininess="0.6" rgba="0.78 0.22 0.2 1"/>
+    <mesh name="countershaft_visual" content_type="model/stl" file="countershaft_visual.stl"/>
+    <mesh name="countershaft_core" content_type="model/stl" file="countershaft_core.stl"/>
+    <mesh name="countershaft_counter_1st" content_type="model/stl" file="countershaft_counter_1st.stl"/>
+    <mesh name="countershaft_counter_reverse" content_type="model/stl" file="countershaft_counter_reverse.stl"/>
+    <mesh name="countershaft_counter_2nd" content_type="model/stl" file="countershaft_counter_2nd.stl"/>
+    <mesh name="countershaft_counter_3rd" content_type="model/stl" file="countershaft_counter_3rd.stl"/>
+    <mesh name="countershaft_counter_drive" content_type="model/stl" file="countershaft_counter_drive.stl"/>
     <mesh name="case_visual" content_type="model/stl" file="case_visual.stl"/>
     <mesh name="case_end_px_counter_00" content_type="model/stl" file="case_end_px_counter_00.stl"/>
     <mesh name="case_end_px_counter_01" content_type="model/stl" file="case_end_px_counter_01.stl"/>
@@ -277,13 +284,6 @@
     <mesh name="case_end_nx_main_61" content_type="model/stl" file="case_end_nx_main_61.stl"/>
     <mesh name="case_end_nx_main_62" content_type="model/stl" file="case_end_nx_main_62.stl"/>
     <mesh name="case_end_nx_main_63" content_type="model/stl" file="case_end_nx_main_63.stl"/>
-    <mesh name="countershaft_visual" content_type="model/stl" file="countershaft_visual.stl"/>
-    <mesh name="countershaft_core" content_type="model/stl" file="countershaft_core.stl"/>
-    <mesh name="countershaft_counter_1st" content_type="model/stl" file="countershaft_counter_1st.stl"/>
-    <mesh name="countershaft_counter_reverse" content_type="model/stl" file="countershaft_counter_reverse.stl"/>
-    <mesh name="countershaft_counter_2nd" content_type="model/stl" file="countershaft_counter_2nd.stl"/>
-    <mesh name="countershaft_counter_3rd" content_type="model/stl" file="countershaft_counter_3rd.stl"/>
-    <mesh name="countershaft_counter_drive" content_type="model/stl" file="countershaft_counter_drive.stl"/>
     <mesh name="mainshaft_visual" content_type="model/stl" file="mainshaft_visual.stl"/>
     <mesh name="mainshaft_core" content_type="model/stl" file="mainshaft_core.stl"/>
     <mesh name="mainshaft_synchro_34_front" content_type="model/stl" file="mainshaft_synchro_34_front.stl"/>
@@ -299,6 +299,15 @@
   </asset>
 
   <worldbody>
+    <body name="countershaft" pos="0 0 0.1125" quat="0 -0.707107 0 0.707107">
+      <geom name="countershaft_visual" class="visual" type="mesh" material="countershaft" mesh="countershaft_visual"/>
+      <geom name="countershaft_core" class="collision" type="mesh" mesh="countershaft_core"/>
+      <geom name="countershaft_counter_1st" class="collision" pos="0 0 -0.1145" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_1st"/>
+      <geom name="countershaft_counter_reverse" class="collision" pos="0 0 -0.0515" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_reverse"/>
+      <geom name="countershaft_counter_2nd" class="collision" pos="0 0 -0.0185" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_2nd"/>
+      <geom name="countershaft_counter_3rd" class="collision" pos="0 0 0.0065" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_3rd"/>
+      <geom name="countershaft_counter_drive" class="collision" pos="0 0 0.1225" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_drive"/>
+    </body>
     <body name="case">
       <geom name="case_visual" class="visual" pos="0 0 0.15" quat="1 0 0 0" type="mesh" material="case" mesh="case_visual"/>
       <geom name="case_base" class="collision" size="0.14 0.105 0.0125" type="box"/>
@@ -575,15 +584,6 @@
       <geom name="case_side_py_sill" class="collision" size="0.049 0.0125 0.01125" pos="-0.07 0.0925 0.02375" type="box"/>
       <geom name="case_side_py_lintel" class="collision" size="0.049 0.0125 0.07125" pos="-0.07 0.0925 0.24125" type="box"/>
     </body>
-    <body name="countershaft" pos="0 0 0.1125" quat="0 -0.707107 0 0.707107">
-      <geom name="countershaft_visual" class="visual" type="mesh" material="countershaft" mesh="countershaft_visual"/>
-      <geom name="countershaft_core" class="collision" type="mesh" mesh="countershaft_core"/>
-      <geom name="countershaft_counter_1st" class="collision" pos="0 0 -0.1145" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_1st"/>
-      <geom name="countershaft_counter_reverse" class="collision" pos="0 0 -0.0515" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_reverse"/>
-      <geom name="countershaft_counter_2nd" class="collision" pos="0 0 -0.0185" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_2nd"/>
-      <geom name="countershaft_counter_3rd" class="collision" pos="0 0 0.0065" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_3rd"/>
-      <geom name="countershaft_counter_drive" class="collision" pos="0 0 0.1225" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_drive"/>
-    </body>
     <body name="mainshaft" pos="0.08 0 0.2375" quat="0.707107 0 0.707107 0">
       <inertial pos="0 0 -0.0334139" mass="14.0241" diaginertia="0.0713564 0.0713564 0.0193406"/>
       <joint name="mainshaft_free" type="free"/>
@@ -603,7 +603,7 @@
   </worldbody>
 
   <keyframe>
-    <key name="assembled"/>
-    <key name="removed" qpos="0 0 0.5 1 0 0 0"/>
+    <key name="start"/>
+    <key name="goal" qpos="0 0 0.5 1 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -169,7 +169,8 @@ def _add_render_args(p: argparse.ArgumentParser) -> None:
                    help=f"video height in pixels, even, 2 to {OFFSCREEN_HEIGHT} (default 720)")
     g.add_argument("--fps", type=_int_range(1, MAX_FPS), default=30,
                    help=f"frames per second, 1 to {MAX_FPS} (default 30)")
-    g.add_argument("--camera", default="overview", help="camera of the model to film with (default overview)")
+    g.add_argument("--camera", default=None,
+                   help="camera of the model to film with (default: the assembly's first camera)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -414,9 +415,9 @@ def _render_settings(args: argparse.Namespace) -> RenderSettings:
 
 def _check_video(model: mujoco.MjModel, settings: RenderSettings) -> None:
     """The camera and the size against the model that will film, before any work."""
-    from .render.scene import camera_id, check_image_size
+    from .render.scene import check_image_size, resolve_camera
 
-    _advise(lambda: camera_id(model, settings.camera), "choose one with --camera")
+    _advise(lambda: resolve_camera(model, settings.camera), "choose one with --camera")
     _advise(lambda: check_image_size(model, settings.width, settings.height), "lower --width/--height")
 
 
@@ -451,7 +452,7 @@ def _figures(path_file: PathFile, assembly: Assembly, space: MotionSpace, out_di
              trees: TreePair | None = None) -> list[Path]:
     from .figures import draw_figures
 
-    return draw_figures(out_dir, path_file, assembly, space, trees=trees)
+    return draw_figures(assembly, space, path_file, out_dir, trees=trees)
 
 
 def _keyframes(assembly: Assembly) -> dict[str, Any]:

@@ -1,6 +1,7 @@
-"""Report figures: matplotlib (Agg canvases, no pyplot) PNGs of the transmission, the
-planning models, the raw and smoothed path, the RRT-Connect trees and a removal
-sequence. All geometry in mm; see :func:`draw_figures`."""
+"""Report figures: matplotlib (Agg canvases, no pyplot) PNGs of any assembly with its
+moving part along a path, the part's visual and collision meshes, the raw and smoothed
+path, the RRT-Connect trees and a removal sequence. All geometry in mm; see
+:func:`draw_figures`, which takes the assembly, the path's state space and the path."""
 
 from .draw import (
     TreePair,

@@ -1,4 +1,8 @@
-"""Write the report figures as PNG files: all at once or one at a time."""
+"""Write the report figures as PNG files: all at once or one at a time.
+
+Every figure is drawn for an assembly, the state space its path was planned in, and
+the path: ``draw_*(assembly, space, path, out_dir, ...)``.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ..assembly.record import Assembly
 from ..errors import InputError
-from ..assemblies.sm465.geometry import Transmission
 from ..path import PathFile
+from ..space import MotionSpace
 from . import models, overview, path_figure, sequence
 from . import trees as trees_figure
 from .canvas import save_png
@@ -16,60 +21,64 @@ from .display import DisplayModels, display_models
 from .settings import FigureSettings
 
 TreePair = tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
-"""((start nodes (n, 6) axis form mm, start parents (n,) int, -1 at the root),
+"""((start nodes (n, dim) states of the space, start parents (n,) int, -1 at the root),
 (goal nodes, goal parents))."""
 
 
-def _prepare(out_dir: Path, transmission: Transmission | None,
-             settings: FigureSettings | None) -> tuple[Path, Transmission, FigureSettings]:
+def _prepare(out_dir: Path, path: PathFile, space: MotionSpace,
+             settings: FigureSettings | None) -> tuple[Path, FigureSettings]:
+    if path.space != space.name:
+        raise InputError(f"the path is a {path.space} path but the part moves in {space.name}; "
+                         "draw it with the space it was planned in")
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: exists and is not a directory; pass a directory for the figures")
     out.mkdir(parents=True, exist_ok=True)
-    tm = Transmission() if transmission is None else transmission
-    return out, tm, FigureSettings() if settings is None else settings
+    return out, FigureSettings() if settings is None else settings
 
 
-def _models(transmission: Transmission, settings: FigureSettings) -> DisplayModels:
-    return display_models(transmission, settings.display_segments)
+def _models(assembly: Assembly, settings: FigureSettings) -> DisplayModels:
+    return display_models(assembly, settings)
 
 
-def draw_overview(out_dir: Path, path: PathFile, transmission: Transmission | None = None,
+def draw_overview(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
                   settings: FigureSettings | None = None) -> Path:
     """Write ``overview.png`` (start, 33 %, 66 %, goal of the smoothed path) into
     ``out_dir``; returns its path."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    return save_png(overview.overview_figure(path, _models(tm, s), s), out / overview.FILENAME)
+    out, s = _prepare(out_dir, path, space, settings)
+    fig = overview.overview_figure(path, space, _models(assembly, s), s)
+    return save_png(fig, out / overview.FILENAME)
 
 
-def draw_models(out_dir: Path, transmission: Transmission | None = None,
+def draw_models(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
                 settings: FigureSettings | None = None) -> Path:
-    """Write ``models.png`` (detailed versus planning mainshaft) into ``out_dir``."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    return save_png(models.models_figure(tm, s), out / models.FILENAME)
+    """Write ``models.png`` (the moving part's visual versus collision mesh) into ``out_dir``."""
+    out, s = _prepare(out_dir, path, space, settings)
+    return save_png(models.models_figure(assembly.moving, s), out / models.FILENAME)
 
 
-def draw_path(out_dir: Path, path: PathFile, transmission: Transmission | None = None,
+def draw_path(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
               settings: FigureSettings | None = None) -> Path:
     """Write ``path.png`` (raw versus smoothed path) into ``out_dir``."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    return save_png(path_figure.path_figure(path, _models(tm, s), s), out / path_figure.FILENAME)
+    out, s = _prepare(out_dir, path, space, settings)
+    fig = path_figure.path_figure(path, space, _models(assembly, s), s)
+    return save_png(fig, out / path_figure.FILENAME)
 
 
-def draw_trees(out_dir: Path, path: PathFile, tree_pair: TreePair,
-               transmission: Transmission | None = None,
-               settings: FigureSettings | None = None) -> Path:
+def draw_trees(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
+               trees: TreePair, settings: FigureSettings | None = None) -> Path:
     """Write ``trees.png`` (both RRT-Connect trees and the raw solution) into ``out_dir``."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    fig = trees_figure.trees_figure(path, tree_pair, _models(tm, s), s)
+    out, s = _prepare(out_dir, path, space, settings)
+    fig = trees_figure.trees_figure(path, space, trees, _models(assembly, s), s)
     return save_png(fig, out / trees_figure.FILENAME)
 
 
-def draw_sequence(out_dir: Path, path: PathFile, transmission: Transmission | None = None,
+def draw_sequence(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
                   settings: FigureSettings | None = None) -> Path:
     """Write ``sequence.png`` (eight frames along the smoothed path) into ``out_dir``."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    return save_png(sequence.sequence_figure(path, _models(tm, s), s), out / sequence.FILENAME)
+    out, s = _prepare(out_dir, path, space, settings)
+    fig = sequence.sequence_figure(path, space, _models(assembly, s), s)
+    return save_png(fig, out / sequence.FILENAME)
 
 
 def figure_files(trees: bool) -> list[str]:
@@ -80,21 +89,21 @@ def figure_files(trees: bool) -> list[str]:
     return [*names, sequence.FILENAME]
 
 
-def draw_figures(out_dir: Path, path: PathFile, transmission: Transmission | None = None,
-                 trees: TreePair | None = None,
-                 settings: FigureSettings | None = None) -> list[Path]:
+def draw_figures(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
+                 trees: TreePair | None = None, settings: FigureSettings | None = None) -> list[Path]:
     """Write every figure into ``out_dir`` and return their paths, in the order
     overview, models, path, trees, sequence; ``trees.png`` only when ``trees`` is
-    given. Each PNG is written atomically (temporary file and rename)."""
-    out, tm, s = _prepare(out_dir, transmission, settings)
-    shown = _models(tm, s)
+    given. Each PNG is written atomically (temporary file and rename). The display
+    meshes are built once for all of them."""
+    out, s = _prepare(out_dir, path, space, settings)
+    shown = _models(assembly, s)
     written = [
-        save_png(overview.overview_figure(path, shown, s), out / overview.FILENAME),
-        save_png(models.models_figure(tm, s), out / models.FILENAME),
-        save_png(path_figure.path_figure(path, shown, s), out / path_figure.FILENAME),
+        save_png(overview.overview_figure(path, space, shown, s), out / overview.FILENAME),
+        save_png(models.models_figure(assembly.moving, s), out / models.FILENAME),
+        save_png(path_figure.path_figure(path, space, shown, s), out / path_figure.FILENAME),
     ]
     if trees is not None:
-        fig = trees_figure.trees_figure(path, trees, shown, s)
+        fig = trees_figure.trees_figure(path, space, trees, shown, s)
         written.append(save_png(fig, out / trees_figure.FILENAME))
-    written.append(save_png(sequence.sequence_figure(path, shown, s), out / sequence.FILENAME))
+    written.append(save_png(sequence.sequence_figure(path, space, shown, s), out / sequence.FILENAME))
     return written

@@ -1,4 +1,4 @@
-"""One 3-D panel: the transmission as context plus any shaft layers, framed and lit."""
+"""One 3-D panel: the static parts as context plus any moving-part layers, framed and lit."""
 
 from __future__ import annotations
 
@@ -6,31 +6,51 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d import Axes3D
 
-from ..pose import Array
-from .display import DisplayModels
+from ..space.base import Array
+from .display import DisplayModels, ShownPart
 from .scene import Layer, Lines, draw_layers, draw_overlay, frame_axes, view_direction
 from .settings import RGB, FigureSettings
 
-CREASE = (0.1, 0.2, 0.45)
-"""Colour of the case's plate edges and hole rims."""
+RGBA = tuple[float, float, float, float]
 
 
-def rgba(rgb: RGB, alpha: float) -> tuple[float, float, float, float]:
-    """An RGB triple with an alpha."""
+def rgba(rgb: RGB | RGBA, alpha: float) -> RGBA:
+    """An RGB triple (or the RGB of an RGBA) with an alpha."""
     return (rgb[0], rgb[1], rgb[2], alpha)
+
+
+def crease_colour(part: ShownPart) -> RGB:
+    """The colour of a part's outline: its own colour, darkened."""
+    return (0.4 * part.rgba[0], 0.4 * part.rgba[1], 0.4 * part.rgba[2])
+
+
+def static_alpha(part: ShownPart, settings: FigureSettings, faint: bool = False) -> float:
+    """Opacity of a static part's faces: its own alpha times the see-through factor."""
+    return part.rgba[3] * (settings.faint_alpha if faint else settings.static_alpha)
 
 
 def context_layers(models: DisplayModels, settings: FigureSettings,
                    faint: bool = False) -> list[Layer]:
-    """The case and the countershaft as see-through layers (fainter when ``faint``)."""
-    pal = settings.palette
-    case_a = settings.context_alpha if faint else settings.case_alpha
-    counter_a = settings.context_alpha * 2 if faint else settings.countershaft_alpha
-    return [Layer(models.case, rgba(pal.case, case_a)),
-            Layer(models.countershaft, rgba(pal.countershaft, counter_a))]
+    """The static parts as see-through layers in their own colours (fainter when ``faint``)."""
+    return [Layer(p.triangles, rgba(p.rgba, static_alpha(p, settings, faint)))
+            for p in models.static if p.triangles.size]
+
+
+def crease_lines(models: DisplayModels, settings: FigureSettings, faint: bool = False) -> list[Lines]:
+    """The outlines of the see-through static parts (opaque ones show their own faces)."""
+    edge_a = settings.edge_alpha * (0.5 if faint else 1.0)
+    return [Lines(p.edges, rgba(crease_colour(p), edge_a)) for p in models.static
+            if p.see_through and p.edges.size]
+
+
+def static_handles(models: DisplayModels, settings: FigureSettings, faint: bool = False) -> list[Patch]:
+    """Legend entries of the static parts, by name, in their drawn colours."""
+    return [Patch(color=rgba(p.rgba, max(static_alpha(p, settings, faint), 0.25)), label=p.name)
+            for p in models.static]
 
 
 def content_points(layers: Sequence[Layer], lines: Sequence[Lines] = ()) -> Array:
@@ -73,10 +93,10 @@ def scene_panel(fig: Figure, where: Where, models: DisplayModels, layers: Sequen
                 lines: Sequence[Lines] = (), overlay: Sequence[Lines] = (),
                 frame: Array | None = None, axes_visible: bool = True,
                 zoom: float = 1.0) -> Axes3D:
-    """A 3-D axes at ``where`` with the transmission, ``layers`` and ``lines``, all
+    """A 3-D axes at ``where`` with the static parts, ``layers`` and ``lines``, all
     depth-sorted together, and ``overlay`` lines drawn on top.
 
-    The view covers the case and ``frame`` (n, 3) points at equal scale; ``frame``
+    The view covers the assembly's view box and ``frame`` (n, 3) points at equal scale; ``frame``
     defaults to all layers and lines (pass a common one to make panels comparable).
     """
     ax: Axes3D  # matplotlib types add_axes/add_subplot as returning the 2-D Axes
@@ -88,9 +108,9 @@ def scene_panel(fig: Figure, where: Where, models: DisplayModels, layers: Sequen
     ax.view_init(elev=settings.elev_deg, azim=settings.azim_deg)
     ax.set_proj_type("persp", focal_length=1.0)
     all_layers = [*context_layers(models, settings, faint), *layers]
-    edge_a = settings.edge_alpha * (0.5 if faint else 1.0)
-    creases = Lines(models.case_edges, rgba(CREASE, edge_a))
-    draw_layers(ax, all_layers, light_direction(settings), settings.ambient, [creases, *lines])
+    all_lines = [*crease_lines(models, settings, faint), *lines]
+    if all_layers or all_lines:
+        draw_layers(ax, all_layers, light_direction(settings), settings.ambient, all_lines)
     if overlay:
         draw_overlay(ax, overlay)
     if frame is None:

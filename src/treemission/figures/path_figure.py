@@ -6,11 +6,12 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..path import PathFile, path_length
-from ..pose import Array
+from ..path import PathFile
+from ..space import MotionSpace, path_length
+from ..space.base import Array
 from .along import states_at_fractions
 from .canvas import new_figure
-from .display import DisplayModels, shaft_at
+from .display import DisplayModels, parts_at
 from .panels import content_points, polyline, rgba, scene_panel
 from .scene import Layer, Lines
 from .settings import FigureSettings
@@ -19,59 +20,68 @@ FILENAME = "path.png"
 PANELS = (2.0, 1.15)
 """Figure size (width, height) in panels."""
 GHOSTS = 4
-"""Intermediate shaft poses drawn along each path, evenly spaced by arc length."""
+"""Intermediate poses of the part drawn along each path, evenly spaced in the planner's metric."""
 TRAJECTORY = (0.1, 0.1, 0.1)
-MARK_MM = 7.0
-"""Half-size of the cross that marks a waypoint, mm."""
+MARK = 0.02
+"""Half-size of the cross that marks a waypoint, as a fraction of the view box's size."""
 
 
-def waypoint_marks(points: Array, half: float = MARK_MM) -> Array:
+def mark_size(models: DisplayModels) -> float:
+    """Half-size (mm) of a waypoint's cross in scenes of ``models``."""
+    return MARK * float(np.ptp(models.view, axis=0).max())
+
+
+def waypoint_marks(points: Array, half: float) -> Array:
     """Three axis-parallel segments per point (k, 3) crossing at it; (3k, 2, 3)."""
     d = half * np.eye(3)
     p = np.asarray(points, dtype=np.float64)[:, None, :]
     return np.stack([p - d, p + d], axis=2).reshape(-1, 2, 3)
 
 
-def path_layers(poses: Array, models: DisplayModels, settings: FigureSettings) -> list[Layer]:
-    """The shaft at start (green), goal (red) and ``GHOSTS`` poses between (grey,
-    see-through), evenly spaced by arc length along the waypoints (k, 5)."""
+def path_layers(space: MotionSpace, states: Array, models: DisplayModels,
+                settings: FigureSettings) -> list[Layer]:
+    """The part at start (green), goal (red) and ``GHOSTS`` poses between (grey,
+    see-through), evenly spaced in the planner's metric along the waypoint states (k, dim)."""
     pal = settings.palette
-    states = states_at_fractions(poses, np.linspace(0.0, 1.0, GHOSTS + 2), settings.w_rot)
+    shown = parts_at(models, space, states_at_fractions(space, states, np.linspace(0.0, 1.0, GHOSTS + 2)))
     ghost = rgba(pal.ghost, 0.35)
     colours = [ghost] * GHOSTS + [rgba(pal.start, 1.0), rgba(pal.goal, 1.0)]
     order = [*range(1, GHOSTS + 1), 0, GHOSTS + 1]
-    return [Layer(shaft_at(models, states[i]), c) for i, c in zip(order, colours, strict=True)]
+    return [Layer(shown[i], c) for i, c in zip(order, colours, strict=True)]
 
 
-def trajectory_lines(poses: Array) -> list[Lines]:
-    """The axis midpoint's trajectory (exactly the polyline of the waypoint positions:
-    the motion is linear in position) and a cross at every waypoint."""
+def trajectory_lines(poses: Array, half: float) -> list[Lines]:
+    """The part frame origin's trajectory (exactly the polyline of the waypoint positions:
+    the motion is linear in position) and a cross at every waypoint; ``poses`` (k, >= 3)."""
     colour = rgba(TRAJECTORY, 1.0)
     return [Lines(polyline(poses[:, :3]), colour, 1.2),
-            Lines(waypoint_marks(poses[:, :3]), colour, 1.0)]
+            Lines(waypoint_marks(poses[:, :3], half), colour, 1.0)]
 
 
-def path_figure(path: PathFile, models: DisplayModels, settings: FigureSettings) -> Figure:
-    """Left: the raw planner path; right: the smoothed one. Each shows the shaft axis
-    midpoint's trajectory (black, waypoints crossed), the shaft at start (green), goal
-    (red) and a few poses between (grey), in a faint transmission; both panels share
-    one frame so that they compare directly."""
-    panels = [("Raw", path.raw), ("Smoothed", path.smoothed)]
-    layers = [path_layers(poses, models, settings) for _, poses in panels]
-    lines = [trajectory_lines(poses) for _, poses in panels]
+def path_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
+                settings: FigureSettings) -> Figure:
+    """Left: the raw planner path; right: the smoothed one. Each shows the trajectory of
+    the part frame's origin (black, waypoints crossed), the part at start (green), goal
+    (red) and a few poses between (grey), among the faint static parts; both panels
+    share one frame so that they compare directly. Lengths are in the planner's metric
+    (travel + w_rot x turn)."""
+    panels = [("Raw", space.from_poses(path.raw)), ("Smoothed", space.from_poses(path.smoothed))]
+    layers = [path_layers(space, states, models, settings) for _, states in panels]
+    lines = [trajectory_lines(states, mark_size(models)) for _, states in panels]
     frame = content_points([lay for group in layers for lay in group])
     fig = new_figure(PANELS, settings)
-    for k, (name, poses) in enumerate(panels):
+    for k, (name, states) in enumerate(panels):
         ax = scene_panel(fig, (1, 2, k + 1), models, layers[k], settings, faint=True,
                          overlay=lines[k], frame=frame)
-        length = path_length(poses, settings.w_rot)
-        ax.set_title(f"{name} path: {poses.shape[0]} waypoints, {length:.0f} mm", fontsize=10)
+        length = path_length(space, states)
+        ax.set_title(f"{name} path: {states.shape[0]} waypoints, {length:.0f} mm\n(length in the planner's metric)",
+                     fontsize=10)
     pal = settings.palette
-    handles = [Line2D([], [], color=TRAJECTORY, lw=1.2, marker="+", label="axis midpoint"),
+    handles = [Line2D([], [], color=TRAJECTORY, lw=1.2, marker="+", label=f"{models.moving_name} origin"),
                Line2D([], [], color=pal.start, lw=6, label="start"),
                Line2D([], [], color=pal.goal, lw=6, label="goal"),
                Line2D([], [], color=rgba(pal.ghost, 0.6), lw=6, label="poses along path")]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False,
                bbox_to_anchor=(0.5, 0.0))
-    fig.subplots_adjust(left=0.0, right=0.97, bottom=0.1, top=0.97, wspace=0.05)
+    fig.subplots_adjust(left=0.0, right=0.97, bottom=0.13, top=0.9, wspace=0.05)
     return fig

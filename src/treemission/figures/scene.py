@@ -18,7 +18,7 @@ import trimesh
 from mpl_toolkits.mplot3d import Axes3D
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-from ..pose import Array
+from ..space.base import Array
 
 RGBA = tuple[float, float, float, float]
 
@@ -42,7 +42,7 @@ class Lines:
 
 
 def place(triangles: Array, rotation: Array, position: Array) -> Array:
-    """Shaft-frame triangles (n, 3, 3) at a pose: ``v @ R.T + p``; returns (n, 3, 3)."""
+    """Part-frame triangles (n, 3, 3) at a placement: ``v @ R.T + p``; returns (n, 3, 3)."""
     return triangles @ np.asarray(rotation).T + np.asarray(position)
 
 
@@ -50,6 +50,33 @@ def mesh_triangles(mesh: trimesh.Trimesh) -> Array:
     """The triangles of a mesh as (n, 3, 3) vertex coordinates."""
     triangles: Array = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
     return triangles
+
+
+def reduce_faces(mesh: trimesh.Trimesh, max_faces: int) -> trimesh.Trimesh:
+    """``mesh`` itself when it has at most ``max_faces`` triangles, else a coarser copy
+    for drawing: vertices merged by clustering on a grid (each cell's vertices become
+    their mean), triangles that collapse or repeat dropped, the cell grown until the
+    count fits. Keeps the outline of the shape within about one cell."""
+    faces = np.asarray(mesh.faces, dtype=np.int64)
+    if len(faces) <= max_faces:
+        return mesh
+    verts = np.asarray(mesh.vertices, dtype=np.float64)
+    lo = verts.min(axis=0)
+    cell = max(float(np.ptp(verts, axis=0).max()), 1e-9) / 512.0
+    while True:
+        key = np.floor((verts - lo) / cell).astype(np.int64)
+        _, inverse = np.unique(key, axis=0, return_inverse=True)
+        inverse = inverse.reshape(-1)
+        counts = np.bincount(inverse)
+        centres = np.zeros((counts.size, 3))
+        np.add.at(centres, inverse, verts)
+        centres /= counts[:, None]
+        f = inverse[faces]
+        f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
+        f = f[np.unique(np.sort(f, axis=1), axis=0, return_index=True)[1]] if len(f) else f
+        if len(f) <= max_faces:
+            return trimesh.Trimesh(centres, f, process=False)
+        cell *= 1.25
 
 
 def feature_edges(mesh: trimesh.Trimesh, min_angle_deg: float = 30.0) -> Array:
@@ -85,8 +112,8 @@ def draw_layers(ax: Axes3D, layers: Sequence[Layer], light: Array, ambient: floa
     see-through faces none (a doubled edge would show as a dark line). ``linewidth``
     (points) is shared by those edges and the lines: mplot3d cannot sort widths.
     """
-    faces = np.concatenate([lay.triangles for lay in layers], axis=0)
-    face_rgba = np.concatenate([_shaded(lay, light, ambient) for lay in layers], axis=0)
+    faces = np.concatenate([np.empty((0, 3, 3)), *(lay.triangles for lay in layers)], axis=0)
+    face_rgba = np.concatenate([np.empty((0, 4)), *(_shaded(lay, light, ambient) for lay in layers)], axis=0)
     edge_rgba = face_rgba.copy()
     edge_rgba[edge_rgba[:, 3] < 1.0, 3] = 0.0
     if lines:

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..path import PathFile, path_length
-from .along import states_at_fractions
+from ..path import PathFile
+from ..space import MotionSpace
+from .along import along_path
 from .canvas import new_figure
-from .display import DisplayModels, shaft_at
+from .display import DisplayModels, parts_at
 from .panels import content_points, rgba, scene_panel, square_cell
 from .scene import Layer
 from .settings import FigureSettings
@@ -20,26 +23,31 @@ PANELS = (4.0, 2.4)
 TOP = 0.95
 """Figure fraction above which the title sits."""
 ZOOM = 1.1
-"""Enlargement of the (tall) scene within each frame's square axes."""
+"""Enlargement of the scene within each frame's square axes."""
 
 
-def sequence_figure(path: PathFile, models: DisplayModels, settings: FigureSettings) -> Figure:
-    """The mainshaft (red) at ``ROWS * COLS`` points evenly spaced by arc length along
-    the smoothed path, first to last, in the see-through case (blue) with the
-    countershaft (orange); all frames share one view."""
+def sequence_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
+                    settings: FigureSettings) -> Figure:
+    """The moving part (its own colour) at ``ROWS * COLS`` points evenly spaced in the
+    planner's metric along the smoothed path, first to last, among the see-through
+    static parts; all frames share one view. Each frame is labelled with the travel of
+    the part frame's origin and the turn up to it."""
     frames = ROWS * COLS
     fractions = np.linspace(0.0, 1.0, frames)
-    states = states_at_fractions(path.smoothed, fractions, settings.w_rot)
-    layers = [Layer(shaft_at(models, q), rgba(settings.palette.mainshaft, 1.0)) for q in states]
+    along = along_path(space, space.from_poses(path.smoothed), fractions)
+    colour = rgba(models.moving_rgba, 1.0)
+    layers = [Layer(tris, colour) for tris in parts_at(models, space, along.states)]
     frame = content_points(layers)
-    total = path_length(path.smoothed, settings.w_rot)
     fig = new_figure(PANELS, settings)
-    for k, (layer, f) in enumerate(zip(layers, fractions, strict=True)):
+    for k, layer in enumerate(layers):
         rect = square_cell(fig, ROWS, COLS, k, top=TOP, bottom=0.01)
         scene_panel(fig, rect, models, [layer], settings, frame=frame, axes_visible=False,
                     zoom=ZOOM)
         fig.text(rect[0] + rect[2] / 2, rect[1] + rect[3] - 0.01,
-                 f"{k + 1}/{frames}: {100 * f:.0f} % ({f * total:.0f} mm)", ha="center",
-                 va="top", fontsize=9)
-    fig.suptitle(f"Removal sequence along the smoothed path ({total:.0f} mm)", fontsize=11)
+                 f"{k + 1}/{frames}: {along.travel[k]:.0f} mm, {math.degrees(along.turn[k]):.0f}\N{DEGREE SIGN}",
+                 ha="center", va="top", fontsize=9)
+    total = float(along.metric[-1])
+    fig.suptitle(f"Removal sequence along the smoothed path, evenly spaced in the planner's metric: {total:.0f} mm "
+                 f"(travel + {space.settings.w_rot:.4g} mm/rad \N{MULTIPLICATION SIGN} turn); "
+                 "each frame: travel and turn so far", fontsize=10)
     return fig

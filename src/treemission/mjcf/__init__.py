@@ -1,59 +1,85 @@
-"""The SM-465 as a MuJoCo model (MJCF, Menagerie layout), built with ``mujoco.MjSpec``.
+"""Any assembly as a MuJoCo model (MJCF, Menagerie layout), built with ``mujoco.MjSpec``.
 
-- :func:`build_spec`: the transmission (``sm465.xml``) as an MjSpec.
+- :func:`build_spec`: the assembly (``{assembly.name}.xml``) as an MjSpec, with the
+  keyframes handed in.
 - :func:`build_model`: the scene (``scene.xml``) compiled in memory, equal to the folder.
 - :func:`export_model`: write the folder (XML, STL assets, README, thumbnail).
-- :func:`pose_to_qpos`, :func:`poses_to_qpos`: planner states (mm, axis form) -> free-joint qpos.
+
+Names other modules rely on: the moving body is ``assembly.moving.name`` with the free
+joint :func:`free_joint_name` (``f"{moving.name}_free"``); each static body is named as
+its part; the floor is the plane geom ``floor`` of ``scene.xml``. Parts without convex
+pieces of their own are decomposed by :mod:`treemission.assembly.decompose`.
 
 The thumbnail needs a headless OpenGL backend: call
-:func:`treemission.glbackend.choose_gl_backend` before anything imports mujoco.
+:func:`treemission.glbackend.choose_gl_backend` before anything imports mujoco. This
+package imports mujoco only when one of the names below is first used, so
+``treemission.mjcf.meshes`` can be imported without it.
 """
 
 from __future__ import annotations
 
-from .export import export_model
-from .qpos import pose_to_qpos, poses_to_qpos, quat_from_matrix
-from .reach import body_reach_mm
-from .scene import CAMERAS, SCENE_FILE, build_model, scene_xml
-from .spec import (
-    CASE_BODY,
-    COLLISION_CLASS,
-    COLLISION_GROUP,
-    COUNTERSHAFT_BODY,
-    FREE_JOINT,
-    KEY_ASSEMBLED,
-    KEY_REMOVED,
-    MAINSHAFT_BODY,
-    MODEL_NAME,
-    VISUAL_CLASS,
-    VISUAL_GROUP,
-    assembled_start_pose,
-    build_spec,
-    removed_pose,
-)
+import importlib
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .export import check_export_folder, export_model
+    from .scene import SCENE_FILE, build_model, default_keyframes, model_file, model_files, scene_cameras, scene_xml
+    from .spec import (
+        COLLISION_CLASS,
+        COLLISION_GROUP,
+        FLOOR_GEOM,
+        VISUAL_CLASS,
+        VISUAL_GROUP,
+        build_spec,
+        free_joint_name,
+        placement_qpos,
+    )
+
+_WHERE = {
+    "check_export_folder": "export",
+    "export_model": "export",
+    "SCENE_FILE": "scene",
+    "build_model": "scene",
+    "default_keyframes": "scene",
+    "model_file": "scene",
+    "model_files": "scene",
+    "scene_cameras": "scene",
+    "scene_xml": "scene",
+    "COLLISION_CLASS": "spec",
+    "COLLISION_GROUP": "spec",
+    "FLOOR_GEOM": "spec",
+    "VISUAL_CLASS": "spec",
+    "VISUAL_GROUP": "spec",
+    "build_spec": "spec",
+    "free_joint_name": "spec",
+    "placement_qpos": "spec",
+}
 
 __all__ = [
-    "CAMERAS",
-    "CASE_BODY",
     "COLLISION_CLASS",
     "COLLISION_GROUP",
-    "COUNTERSHAFT_BODY",
-    "FREE_JOINT",
-    "KEY_ASSEMBLED",
-    "KEY_REMOVED",
-    "MAINSHAFT_BODY",
-    "MODEL_NAME",
+    "FLOOR_GEOM",
     "SCENE_FILE",
     "VISUAL_CLASS",
     "VISUAL_GROUP",
-    "assembled_start_pose",
-    "body_reach_mm",
     "build_model",
     "build_spec",
+    "check_export_folder",
+    "default_keyframes",
     "export_model",
-    "pose_to_qpos",
-    "poses_to_qpos",
-    "quat_from_matrix",
-    "removed_pose",
+    "free_joint_name",
+    "model_file",
+    "model_files",
+    "placement_qpos",
+    "scene_cameras",
     "scene_xml",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """The public names, imported from their module when first used."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value

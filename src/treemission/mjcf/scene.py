@@ -1,54 +1,52 @@
-"""``scene.xml``: the transmission model plus floor, lights and cameras, Menagerie style.
+"""``scene.xml``: an assembly's model plus floor, lights and cameras, Menagerie style.
 
-The scene is small fixed text around an ``<include file="sm465.xml"/>``; its numbers
-(floor height, camera poses) follow from the geometry. :func:`build_model` compiles the
-scene in memory from exactly the texts and bytes that :mod:`.export` writes, so the
-in-memory model and the one loaded from the folder are the same model.
+The scene is small text around an ``<include file="{assembly.name}.xml"/>``; its numbers
+follow from the assembly: the floor plane ``floor`` at the floor's height (none without
+a floor), the cameras (:func:`scene_cameras`), and the view statistics and lights from
+the working volume. :func:`build_model` compiles the scene in memory from exactly the
+texts and bytes that :mod:`.export` writes, so the in-memory model and the one loaded
+from the folder are the same model.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
-from ..assemblies.sm465.geometry import Transmission
+from ..assembly.record import Assembly, Camera, Placement
+from ..errors import InputError
 from ..units import mm_to_m
-from .spec import MESHDIR, MODEL_NAME, build_spec
+from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MESHDIR, build_spec
 
-MODEL_FILE = f"{MODEL_NAME}.xml"
 SCENE_FILE = "scene.xml"
-
-
-@dataclass(frozen=True)
-class Camera:
-    """A fixed camera looking from ``pos`` at ``target`` (world, metres), z up."""
-
-    name: str
-    pos: tuple[float, float, float]
-    target: tuple[float, float, float]
-
-    def xyaxes(self) -> np.ndarray:
-        """The camera's right and up axes (6,): MuJoCo cameras look along their -z."""
-        forward = np.subtract(self.target, self.pos)
-        forward /= np.linalg.norm(forward)
-        right = np.cross(forward, (0.0, 0.0, 1.0))
-        right /= np.linalg.norm(right)
-        return np.concatenate([right, np.cross(right, forward)])
-
-    def xml(self) -> str:
-        """The ``<camera>`` element."""
-        return (f'<camera name="{self.name}" pos="{_fmt(self.pos)}" '
-                f'xyaxes="{_fmt(self.xyaxes())}" fovy="45"/>')
-
-
-CAMERAS = (
-    Camera("overview", pos=(0.62, -0.80, 0.55), target=(-0.02, 0.0, 0.29)),
-    Camera("side", pos=(0.0, -1.1, 0.32), target=(0.0, 0.0, 0.3)),
+DEFAULT_CAMERA = "overview"
+"""Name of the camera a scene gets when its assembly names none."""
+_VIEW_DIRECTION = (0.6, -0.8, 0.55)
+"""Where the default camera looks from, relative to the working volume's centre."""
+_LIGHTS = (
+    # (direction, extra attributes)
+    ((-0.2, 0.33, -1.0), 'directional="true"'),
+    ((0.5, -0.5, -0.7), 'diffuse="0.3 0.3 0.3" castshadow="false"'),
 )
-"""``overview``: three-quarter view of the case; ``side``: from -y, square to the shafts,
-framing the case and the space above it where the mainshaft comes out."""
+
+
+def model_file(assembly: Assembly) -> str:
+    """The model file's name, ``{assembly.name}.xml``."""
+    if f"{assembly.name}.xml" == SCENE_FILE:
+        raise InputError(f"an assembly may not be named {assembly.name!r}: its model file would be the scene file")
+    return f"{assembly.name}.xml"
+
+
+def default_keyframes(assembly: Assembly) -> dict[str, Placement]:
+    """``{"start": assembly.start}``, and ``"goal"`` when the goal is a placement."""
+    keys = {"start": assembly.start}
+    if isinstance(assembly.goal, Placement):
+        keys["goal"] = assembly.goal
+    return keys
 
 
 def _fmt(values: object) -> str:
@@ -56,15 +54,76 @@ def _fmt(values: object) -> str:
     return " ".join(f"{v + 0.0:.4f}".rstrip("0").rstrip(".") for v in np.asarray(values, dtype=float))
 
 
-def scene_xml(transmission: Transmission | None = None) -> str:
-    """Text of ``scene.xml``: includes ``sm465.xml``, adds floor, lights and cameras."""
-    tr = Transmission() if transmission is None else transmission
-    floor_z = float(mm_to_m(tr.spec.case.bottom))
-    cameras = "\n".join(f"    {cam.xml()}" for cam in CAMERAS)
-    return f"""<mujoco model="{MODEL_NAME} scene">
-  <include file="{MODEL_FILE}"/>
+def xyaxes(position: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """A camera's right and up axes (6,) looking from ``position`` at ``target`` with z
+    up (MuJoCo cameras look along their -z); straight up or down, right is +x."""
+    forward = np.subtract(target, position).astype(np.float64)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    if np.linalg.norm(right) < 1e-9:
+        right = np.array([1.0, 0.0, 0.0])
+    right /= np.linalg.norm(right)
+    axes: np.ndarray = np.concatenate([right, np.cross(right, forward)])
+    return axes
 
-  <statistic center="0 0 0.2" extent="0.5"/>
+
+def _view(assembly: Assembly) -> tuple[np.ndarray, float]:
+    """Centre (m) and half diagonal (m) of the working volume."""
+    lo, hi = mm_to_m(assembly.volume.lower), mm_to_m(assembly.volume.upper)
+    return (lo + hi) / 2.0, float(np.linalg.norm(hi - lo) / 2.0)
+
+
+def _placed(vertices: np.ndarray, placement: Placement) -> np.ndarray:
+    """Part-frame points (n, 3) placed in the world (mm)."""
+    points: np.ndarray = np.asarray(vertices, dtype=np.float64) @ placement.rotation().T
+    return points + np.asarray(placement.position, dtype=np.float64)
+
+
+def scene_cameras(assembly: Assembly) -> tuple[Camera, ...]:
+    """The assembly's cameras, or when it has none one ``overview`` camera (fovy 45)
+    from the front right, above, that sees every static part and the moving part at
+    its start."""
+    if assembly.cameras:
+        return assembly.cameras
+    points = np.vstack([_placed(p.collision.vertices, p.placement) for p in assembly.static]
+                       + [_placed(assembly.moving.collision.vertices, assembly.start)])
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    centre, radius = (lo + hi) / 2.0, max(float(np.linalg.norm(hi - lo) / 2.0), 1.0)
+    fovy = 45.0
+    direction = np.asarray(_VIEW_DIRECTION) / np.linalg.norm(_VIEW_DIRECTION)
+    position = centre + direction * radius / math.sin(math.radians(fovy) / 2.0)
+    return (Camera(DEFAULT_CAMERA, _vec3(position), _vec3(centre), fovy),)
+
+
+def _vec3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def _camera_xml(camera: Camera) -> str:
+    pos, target = mm_to_m(camera.position), mm_to_m(camera.target)
+    if np.linalg.norm(target - pos) <= 0.0:
+        raise InputError(f"camera {camera.name!r} looks at its own position")
+    return (f'<camera name="{camera.name}" pos="{_fmt(pos)}" xyaxes="{_fmt(xyaxes(pos, target))}" '
+            f'fovy="{_fmt([camera.fovy])}"/>')
+
+
+def scene_xml(assembly: Assembly) -> str:
+    """Text of ``scene.xml``: includes ``{assembly.name}.xml``, adds floor, lights and cameras."""
+    centre, extent = _view(assembly)
+    lights = "\n".join(
+        f'    <light pos="{_fmt(centre - np.asarray(d) * 3.0 * extent)}" dir="{_fmt(d)}" {extra}/>'
+        for d, extra in _LIGHTS)
+    floor = ""
+    if assembly.floor is not None:
+        z = float(mm_to_m(assembly.floor.height))
+        floor = (f'    <geom name="{FLOOR_GEOM}" pos="0 0 {_fmt([z])}" size="0 0 0.05" type="plane" '
+                 f'material="{FLOOR_MATERIAL}"/>\n')
+    cameras = "\n".join(f"    {_camera_xml(cam)}" for cam in scene_cameras(assembly))
+    repeat = _fmt([max(1, round(2.0 / extent))] * 2)
+    return f"""<mujoco model="{assembly.name} scene">
+  <include file="{model_file(assembly)}"/>
+
+  <statistic center="{_fmt(centre)}" extent="{_fmt([extent])}"/>
 
   <visual>
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
@@ -75,16 +134,15 @@ def scene_xml(transmission: Transmission | None = None) -> str:
 
   <asset>
     <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512" height="3072"/>
-    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
+    <texture type="2d" name="{FLOOR_MATERIAL}" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4"
       rgb2="0.1 0.2 0.3" markrgb="0.8 0.8 0.8" width="300" height="300"/>
-    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0"/>
+    <material name="{FLOOR_MATERIAL}" texture="{FLOOR_MATERIAL}" texuniform="true" texrepeat="{repeat}" \
+reflectance="0"/>
   </asset>
 
   <worldbody>
-    <light pos="0.3 -0.5 1.5" dir="-0.2 0.33 -1" directional="true"/>
-    <light pos="-0.6 0.6 1" dir="0.5 -0.5 -0.7" diffuse="0.3 0.3 0.3" castshadow="false"/>
-    <geom name="floor" pos="0 0 {_fmt([floor_z])}" size="0 0 0.05" type="plane" material="groundplane"/>
-{cameras}
+{lights}
+{floor}{cameras}
   </worldbody>
 </mujoco>
 """
@@ -93,18 +151,17 @@ def scene_xml(transmission: Transmission | None = None) -> str:
 @dataclass(frozen=True)
 class ModelFiles:
     """Everything the model folder holds except README and thumbnail: relative path ->
-    bytes (``sm465.xml``, ``scene.xml``, ``assets/*.stl``)."""
+    bytes (``{assembly.name}.xml``, ``scene.xml``, ``assets/*.stl``)."""
 
     files: dict[str, bytes]
 
 
-def model_files(transmission: Transmission | None = None) -> ModelFiles:
+def model_files(assembly: Assembly, keyframes: Mapping[str, Placement]) -> ModelFiles:
     """Build the spec and render the model XML, the scene XML and the mesh files."""
-    tr = Transmission() if transmission is None else transmission
-    spec = build_spec(tr)
+    spec = build_spec(assembly, keyframes)
     files = {
-        MODEL_FILE: spec.to_xml().encode("utf-8"),
-        SCENE_FILE: scene_xml(tr).encode("utf-8"),
+        model_file(assembly): spec.to_xml().encode("utf-8"),
+        SCENE_FILE: scene_xml(assembly).encode("utf-8"),
     }
     for name, data in sorted(spec.assets.items()):
         files[f"{MESHDIR}/{name}"] = bytes(data)
@@ -117,6 +174,22 @@ def compile_files(files: ModelFiles) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(files.files[SCENE_FILE].decode("utf-8"), assets)
 
 
-def build_model(transmission: Transmission | None = None) -> mujoco.MjModel:
-    """The scene model (``scene.xml``) compiled in memory; equal to loading the folder."""
-    return compile_files(model_files(transmission))
+def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None) -> mujoco.MjModel:
+    """The scene model (``scene.xml``) compiled in memory; equal to loading the folder.
+    ``keyframes`` default: :func:`default_keyframes`."""
+    keys = default_keyframes(assembly) if keyframes is None else keyframes
+    return compile_files(model_files(assembly, keys))
+
+
+__all__ = [
+    "DEFAULT_CAMERA",
+    "SCENE_FILE",
+    "ModelFiles",
+    "build_model",
+    "compile_files",
+    "default_keyframes",
+    "model_file",
+    "scene_cameras",
+    "scene_xml",
+    "xyaxes",
+]

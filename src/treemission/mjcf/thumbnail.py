@@ -7,23 +7,29 @@ from pathlib import Path
 import imageio.v3 as iio
 import mujoco
 
-from ..errors import RenderBackendError
+from ..errors import ModelError, RenderBackendError
 from ..outputs import atomic_file
-from .spec import KEY_ASSEMBLED
 
 THUMBNAIL_FILE = "thumbnail.png"
 THUMBNAIL_SIZE = (640, 480)
 """Width and height in pixels."""
-THUMBNAIL_CAMERA = "overview"
+THUMBNAIL_KEY = "start"
+"""The keyframe the thumbnail shows, when the model has it (else qpos0, which is the start too)."""
 
 
-def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str = THUMBNAIL_CAMERA) -> Path:
-    """Render the ``assembled`` keyframe from ``camera`` and write a PNG to ``target``.
+def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str, keyframe: str = THUMBNAIL_KEY) -> Path:
+    """Render ``keyframe`` (qpos0 if the model has no such keyframe) from the model's
+    camera ``camera`` and write a PNG to ``target``.
 
-    Raises :class:`RenderBackendError` when no offscreen OpenGL context can be made.
+    Raises :class:`RenderBackendError` when no offscreen OpenGL context can be made and
+    :class:`ModelError` when the model has no camera ``camera``.
     """
+    if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera) < 0:
+        raise ModelError(f"the model has no camera {camera!r} to render the thumbnail from")
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(KEY_ASSEMBLED).id)
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, keyframe)
+    if key >= 0:
+        mujoco.mj_resetDataKeyframe(model, data, key)
     mujoco.mj_forward(model, data)
     width, height = THUMBNAIL_SIZE
     try:
@@ -39,3 +45,6 @@ def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str = THUMBNAI
     with atomic_file(Path(target)) as tmp:
         iio.imwrite(tmp, image, extension=".png")
     return Path(target)
+
+
+__all__ = ["THUMBNAIL_FILE", "THUMBNAIL_KEY", "THUMBNAIL_SIZE", "render_thumbnail"]

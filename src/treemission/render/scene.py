@@ -1,7 +1,8 @@
 """What the renderer needs from a MuJoCo model, and extras drawn into its scene.
 
 Written for the model :func:`treemission.mjcf.build_model` makes of any assembly: the
-moving part is the body named after it, with a free joint; cameras are the assembly's.
+moving part is the body named after it, with a free joint
+(:class:`treemission.verify.body.MovingBody`); cameras are the assembly's.
 Lengths handed in are mm (the planner's unit); MuJoCo gets metres through
 :mod:`treemission.units`.
 """
@@ -9,12 +10,13 @@ Lengths handed in are mm (the planner's unit); MuJoCo gets metres through
 from __future__ import annotations
 
 import itertools
+from typing import TypeAlias
 
 import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InputError, ModelError
+from ..errors import InputError
 from ..space.base import Array
 from ..units import mm_to_m
 
@@ -22,7 +24,7 @@ PATH_LINE_SEGMENTS = 1000
 """Most segments of the path line drawn into a frame: a path of any number of waypoints
 is drawn from a polyline decimated to this many (a picture, not the path itself)."""
 
-Camera = int | mujoco.MjvCamera
+Camera: TypeAlias = "int | mujoco.MjvCamera"
 """A camera to film with: a model camera's id, or a free camera."""
 
 
@@ -58,29 +60,9 @@ def resolve_camera(model: mujoco.MjModel, name: str | None) -> Camera:
         return camera_id(model, name)
     if model.ncam > 0:
         return 0
-    free = mujoco.MjvCamera()
+    free: Camera = mujoco.MjvCamera()
     mujoco.mjv_defaultFreeCamera(model, free)
     return free
-
-
-def free_joint_qposadr(model: mujoco.MjModel, body: str) -> int:
-    """qpos address of the free joint of ``body``; ModelError if there is none."""
-    bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body)
-    if bid < 0:
-        raise ModelError(f"the model has no body '{body}'; build it with treemission.mjcf.build_model")
-    jid = int(model.body_jntadr[bid])
-    if jid < 0 or model.jnt_type[jid] != mujoco.mjtJoint.mjJNT_FREE:
-        raise ModelError(f"body '{body}' of the model has no free joint to move it along the path")
-    return int(model.jnt_qposadr[jid])
-
-
-def moving_body(model: mujoco.MjModel, name: str) -> tuple[int, float]:
-    """(qpos address of its free joint, reach in mm) of the moving body ``name``: the
-    largest distance from its origin of any point of its geoms, visual and collision
-    alike (what the video shows)."""
-    from ..mjcf.reach import body_reach_mm
-
-    return free_joint_qposadr(model, name), body_reach_mm(model, name)
 
 
 def decimate_polyline(points: ArrayLike, max_segments: int) -> Array:

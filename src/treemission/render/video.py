@@ -19,6 +19,7 @@ from ..limits import MAX_RENDER_FRAMES, count_text
 from ..path import PathFile
 from ..space import MotionSpace
 from ..space.base import Array
+from ..verify.body import MovingBody
 from .encode import Frame, mp4_writer, write_png
 from .scene import (
     PATH_LINE_SEGMENTS,
@@ -26,7 +27,6 @@ from .scene import (
     add_polyline,
     check_image_size,
     decimate_polyline,
-    moving_body,
     resolve_camera,
 )
 from .settings import RenderResult, RenderSettings
@@ -54,18 +54,21 @@ def path_states(path: PathFile, space: MotionSpace) -> Array:
     return space.from_poses(np.asarray(path.smoothed, dtype=np.float64))
 
 
-def video_frames(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float) -> int:
+def video_frames(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float | None = None) -> int:
     """Frames of the video of ``path``: the motion at ``settings.step_mm`` per frame (of a
-    part that reaches ``reach_mm`` from its frame origin) plus the held frames at both
-    ends, computed without making them (``hold_frames`` is an exact Python int for any
-    finite ``hold_seconds``)."""
+    part that reaches ``reach_mm`` from its frame origin; None: the space's reach, that of
+    the collision mesh) plus the held frames at both ends, computed without making them
+    (``hold_frames`` is an exact Python int for any finite ``hold_seconds``)."""
     states = path_states(path, space)
-    return motion_frame_count(space, states, settings.step_mm, reach_mm) + 2 * settings.hold_frames
+    reach = space.reach if reach_mm is None else reach_mm
+    return motion_frame_count(space, states, settings.step_mm, reach) + 2 * settings.hold_frames
 
 
-def check_frame_budget(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float,
+def check_frame_budget(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float | None = None,
                        budget: int = MAX_RENDER_FRAMES) -> int:
-    """:func:`video_frames`; :class:`InputError` with the numbers when over ``budget``."""
+    """:func:`video_frames`; :class:`InputError` with the numbers when over ``budget``.
+    :func:`render_video` checks again with the reach of the model's moving body, which
+    may carry a larger visual mesh than the space's collision mesh."""
     frames = video_frames(path, space, settings, reach_mm)
     if frames > budget:
         raise InputError(f"the video of this path takes {count_text(frames)} frames at {settings.fps} frames/s and "
@@ -166,9 +169,9 @@ def render_video(
         model = build_model(assembly)
     check_image_size(model, settings.width, settings.height)
     camera = resolve_camera(model, settings.camera)
-    adr, reach = moving_body(model, assembly.moving.name)
-    check_frame_budget(path, space, settings, reach)
-    states = constant_speed_states(space, waypoints, settings.step_mm, reach)
+    body = MovingBody.of(model, assembly.moving.name)
+    check_frame_budget(path, space, settings, body.reach)
+    states = constant_speed_states(space, waypoints, settings.step_mm, body.reach)
     qpos = display_qpos(space, states)
     schedule = frame_schedule(len(qpos), settings.hold_frames)
     line = decimate_polyline(waypoints[:, :3], PATH_LINE_SEGMENTS)
@@ -176,7 +179,7 @@ def render_video(
     started = time.perf_counter()
     renderer = _open_renderer(model, settings)
     try:
-        source = _FrameSource(renderer, settings, camera, adr, line)
+        source = _FrameSource(renderer, settings, camera, body.qpos_adr, line)
         with mp4_writer(out_mp4, settings.fps, settings.crf) as append:
             middle = _encode(source, qpos, schedule, append, progress)
             write_png(middle, still)  # before the MP4 appears under its name

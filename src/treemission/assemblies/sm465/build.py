@@ -5,6 +5,10 @@ the mainshaft, axially symmetric about its +z, which the parametric code can gro
 any margin exactly. Collision meshes are the planning (cylinder) model, visual meshes
 the detailed model, and the convex pieces for MuJoCo are exact by construction: the
 shafts' prisms and the case's boxes and fan prisms. Lengths mm.
+
+Variants (``--set key=value``, :class:`Sm465Options`): the bearing-hole radius, and a
+lid on the open top with a centred rectangular opening. The start follows from the
+bearing play (:func:`derived_start`); the goal stands upright above the case's top.
 """
 
 from __future__ import annotations
@@ -31,15 +35,24 @@ from ...assembly.record import (
     StaticPart,
 )
 from ...errors import InputError
-from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
-from .inertia import shaft_inertia
-from .prisms import shaft_collision_prisms
 from ...pose import rotation_from_axis, to_axis_form
 from ...space.rotations import from_matrix
 from ...units import m_to_mm
+from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
+from .geometry.spec import CaseSpec
+from .inertia import shaft_inertia
+from .prisms import shaft_collision_prisms
 
 START_LIFT = 10.0
 """mm the default start lifts the mainshaft above its assembled pose in +z."""
+
+FULL_LIFT_PLAY = 12.0
+"""mm of radial bearing play from which the start is the assembled pose lifted
+``START_LIFT``: it leaves 2 mm between the tail and the top of the bearing hole."""
+
+START_SHIFT = 2.0
+"""mm the derived start (less play than ``FULL_LIFT_PLAY``) moves the mainshaft in +x, off
+the end-face plane x = 6 that its 2nd gear shares with the countershaft's 3rd counter gear."""
 
 START_REASON = (
     "start = assembled pose lifted {lift:g} mm in +z: in the cylinder model the meshing "
@@ -48,11 +61,36 @@ START_REASON = (
     "which its {play:g} mm of play in the bearing hole allows"
 )
 
+DERIVED_START_REASON = (
+    "start = assembled pose moved {shift:g} mm in +x and lifted {lift:g} mm in +z, derived from the "
+    "{play:g} mm of play in the bearing hole (a {full:g} mm lift needs {full_play:g} mm): in the cylinder "
+    "model the meshing gears touch the countershaft at exactly the sum of their tip radii, and at x = 6 the "
+    "mainshaft's 2nd gear and the countershaft's 3rd counter gear share an end-face plane with overlapping "
+    "radii; the shift parts that plane by {shift:g} mm, and a lift of half the play leaves {lift:g} mm both "
+    "to the meshing gears and to the top of the bearing hole"
+)
+
 GOAL_CLEARANCE = 22.5
-"""mm between the top of the walls and the lower end face of the upright goal pose."""
+"""mm between the top of the case (walls, or lid) and the lower end face of the upright
+goal pose."""
 
 VOLUME = Box((-250.0, -200.0, 50.0), (250.0, 200.0, 560.0))
-"""Working volume of the mainshaft's axis midpoint (mm)."""
+"""Working volume of the mainshaft's axis midpoint (mm) for the open case; a lid raises
+its top by the lid's thickness, so the goal keeps the same room above it."""
+
+BEARING_RADIUS_MAX = 55.0
+"""mm: the largest bearing radius accepted. The two holes of an end wall are 115 mm
+apart, so at 57.5 mm they would meet; 55 leaves 5 mm of wall between them."""
+
+LID_THICKNESS_RANGE = (1.0, 100.0)
+"""mm: the lid thicknesses accepted."""
+
+LID_CLEARANCE = 5.0
+"""mm the lid opening must leave on each side of the mainshaft's largest gear, in x and
+in y, for the shaft to pass upright (so at least 130 + 2 x 5 = 140 mm)."""
+
+LID_RIM = 5.0
+"""mm of lid the opening must leave on every side."""
 
 _RGBA = {
     "case": (0.35, 0.55, 0.85, 0.3),
@@ -68,9 +106,27 @@ CAMERAS = (
 
 @dataclass(frozen=True)
 class Sm465Options:
-    """Parameters a user may set (``--set key=value``)."""
+    """Parameters a user may set (``--set key=value``), mm.
+
+    ``bearing_radius``: radius of the bearing holes in both end walls (the shafts' core
+    is 18 mm). ``lid``: a plate on the open top, ``lid_thickness`` thick, with a centred
+    rectangular opening ``lid_opening_x`` by ``lid_opening_y``. The default opening lets
+    the mainshaft (130 mm across its largest gear) out upright: 150 mm across the shafts,
+    and 240 mm along them, room for the gear end to rise out while the tail is still in
+    its bearing hole (at 220 mm the planner finds no way out in 20 000 iterations).
+    """
 
     bearing_radius: float = 40.0
+    lid: bool = False
+    lid_thickness: float = 25.0
+    lid_opening_x: float = 240.0
+    lid_opening_y: float = 150.0
+
+    def case(self, base: CaseSpec | None = None) -> CaseSpec:
+        """The case spec of these options (on ``base``, default the reference case)."""
+        return dataclasses.replace(base or CaseSpec(), bearing_radius=self.bearing_radius, lid=self.lid,
+                                   lid_thickness=self.lid_thickness,
+                                   lid_opening=(self.lid_opening_x, self.lid_opening_y))
 
 
 PARAMETERS = {f.name: f for f in dataclasses.fields(Sm465Options)}
@@ -107,6 +163,35 @@ def _mainshaft(tr: Transmission) -> MovingPart:
                       pieces=_prisms("mainshaft", tr), axis=(0.0, 0.0, 1.0), grow=grow, rgba=_RGBA["mainshaft"])
 
 
+Pose = tuple[float, float, float, float, float]
+
+
+def derived_start(spec: TransmissionSpec) -> tuple[Pose, str]:
+    """The start pose (x, y, z, theta, phi) for ``spec``'s bearing play, and why.
+
+    With at least ``FULL_LIFT_PLAY`` of play: the assembled pose lifted ``START_LIFT``,
+    (80, 0, 237.5, pi/2, 0) for the reference case. With less, a 10 mm lift would hit
+    the top of the bearing hole: the shaft moves ``START_SHIFT`` in +x, off the end-face
+    plane its 2nd gear shares with the 3rd counter gear, and lifts by half the play, so
+    that it keeps the same clearance to the meshing gears below and to the top of the
+    bearing hole above.
+    """
+    x, y, z, th, ph = spec.assembled_pose
+    play = spec.case.bearing_radius - spec.mainshaft.core_radius
+    if play >= FULL_LIFT_PLAY:
+        return (x, y, z + START_LIFT, th, ph), START_REASON.format(lift=START_LIFT, play=play)
+    lift = play / 2.0
+    reason = DERIVED_START_REASON.format(shift=START_SHIFT, lift=lift, play=play, full=START_LIFT,
+                                         full_play=FULL_LIFT_PLAY)
+    return (x + START_SHIFT, y, z + lift, th, ph), reason
+
+
+def goal_pose(spec: TransmissionSpec) -> Pose:
+    """Removed: upright above the middle of the case, its lower end face
+    ``GOAL_CLEARANCE`` above the case's top (walls or lid): (0, 0, 500, 0, 0) open."""
+    return (0.0, 0.0, spec.case.lid_top + spec.mainshaft.half_length + GOAL_CLEARANCE, 0.0, 0.0)
+
+
 def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
     """The SM-465 removal problem for ``spec`` (default: the reference geometry)."""
     tr = Transmission(spec or TransmissionSpec())
@@ -114,20 +199,19 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
     counter = StaticPart("countershaft", tr.countershaft, placement=_placement(s.countershaft_pose),
                          visual=tr.countershaft_detailed, pieces=_prisms("countershaft", tr),
                          rgba=_RGBA["countershaft"])
-    x, y, z, th, ph = s.assembled_pose
-    start = (x, y, z + START_LIFT, th, ph)
-    goal = (0.0, 0.0, s.case.top + s.mainshaft.half_length + GOAL_CLEARANCE, 0.0, 0.0)
-    play = s.case.bearing_radius - s.mainshaft.core_radius
+    start, reason = derived_start(s)
+    rise = s.case.lid_top - s.case.top
+    volume = Box(VOLUME.lower, (VOLUME.upper[0], VOLUME.upper[1], VOLUME.upper[2] + rise))
     return Assembly(
         name="sm465",
         static=(counter, _case_part(tr)),
         moving=_mainshaft(tr),
         start=_placement(start),
-        goal=_placement(goal),
-        volume=VOLUME,
+        goal=_placement(goal_pose(s)),
+        volume=volume,
         floor=Floor(s.case.bottom),
         cameras=CAMERAS,
-        notes=(("start", START_REASON.format(lift=START_LIFT, play=play)),),
+        notes=(("start", reason),),
         description="SM-465 four-speed manual transmission: take the mainshaft out past the countershaft",
     )
 
@@ -142,11 +226,78 @@ def _number(key: str, text: str) -> float:
     return value
 
 
+def _flag(key: str, text: str) -> bool:
+    word = text.strip().lower()
+    if word not in ("true", "false"):
+        raise InputError(f"sm465 setting {key} must be true or false, got {text!r}")
+    return word == "true"
+
+
+def _parse(key: str, text: str) -> float | bool:
+    return _flag(key, text) if PARAMETERS[key].type in (bool, "bool") else _number(key, text)
+
+
+def check_options(options: Sm465Options, spec: TransmissionSpec | None = None) -> None:
+    """Raise :class:`InputError` (one line, naming the setting and its range) when an
+    option is out of range: the bearing radius, the lid's thickness, and an opening that
+    must fit inside the lid and let the mainshaft's largest gear through."""
+    s = spec or TransmissionSpec()
+    core, case = s.mainshaft.core_radius, s.case
+    r = options.bearing_radius
+    if not core < r <= BEARING_RADIUS_MAX:
+        raise InputError(f"sm465 setting bearing_radius must be above the {core:g} mm shaft core and at most "
+                         f"{BEARING_RADIUS_MAX:g} mm, got {r:g}")
+    lid_keys = ("lid_thickness", "lid_opening_x", "lid_opening_y")
+    if not options.lid:
+        return
+    lo, hi = LID_THICKNESS_RANGE
+    if not lo <= options.lid_thickness <= hi:
+        raise InputError(f"sm465 setting lid_thickness must be from {lo:g} to {hi:g} mm, got "
+                         f"{options.lid_thickness:g}")
+    gear = 2.0 * s.mainshaft.max_radius
+    need = gear + 2.0 * LID_CLEARANCE
+    for key, outer in zip(lid_keys[1:], (2.0 * case.outer_half_x, 2.0 * case.half_y), strict=True):
+        value = getattr(options, key)
+        most = outer - 2.0 * LID_RIM
+        if not need <= value <= most:
+            raise InputError(f"sm465 setting {key} must be from {need:g} mm (the mainshaft's {gear:g} mm gear with "
+                             f"{LID_CLEARANCE:g} mm each side) to {most:g} mm (a {LID_RIM:g} mm rim of the "
+                             f"{outer:g} mm lid), got {value:g}")
+
+
+def check_start(assembly: Assembly) -> None:
+    """Raise :class:`InputError` when the assembly's start is not valid for the collision
+    checker at its default settings (1 mm of clearance to every obstacle)."""
+    from ...collision import AssemblyChecker
+    from ...space import space_for
+
+    space = space_for(assembly)
+    checker = AssemblyChecker(assembly, space)
+    if checker.is_valid(space.from_placement(assembly.start)):
+        return
+    margin = checker.settings.fine_margin
+    shown = ", ".join(f"{v:g}" for v in assembly.start.position)
+    raise InputError(f"with this sm465 bearing_radius the derived start (mainshaft at {shown} mm) keeps less "
+                     f"than {margin:g} mm of clearance; choose a larger bearing_radius")
+
+
 def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
-    """The SM-465 with parameters given as text, e.g. ``{"bearing_radius": "26"}``."""
+    """The SM-465 with parameters given as text, e.g. ``{"bearing_radius": "26"}`` or
+    ``{"lid": "true", "lid_opening_x": "180"}``. Raises :class:`InputError` for an unknown
+    key (listing the known ones), a value that is not a number (or true/false for
+    ``lid``), a value out of range, lid settings without ``lid=true``, and a bearing
+    radius whose derived start keeps less than 1 mm of clearance."""
     unknown = sorted(set(values) - set(PARAMETERS))
     if unknown:
         raise InputError(f"unknown sm465 setting {unknown[0]!r}; settings: {', '.join(sorted(PARAMETERS))}")
-    options = Sm465Options(**{k: _number(k, v) for k, v in values.items()})
-    spec = TransmissionSpec(case=dataclasses.replace(TransmissionSpec().case, bearing_radius=options.bearing_radius))
-    return sm465_assembly(spec)
+    options = Sm465Options(**{k: _parse(k, v) for k, v in values.items()})  # type: ignore[arg-type]
+    stray = sorted(k for k in values if k.startswith("lid_"))
+    if stray and not options.lid:
+        raise InputError(f"sm465 setting {stray[0]} needs lid=true")
+    base = TransmissionSpec()
+    check_options(options, base)
+    spec = dataclasses.replace(base, case=options.case(base.case))
+    assembly = sm465_assembly(spec)
+    if spec.case.bearing_radius - spec.mainshaft.core_radius < FULL_LIFT_PLAY:
+        check_start(assembly)
+    return assembly

@@ -114,7 +114,7 @@ class CaseSpec:
     pto_z: tuple[float, float] = (35.0, 170.0)
     lid: bool = False
     lid_thickness: float = 25.0
-    lid_opening: tuple[float, float] = (200.0, 150.0)
+    lid_opening: tuple[float, float] = (240.0, 150.0)
 
     @property
     def base_top(self) -> float:
