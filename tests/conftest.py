@@ -9,15 +9,13 @@ leaves it, and ``MUJOCO_GL`` for the subprocesses the tests start, alone.
 
 from __future__ import annotations
 
-
 from treemission.glbackend import choose_gl_backend
 
 choose_gl_backend()
 
-import mujoco  # noqa: E402, F401  (after the backend is chosen, on purpose)
-
 from typing import TYPE_CHECKING  # noqa: E402
 
+import mujoco  # noqa: E402, F401  (after the backend is chosen, on purpose)
 import pytest  # noqa: E402
 
 if TYPE_CHECKING:

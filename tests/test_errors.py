@@ -14,12 +14,12 @@ import pytest
 
 import treemission
 from treemission import cli
+from treemission.assembly.source import AssemblySource
 from treemission.collision import CollisionSettings
 from treemission.errors import InputError, PlanningFailedError, RenderBackendError
 from treemission.figures.settings import FigureSettings
 from treemission.pipeline import PlanSettings, plan_removal
 from treemission.planner import PlannerSettings
-from treemission.assembly.source import AssemblySource
 from treemission.render import RenderSettings
 from treemission.smoothing import SmoothingSettings
 from treemission.space import SpaceSettings
@@ -81,7 +81,7 @@ def test_settings_checks_raise_only_input_error() -> None:
     assert found == []
 
 
-def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice(sm465, sm465_space) -> None:  # noqa: ANN001
+def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice(sm465, sm465_space) -> None:
     settings = PlanSettings(planner=PlannerSettings(max_iterations=3))
     with pytest.raises(PlanningFailedError) as caught:
         plan_removal(sm465, sm465_space, 1, AssemblySource(builtin="sm465"), settings)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -45,7 +47,7 @@ def test_interpolation_hits_both_ends_and_stays_on_the_manifold(space: R3S2Space
     rot_part = states[:, 3:]
     assert np.allclose(np.linalg.norm(rot_part, axis=1), 1.0)
     # Constant speed: equal fractions, equal steps in the metric.
-    steps = [space.distance(p, q) for p, q in zip(states[:-1], states[1:], strict=True)]
+    steps = [space.distance(p, q) for p, q in itertools.pairwise(states)]
     assert np.allclose(steps, space.distance(a, b) / 10, rtol=1e-6, atol=1e-6)
 
 
@@ -123,7 +125,7 @@ def test_densify_and_frame_count_agree() -> None:
     path = np.stack([space.sample(rng) for _ in range(4)])
     dense = densify(space, path, 5.0)
     assert frame_count(space, path, 5.0) == len(dense)
-    sweeps = [sweep_bound(space, a, b) for a, b in zip(dense[:-1], dense[1:], strict=True)]
+    sweeps = [sweep_bound(space, a, b) for a, b in itertools.pairwise(dense)]
     assert max(sweeps) <= 5.0 + 1e-9
 
 

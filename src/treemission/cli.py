@@ -32,11 +32,11 @@ from .limits import MAX_ANGLE_RAD, MAX_FPS, OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
 if TYPE_CHECKING:  # the stages are imported when used, so `treemission plan` stays light
     import mujoco
 
+    from .assembly.record import Assembly
+    from .assembly.source import AssemblySource
     from .figures import TreePair
     from .outputs import RunManifest
     from .path import PathFile
-    from .assembly.record import Assembly
-    from .assembly.source import AssemblySource
     from .pipeline import PlanOutcome
     from .render import RenderResult, RenderSettings
     from .space import MotionSpace
@@ -267,7 +267,7 @@ def _with_poses(args: argparse.Namespace, assembly: Assembly) -> Assembly:
         quat = space.quaternions(state[None, :])[0]
         changes[option[2:]] = Placement((float(state[0]), float(state[1]), float(state[2])),
                                         (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])))
-    return replace(assembly, **changes)
+    return replace(assembly, start=changes.get("start", assembly.start), goal=changes.get("goal", assembly.goal))
 
 
 def _path_problem(path_file: PathFile) -> tuple[Assembly, MotionSpace]:

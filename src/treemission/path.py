@@ -232,13 +232,15 @@ def load_path(source: Path) -> PathFile:
         raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
     if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
         raise PathFileError(f"{shown(source)}: not a {FORMAT} file (the 'format' field is missing or different)")
+    space: str
     if doc["format"] == FORMAT_V1:
         space, assembly = "R3xS2", SM465
     else:
-        space = doc.get("space")
-        if space not in LAYOUTS:
+        named = doc.get("space")
+        if not isinstance(named, str) or named not in LAYOUTS:
             raise PathFileError(f"{shown(source)}: 'space' must be one of {', '.join(LAYOUTS)}, got "
-                                f"{json.dumps(space)[:40]}")
+                                f"{json.dumps(named)[:40]}")
+        space = named
         if doc.get("pose_layout") != list(LAYOUTS[space]):
             raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {list(LAYOUTS[space])}")
         try:

@@ -4,9 +4,9 @@ certified motion checks (margin and containment)."""
 from __future__ import annotations
 
 from .checker import (
+    MIN_RESOLUTION,
     AssemblyChecker,
     CheckCounters,
-    MIN_RESOLUTION,
     CollisionSettings,
     bisection_order,
     check_resolution,

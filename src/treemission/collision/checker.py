@@ -269,5 +269,5 @@ def _nearest(regions: tuple[Region, ...], point: Array) -> Region:
     return min(regions, key=gap)
 
 
-__all__ = ["MIN_RESOLUTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order", "check_resolution",
-           "max_resolution"]
+__all__ = ["MIN_RESOLUTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order",
+           "check_resolution", "max_resolution"]

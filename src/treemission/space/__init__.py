@@ -31,7 +31,11 @@ def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: s
         from ..errors import InputError
 
         raise InputError(f"the R3xS2 space needs a part with an axis of symmetry; {part.name} has none")
-    space: MotionSpace = SPACES[kind](settings, part.reach)
+    if kind not in SPACES:
+        from ..errors import InputError
+
+        raise InputError(f"unknown state space {kind!r}; spaces: {', '.join(SPACES)}")
+    space: MotionSpace = R3S2Space(settings, part.reach) if kind == "R3xS2" else SE3Space(settings, part.reach)
     return space
 
 

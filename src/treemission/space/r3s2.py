@@ -36,7 +36,7 @@ class R3S2Space:
     """Axis-form states of an axially symmetric part (see the module docstring)."""
 
     name = "R3xS2"
-    pose_layout = ("x", "y", "z", "theta", "phi")
+    pose_layout: tuple[str, ...] = ("x", "y", "z", "theta", "phi")
     dim = 6
 
     def __init__(self, settings: SpaceSettings, reach: float) -> None:

@@ -24,7 +24,7 @@ class SE3Space:
     """Position + unit quaternion states (see the module docstring)."""
 
     name = "SE3"
-    pose_layout = ("x", "y", "z", "qw", "qx", "qy", "qz")
+    pose_layout: tuple[str, ...] = ("x", "y", "z", "qw", "qx", "qy", "qz")
     dim = 7
 
     def __init__(self, settings: SpaceSettings, reach: float) -> None:
