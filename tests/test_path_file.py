@@ -9,21 +9,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from treemission.assembly.source import AssemblySource
 from treemission.errors import InputError, PathFileError
 from treemission.outputs import sha256_file
-from treemission.path import (
-    FORMAT,
-    MAX_ANGLE_RAD,
-    MAX_COORDINATE_MM,
-    PathFile,
-    densify,
-    densify_count,
-    load_path,
-    path_length,
-    save_path,
-    sweep_bound,
-)
+from treemission.path import FORMAT, MAX_ANGLE_RAD, MAX_COORDINATE_MM, PathFile, load_path, save_path
 from treemission.pose import to_axis_form
+from treemission.space import R3S2Space, SpaceSettings, densify, frame_count, path_length, sweep_bound
+
+SPACE = R3S2Space(SpaceSettings(lower=(-300.0, -300.0, 0.0), upper=(300.0, 300.0, 600.0), step_size=20.0,
+                                step_size_rot=0.15, w_rot=165.0), reach=166.0)
 
 
 def _sample() -> PathFile:
@@ -46,8 +40,8 @@ def test_round_trip_is_exact(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("content", "message"), [
     ("{not json", "not valid JSON"),
-    ('{"format": "other"}', "not a treemission.path/1 file"),
-    ('[1, 2]', "not a treemission.path/1 file"),
+    ('{"format": "other"}', "not a treemission.path/2 file"),
+    ('[1, 2]', "not a treemission.path/2 file"),
 ])
 def test_bad_files_give_one_line_errors(tmp_path: Path, content: str, message: str) -> None:
     f = tmp_path / "bad.json"
@@ -79,8 +73,8 @@ def test_missing_file(tmp_path: Path) -> None:
 
 def test_densify_bounds_displacement_and_keeps_waypoints() -> None:
     poses = _sample().raw
-    dense = densify(poses, 0.5, reach=166.0)
-    steps = [sweep_bound(a, b, 166.0) for a, b in itertools.pairwise(dense)]
+    dense = densify(SPACE, to_axis_form(poses), 0.5)
+    steps = [sweep_bound(SPACE, a, b) for a, b in itertools.pairwise(dense)]
     assert max(steps) <= 0.5 + 1e-9
     q = to_axis_form(poses)
     assert np.array_equal(dense[0], q[0]) and np.array_equal(dense[-1], q[-1])
@@ -89,7 +83,7 @@ def test_densify_bounds_displacement_and_keeps_waypoints() -> None:
 
 def test_path_length_adds_position_and_weighted_angle() -> None:
     poses = np.array([[0, 0, 0, np.pi / 2, 0], [3, 4, 0, np.pi / 2, 0], [3, 4, 0, 0, 0]], dtype=float)
-    assert np.isclose(path_length(poses, 165.0), 5 + 165 * np.pi / 2)
+    assert np.isclose(path_length(SPACE, to_axis_form(poses)), 5 + 165 * np.pi / 2)
 
 
 def _write(tmp_path: Path, doc: dict, name: str = "p.json") -> Path:
@@ -173,11 +167,54 @@ def test_a_loaded_path_knows_its_file_and_hash(tmp_path: Path) -> None:
 
 
 def test_densify_count_is_known_before_sampling_and_budgeted() -> None:
-    poses = _sample().raw
-    assert densify_count(poses, 0.5, 166.0) == len(densify(poses, 0.5, 166.0))
-    assert densify_count(poses[:1], 0.5, 166.0) == 1
-    huge = densify_count(poses, 1e-300, 166.0)  # no overflow, no allocation
+    states = to_axis_form(_sample().raw)
+    assert frame_count(SPACE, states, 0.5) == len(densify(SPACE, states, 0.5))
+    assert frame_count(SPACE, states[:1], 0.5) == 1
+    huge = frame_count(SPACE, states, 1e-300)  # no overflow, no allocation
     assert huge > 10**300 or huge == 2**63
     with pytest.raises(InputError, match=r"takes 5\.36e\+08 states, more than the budget of 1000 "
                                          r"\(the path sweeps 536\.464 mm\)"):
-        densify(poses, 1e-6, 166.0, max_states=1000)
+        densify(SPACE, states, 1e-6, max_states=1000)
+
+
+def test_a_v1_file_loads_as_an_sm465_path_in_r3s2(tmp_path: Path) -> None:
+    doc = _sample().to_json()
+    for key in ("space", "pose_layout", "assembly"):
+        del doc[key]
+    doc["format"] = "treemission.path/1"
+    back = load_path(_write(tmp_path, doc))
+    assert back.space == "R3xS2" and back.assembly.builtin == "sm465" and back.pose_layout[3:] == ("theta", "phi")
+    assert np.array_equal(back.raw, _sample().raw)
+
+
+def _se3_sample() -> PathFile:
+    half = np.sqrt(0.5)
+    raw = np.array([[0, 0, 10, 1, 0, 0, 0], [5, 0, 20, half, half, 0, 0], [9, 1, 30, 0, 0, 1, 0]], dtype=float)
+    return PathFile(seed=1, start=tuple(raw[0]), goal=tuple(raw[-1]), raw=raw, smoothed=raw[[0, 2]],
+                    space="SE3", assembly=AssemblySource(problem=Path("/p/bent.cfg"), sha256="ab" * 32))
+
+
+def test_an_se3_path_round_trips_with_its_problem_file(tmp_path: Path) -> None:
+    p = _se3_sample()
+    back = load_path(save_path(p, tmp_path / "path.json"))
+    assert back.space == "SE3" and back.pose_layout == ("x", "y", "z", "qw", "qx", "qy", "qz")
+    assert back.assembly == p.assembly and back.assembly.sha256 == "ab" * 32
+    assert np.array_equal(back.smoothed, p.smoothed)
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda d: d.update(space="SO3"), "'space' must be one of R3xS2, SE3"),
+    (lambda d: d.update(pose_layout=["x"]), "'pose_layout' of a SE3 path must be"),
+    (lambda d: d["raw"][1].__setitem__(3, 2.0), r"'raw'\[1\] holds a quaternion of length"),
+    (lambda d: d["raw"][1].pop(), r"'raw'\[1\] must hold 7 numbers \(x, y, z, qw, qx, qy, qz\)"),
+    (lambda d: d.update(assembly=[1]), "'assembly' must be an object"),
+    (lambda d: d.update(goal=[9, 1, 30, 0, 0, -1, 0]), None),  # -q is the same orientation as q
+])
+def test_se3_path_files_are_validated(tmp_path: Path, change: object, message: str | None) -> None:
+    doc = _se3_sample().to_json()
+    change(doc)  # type: ignore[operator]
+    if message is None:
+        assert load_path(_write(tmp_path, doc)).space == "SE3"
+        return
+    with pytest.raises(PathFileError, match=message):
+        load_path(_write(tmp_path, doc))

@@ -135,18 +135,18 @@ def _inside_any(points: Array, hulls: list[ConvexHull], tol: float) -> NDArray[n
 
 def hausdorff_mm(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], samples: int = SAMPLES,
                  seed: int = SEED) -> float:
-    """Estimated two-sided Hausdorff distance (mm) between the solid of the closed
-    ``mesh`` and the union of the convex ``pieces`` (their hulls, as MuJoCo sees them).
+    """Estimated two-sided Hausdorff distance (mm) between the closed ``mesh`` and the
+    convex ``pieces`` (their hulls, as MuJoCo sees them), taken on the surfaces where
+    contacts happen.
 
-    One side: how far any point of the pieces lies outside the mesh's solid (a false
-    contact that deep); the other: how far any point of the mesh's solid lies outside
-    every piece (a missed contact). Both maxima lie on a surface, so each side is taken
-    over points on that surface: ``samples`` area-uniform random points (default
-    20 000) on the pieces' hull surfaces together with all hull vertices, against the
-    mesh; and ``samples`` points on the mesh's surface with all its vertices, against
-    the hulls. A point of one surface inside the other solid counts 0, so the seams
-    where pieces meet inside the part (cracks of no width that nothing can enter) do not
-    count as error, as they would in a surface-to-surface distance.
+    One side: how far a point on the pieces' surface lies outside the mesh's solid (a
+    contact MuJoCo reports that deep where the mesh has none); the other: how far a
+    point on the mesh's surface lies outside every piece (a contact with the mesh that
+    MuJoCo misses by that much). A surface point inside the other solid counts 0, so the
+    seams where pieces meet inside the part (cracks of no width that nothing can enter)
+    do not count as error, as they would in a plain surface-to-surface distance. Each
+    side is taken over ``samples`` area-uniform random points (default 20 000) on that
+    surface together with all its vertices (fixed seeds).
 
     It is an estimate from below: a bump between samples can be missed. Since distance
     is 1-Lipschitz, the true value exceeds the estimate by at most the largest gap

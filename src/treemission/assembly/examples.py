@@ -58,7 +58,7 @@ ROD_SHORT = 20.0
 """mm along the short arm's centreline, from the bend to its free end."""
 WALL_HALF = 100.0
 """Half the wall's width and height (mm); it is 10 mm thick."""
-SLOT_HALF = (20.0, 7.0)
+SLOT_HALF = (30.0, 11.0)
 """Half the slot's width (x) and height (z), mm."""
 
 
@@ -153,7 +153,7 @@ def bent_rod() -> trimesh.Trimesh:
 
 
 def slotted_wall() -> trimesh.Trimesh:
-    """A wall in the plane y = 0, 10 mm thick, with a slot 40 mm wide and 14 mm high."""
+    """A wall in the plane y = 0, 10 mm thick, with a slot 60 mm wide and 22 mm high."""
     wall = _box((-WALL_HALF, -5.0, -WALL_HALF), (WALL_HALF, 5.0, WALL_HALF))
     sx, sz = SLOT_HALF
     slot = _box((-sx, -6.0, -sz), (sx, 6.0, sz))
@@ -306,7 +306,7 @@ fovy = 40
 ROD_OFFSET = (40.0, 30.0, -20.0)
 """mm: where the rod's mesh is written, away from the origin: OMPL.app centres it anyway."""
 ROD_START_X = -5.5
-"""mm: x of the rod's origin, which centres its 25 mm wide L in the 40 mm slot when flat."""
+"""mm: x of the rod's origin, which centres its 25 mm wide L in the slot when flat."""
 
 
 def write_bent_rod(folder: Path) -> Path:

@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 
 from ..assembly.record import Box, Placement
 from ..errors import InputError
+from ..limits import count_text
 
 Array = NDArray[np.float64]
 
@@ -167,7 +168,8 @@ def densify(space: MotionSpace, states: Array, resolution: float, max_states: in
     count = frame_count(space, states, resolution)
     if max_states is not None and count > max_states:
         sweep = float(np.sum(segment_lengths(space, states, space.reach))) if len(states) > 1 else 0.0
-        raise InputError(f"sampling this path every {resolution:g} mm of point travel takes {count} states, "
+        raise InputError(f"sampling this path every {resolution:g} mm of point travel takes {count_text(count)} "
+                         f"states, "
                          f"more than the budget of {max_states} (the path sweeps {sweep:.6g} mm)")
     if len(states) < 2:
         return np.array(states, dtype=np.float64)
