@@ -32,7 +32,7 @@ def test_plan_writes_a_reproducible_path(tmp_path: Path) -> None:
     assert main(["plan", "--seed", "4", "--out-dir", str(b), "-q"]) == 0
     da, db = _without_timings(a / "path.json"), _without_timings(b / "path.json")
     assert da == db  # same seed, same path, bit for bit
-    assert da["seed"] == 4 and da["format"] == "treemission.path/1"
+    assert da["seed"] == 4 and da["format"] == "treemission.path/2"
     for key in ("iterations", "start_tree_nodes", "goal_tree_nodes", "plan_collision_checks",
                 "raw_length_mm", "smoothed_length_mm"):
         assert key in da["stats"]
@@ -182,7 +182,8 @@ def test_verification_names_the_path_it_verified(planned: Path, tmp_path: Path,
     code, out, _ = _main(capsys, "verify", str(p))
     assert code == 0 and "0 penetrating contacts" in out
     report = json.loads((tmp_path / "verification.json").read_text())
-    assert report["path"] == {"file": "path.json", "sha256": sha256_file(p), "seed": 1}
+    assert report["path"] == {"file": "path.json", "sha256": sha256_file(p), "seed": 1,
+                              "assembly": {"builtin": "sm465", "settings": {}}}
     elsewhere = tmp_path / "reports" / "v.json"
     assert _main(capsys, "verify", str(p), "--out", str(elsewhere))[0] == 0
     assert json.loads(elsewhere.read_text())["path"]["file"] == "../path.json"

@@ -428,6 +428,54 @@ def test_the_bent_rod_frame_is_its_vertex_mean_as_written(loaded: dict[str, Asse
     np.testing.assert_allclose(rod.collision.bounds, design.bounds - shift, atol=1e-6)
 
 
+def _sketchup_style_pyramid(path: Path) -> None:
+    """A square pyramid as SketchUp writes COLLADA: one position and one face normal per
+    corner, every face twice (both windings), its slanted edges again as lines with zero
+    normals; Z_UP. Base corners (+-1, +-1, 0), apex (0, 0, 3)."""
+    import collada
+    from collada import source
+
+    apex, base = np.array([0.0, 0.0, 3.0]), np.array([[1, 1, 0], [-1, 1, 0], [-1, -1, 0], [1, -1, 0]], float)
+    faces = [np.array([base[i], base[(i + 1) % 4], apex]) for i in range(4)]
+    faces += [base[[0, 2, 1]], base[[0, 3, 2]]]
+    faces += [f[::-1] for f in faces]  # double-sided
+    corners = np.vstack(faces)
+    normals = np.vstack([np.repeat([np.cross(f[1] - f[0], f[2] - f[0])], 3, axis=0) for f in faces])
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    line_ends = np.vstack([[b, apex] for b in base])
+    positions = np.vstack([corners, line_ends])
+    normals = np.vstack([normals, np.zeros((len(line_ends), 3))])
+    doc = collada.Collada()
+    doc.assetInfo.upaxis = collada.asset.UP_AXIS.Z_UP
+    geom = collada.geometry.Geometry(doc, "g", "g", [source.FloatSource("p", positions.ravel(), ("X", "Y", "Z")),
+                                                     source.FloatSource("n", normals.ravel(), ("X", "Y", "Z"))])
+    inputs = source.InputList()
+    inputs.addInput(0, "VERTEX", "#p")
+    inputs.addInput(1, "NORMAL", "#n")
+    tri = np.repeat(np.arange(len(corners)), 2)
+    lines = np.repeat(np.arange(len(corners), len(positions)), 2)
+    geom.primitives += [geom.createTriangleSet(tri, inputs, "m"), geom.createLineSet(lines, inputs, "m")]
+    doc.geometries.append(geom)
+    node = collada.scene.Node("n", children=[collada.scene.GeometryNode(geom, [])])
+    doc.scenes.append(collada.scene.Scene("s", [node]))
+    doc.scene = doc.scenes[0]
+    doc.write(str(path))
+
+
+def test_ompl_robot_centre_counts_vertices_as_assimp_lists_them(tmp_path: Path) -> None:
+    """assimp joins a primitive's corners only when position and normal agree: with flat
+    normals the apex (on 4 faces) counts 4 times per winding, a base corner 3 times (its
+    two base triangles share a normal); the lines add each end once more. Mean height:
+    (2 * 4 * 3 + 1 * 3) / (2 * 16 + 5) = 27 / 37, not the 3 / 5 of the five positions."""
+    path = _tiny(tmp_path)
+    _sketchup_style_pyramid(tmp_path / "robot.dae")
+    a = read_ompl_cfg(path)
+    assert len(a.moving.collision.faces) == 6 and a.moving.collision.is_watertight
+    height = 27.0 / 37.0
+    # Z-up (x, y, z) -> (x, z, -y): the apex (0, 0, 3) goes to (0, 3, 0), less the centre (0, h, 0)
+    np.testing.assert_allclose(a.moving.collision.bounds, [[-1, -height, -1], [1, 3 - height, 1]], atol=1e-9)
+
+
 def _sub(old: str, new: str) -> Callable[[str], str]:
     return lambda t: t.replace(old, new)
 

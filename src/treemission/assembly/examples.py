@@ -355,11 +355,37 @@ rrtconnect =
     return path
 
 
+README = """# Example problems
+
+Three small removal problems, made by `python -m treemission.assembly.examples problems`
+(src/treemission/assembly/examples.py, which says how each is built); the test suite
+checks that these files are what the script writes. They are this project's own work,
+under its licence; no OMPL.app mesh is here (those may not be redistributed).
+
+- `peg_in_hole/peg.toml` (TOML, mm, STL meshes; R3xS2): a peg 20 mm across and 40 mm long
+  comes straight up out of a blind hole whose 15 mm long mouth leaves it 1 mm of radial
+  play.
+- `ring_on_hook/ring_on_hook.toml` (TOML, cm, OBJ and PLY meshes; SE3): a ring 46 mm
+  across is lifted over the upturned tip of a hook; the goal is a region, wholly
+  outside a box round the hook.
+- `bent_rod/bent_rod.cfg` (OMPL.app's format, Z-up COLLADA meshes; SE3): an L-shaped rod
+  of 10 mm square section must turn to pass a 60 x 22 mm slot in a wall.
+
+The peg's mouth leaves exactly the checker's default clearance margin (1 mm): plan it
+with `--resolution 1` (a 0.5 mm margin). Try one with
+`treemission plan --problem problems/bent_rod/bent_rod.cfg`.
+"""
+"""problems/README.md."""
+
+
 def write_examples(root: Path) -> list[Path]:
-    """Write the three example problems under ``root``; returns their problem files."""
+    """Write the three example problems and a README under ``root``; returns the
+    problem files."""
     root = Path(root)
-    return [write_peg_in_hole(root / "peg_in_hole"), write_ring_on_hook(root / "ring_on_hook"),
-            write_bent_rod(root / "bent_rod")]
+    paths = [write_peg_in_hole(root / "peg_in_hole"), write_ring_on_hook(root / "ring_on_hook"),
+             write_bent_rod(root / "bent_rod")]
+    (root / "README.md").write_text(README, encoding="utf-8")
+    return paths
 
 
 def main(argv: list[str] | None = None) -> int:
