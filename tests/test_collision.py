@@ -137,14 +137,13 @@ def test_settings_are_validated() -> None:
 
 
 def test_resolution_is_bounded_by_the_geometry() -> None:
-    """Twice the radius of the largest ball about the axis midpoint inside the shaft:
-    the midpoint lies in the 1-2 collar, 50 mm from the nearest face."""
+    """Half the shaft's reach (166 mm from the axis midpoint to its end-face rims)."""
     limit = max_resolution(SM465.moving)
-    assert limit == pytest.approx(100.0, abs=1e-6)
+    assert limit == 82.0
     Checker(CollisionSettings(resolution=limit))
-    with pytest.raises(InputError, match="at most 100 mm"):
+    with pytest.raises(InputError, match="at most 82 mm"):
         Checker(CollisionSettings(resolution=limit + 0.5))
-    with pytest.raises(InputError, match="at most 100 mm"):
+    with pytest.raises(InputError, match="at most 82 mm"):
         Checker(CollisionSettings(resolution=1000.0))
 
 

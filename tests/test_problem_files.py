@@ -273,7 +273,7 @@ def _open_box(path: Path) -> None:
 
 BAD_TOML = [
     ("unknown key", lambda t: t.replace("density = 7850", "densty = 7850"),
-     r"\[moving\]: unknown key 'densty'; known keys: axis, density, mass, mesh, name, rgba, visual"),
+     r"\[moving\]: unknown key 'densty'; known keys: axis, density, mass, mesh, name, pieces, rgba, visual"),
     ("unknown table", lambda t: t + "\n[lid]\nheight = 1\n", r"unknown table \[lid\]; tables: problem"),
     ("bad unit", lambda t: t.replace('unit = "mm"', 'unit = "furlong"'), r"unknown unit 'furlong'; units: mm, cm"),
     ("no unit", lambda t: t.replace('unit = "mm"', ""), r"'unit' is missing"),
@@ -302,6 +302,15 @@ BAD_TOML = [
     ("bad toml", lambda t: t.replace("[volume]", "[volume"), r"not valid TOML"),
     ("missing table", lambda t: t.replace("[goal]\nposition = [0, 0, 110]", ""), r"the table \[goal\] is missing"),
     ("duplicate names", lambda t: t.replace('name = "block"', 'name = "peg"'), r"may not be named 'peg'"),
+    ("non-convex piece", lambda t: t.replace('mesh = "block.stl"', 'mesh = "block.stl"\npieces = ["block.stl"]'),
+     r"\[\[static\]\] #1: the piece block.stl is not convex"),
+    ("pieces not a list", lambda t: t.replace('mesh = "peg.stl"', 'mesh = "peg.stl"\npieces = "peg.stl"'),
+     r"'pieces' must be a non-empty list of mesh file names"),
+    ("missing piece", lambda t: t.replace('mesh = "peg.stl"', 'mesh = "peg.stl"\npieces = ["nothing.stl"]'),
+     r"nothing.stl: no such mesh file"),
+    ("bad resolution", lambda t: t + "\n[planning]\nresolution = -1\n",
+     r"\[planning\]: 'resolution' must be a positive"),
+    ("planning key", lambda t: t + "\n[planning]\nresolutoin = 1\n", r"\[planning\]: unknown key 'resolutoin'"),
 ]
 
 
@@ -315,6 +324,47 @@ def test_toml_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callabl
     with pytest.raises(InputError, match=message) as info:
         read_toml_problem(path)
     assert "\n" not in str(info.value)
+
+
+def test_the_example_parts_bring_exact_measured_pieces(loaded: dict[str, Assembly]) -> None:
+    from treemission.assembly.decompose import decomposition_error
+    peg, ring = loaded["peg_in_hole"], loaded["ring_on_hook"]
+    parts = [*peg.static, *ring.static, ring.moving]
+    assert [p.name for p in parts] == ["block", "hook", "ring"]
+    for part, count in zip(parts, (49, 3, 24), strict=True):
+        assert part.pieces is not None and len(part.pieces.pieces) == count
+        assert part.pieces.exact and part.pieces.error_mm <= 1e-5, part.name
+        for piece in part.pieces.pieces:
+            assert piece.mesh.is_watertight and piece.mesh.is_convex
+    assert sum(p.is_box for p in peg.static[0].pieces.pieces) == 1  # type: ignore[union-attr]
+    assert all(p.is_box for p in ring.static[0].pieces.pieces)  # type: ignore[union-attr]
+    assert sum(float(p.mesh.volume) for p in peg.static[0].pieces.pieces) == pytest.approx(  # type: ignore[union-attr]
+        float(peg.static[0].collision.volume), rel=1e-8)
+    # The peg is convex: its own exact piece; so every part of the peg problem is exact.
+    assert peg.moving.pieces is None and decomposition_error(peg) == 0.0
+    assert peg.resolution == 1.0 and ring.resolution == 5.0
+
+
+def test_toml_pieces_are_measured_not_taken_on_trust(tmp_path: Path) -> None:
+    """Pieces that leave part of the solid out are read, but not as exact: their measured
+    error is what the verdict will carry."""
+    _copy_peg(tmp_path)
+    shutil.copytree(PROBLEMS / "peg_in_hole" / "block_pieces", tmp_path / "block_pieces")
+    some = ", ".join(f'"block_pieces/{i:02d}.stl"' for i in range(25))  # the slab and the chamber's fan
+    text = BASE.replace('mesh = "block.stl"', f'mesh = "block.stl"\npieces = [{some}]')
+    a = read_toml_problem(_write(tmp_path, text))
+    pieces = a.static[0].pieces
+    assert pieces is not None and len(pieces.pieces) == 25 and not pieces.exact
+    assert pieces.error_mm > 1.0
+    assert [p.name for p in pieces.pieces[:2]] == ["block_00", "block_01"]
+
+
+def test_toml_planning_resolution_is_read_in_the_file_unit(tmp_path: Path) -> None:
+    _copy_peg(tmp_path)
+    assert read_toml_problem(_write(tmp_path, BASE)).resolution == 5.0
+    assert read_toml_problem(_write(tmp_path, BASE + "\n[planning]\nresolution = 1.5\n")).resolution == 1.5
+    cm = BASE.replace('unit = "mm"', 'unit = "cm"') + "\n[planning]\nresolution = 0.2\n"
+    assert read_toml_problem(_write(tmp_path, cm)).resolution == pytest.approx(2.0)
 
 
 def test_the_readme_example_is_a_problem_file(tmp_path: Path) -> None:

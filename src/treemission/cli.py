@@ -151,8 +151,9 @@ def _add_plan_args(p: argparse.ArgumentParser) -> None:
                    help="goal pose, as --start (default: the assembly's goal)")
     g.add_argument("--smooth-attempts", type=_non_negative, default=200,
                    help="shortcut attempts when smoothing (default 200; 0 turns smoothing off)")
-    g.add_argument("--resolution", type=_positive_float, default=5.0,
-                   help="mm any point of the part may move between collision samples (default 5)")
+    g.add_argument("--resolution", type=_positive_float, default=None,
+                   help="mm any point of the part may move between collision samples; the planner keeps "
+                        "min(1, half of it) mm of clearance (default: the problem's, 5 for the SM-465)")
 
 
 def _add_output_args(p: argparse.ArgumentParser, default_dir: str = "renders") -> None:
@@ -334,12 +335,13 @@ def _planned(args: argparse.Namespace, assembly: Assembly, source: AssemblySourc
     from .space import space_for
 
     seed = args.seed if args.seed is not None else int(np.random.SeedSequence().generate_state(1)[0])
+    resolution = assembly.resolution if args.resolution is None else args.resolution
     advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(assembly.moving):g} mm"
-    _advise(lambda: CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)), advice)
-    _advise(lambda: check_resolution(args.resolution, assembly.moving), advice)
+    _advise(lambda: CollisionSettings(resolution=resolution, fine_margin=min(1.0, resolution / 2)), advice)
+    _advise(lambda: check_resolution(resolution, assembly.moving), advice)
     settings = PlanSettings(
         planner=PlannerSettings(max_iterations=args.iterations),
-        collision=CollisionSettings(resolution=args.resolution, fine_margin=min(1.0, args.resolution / 2)),
+        collision=CollisionSettings(resolution=resolution, fine_margin=min(1.0, resolution / 2)),
         smoothing=SmoothingSettings(attempts=args.smooth_attempts),
     )
     space = space_for(assembly)

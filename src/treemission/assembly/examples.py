@@ -5,7 +5,8 @@ in treemission's TOML format and in OMPL.app's .cfg format, with their meshes.
   15 mm long bore, leaves the peg 1 mm of radial play. The peg starts in the wider
   chamber below the mouth and comes out straight up. A valid state keeps the checker's
   fine margin of clearance: with the default 1 mm the mouth leaves the peg no room to
-  move sideways, so plan it with a finer resolution (1 mm: a 0.5 mm margin).
+  move sideways, so the file sets a finer resolution (``[planning] resolution = 1``:
+  a 0.5 mm margin).
 * ``ring_on_hook`` (TOML, cm, SE3): a ring hangs on the arm of a hook whose tip turns up;
   it must be lifted and slid over the tip. The goal is a region: wholly outside a box
   round the hook. The ring's frame origin is on its rim, inside its material (a ring has
@@ -16,6 +17,11 @@ in treemission's TOML format and in OMPL.app's .cfg format, with their meshes.
   L flat to pass; no axis of symmetry makes that turn free. The rod's tube has rings of
   vertices every 3 mm along its long arm so that the mean of its vertices, which
   OMPL.app takes as the robot's origin, lies in the rod's material.
+
+The block, the hook and the ring are not convex; their TOML files list exact convex
+pieces (``pieces = [...]``, one mesh file each under ``{part}_pieces/``) so that MuJoCo
+collides the solids themselves rather than an approximate decomposition. The peg is
+convex, its own exact piece.
 
 Every output is deterministic (no time stamps, no random ids): ``python -m
 treemission.assembly.examples [FOLDER]`` writes the same bytes every time (default
@@ -94,6 +100,50 @@ def peg_block() -> trimesh.Trimesh:
     return _clean(trimesh.boolean.difference([block, mouth, chamber], engine="manifold"))
 
 
+def _convex(points: np.ndarray) -> trimesh.Trimesh:
+    """The convex hull of ``points`` rounded to 1e-9 mm, as a closed outward mesh."""
+    hull: trimesh.Trimesh = trimesh.convex.convex_hull(np.round(np.asarray(points, dtype=np.float64), 9) + 0.0)
+    return hull
+
+
+def _polygon(apothem: float) -> np.ndarray:
+    """The (SECTIONS, 2) corners of the prism section :func:`_prism` cuts, counter-clockwise
+    from +x, rounded as :func:`_clean` rounds the block's vertices."""
+    v = np.asarray(_prism(apothem, 0.0, 1.0).vertices)
+    rim = v[np.linalg.norm(v[:, :2], axis=1) > 1e-9]
+    rim = rim[rim[:, 2] > 0.5][:, :2]
+    order = np.argsort(np.mod(np.arctan2(rim[:, 1], rim[:, 0]), 2 * math.pi))
+    return np.asarray(np.round(rim[order], 9) + 0.0)
+
+
+def _fan(apothem: float, half: float, z0: float, z1: float) -> list[trimesh.Trimesh]:
+    """The square [-half, half]^2 minus the prism section of ``apothem``, from z0 to z1,
+    as SECTIONS convex prisms: each lies between one edge of the section and the square,
+    bounded by the rays from the axis through the edge's two corners. The corners lie
+    every 360/SECTIONS degrees from +x, so with SECTIONS a multiple of 8 the rays through
+    45, 135, ... degrees meet the square's corners and no piece holds a corner inside."""
+    assert SECTIONS % 8 == 0
+    corners = _polygon(apothem)
+    out = []
+    for k in range(SECTIONS):
+        a, b = corners[k], corners[(k + 1) % SECTIONS]
+        ends = [p * half / np.max(np.abs(p)) for p in (a, b)]  # where the rays meet the square
+        section = np.array([a, b, *ends])
+        out.append(_convex(np.vstack([np.column_stack([section, np.full(4, z)]) for z in (z0, z1)])))
+    return out
+
+
+def peg_block_pieces() -> list[trimesh.Trimesh]:
+    """The block's solid as exact convex pieces: a slab under the chamber, a fan of prisms
+    round the chamber and another round the mouth."""
+    sx, sy, sz = BLOCK
+    assert sx == sy
+    slab = _box((-sx / 2, -sy / 2, 0.0), (sx / 2, sy / 2, CHAMBER_Z[0]))
+    chamber = _fan(CHAMBER_APOTHEM, sx / 2, *CHAMBER_Z)
+    mouth = _fan(PEG_RADIUS + PEG_PLAY, sx / 2, MOUTH_Z[0], sz)
+    return [_convex(slab.vertices), *chamber, *mouth]
+
+
 def peg() -> trimesh.Trimesh:
     """The peg, its axis +z through its centre (part frame)."""
     mesh: trimesh.Trimesh = trimesh.creation.cylinder(radius=PEG_RADIUS, height=PEG_LENGTH, sections=SECTIONS)
@@ -112,6 +162,14 @@ def hook() -> trimesh.Trimesh:
     return _clean(trimesh.boolean.union([post, arm, tip], engine="manifold"))
 
 
+def hook_pieces() -> list[trimesh.Trimesh]:
+    """The hook's solid as three boxes that do not overlap: post, arm beyond it, tip above it."""
+    return [_convex(_box(lo, hi).vertices) for lo, hi in (
+        ((-8.0, -4.0, 0.0), (0.0, 4.0, 104.0)),
+        ((0.0, -4.0, 96.0), (60.0, 4.0, 104.0)),
+        ((52.0, -4.0, 104.0), (60.0, 4.0, 116.0)))]
+
+
 RING_MAJOR, RING_MINOR = 19.0, 4.0
 """mm: the ring's centreline radius and tube radius (15 mm free inside)."""
 
@@ -121,6 +179,16 @@ def ring() -> trimesh.Trimesh:
     centreline of its tube."""
     torus = trimesh.creation.torus(RING_MAJOR, RING_MINOR, major_sections=SECTIONS, minor_sections=8)
     return _clean(torus.apply_translation((-RING_MAJOR, 0.0, 0.0)))
+
+
+def ring_pieces() -> list[trimesh.Trimesh]:
+    """The ring's solid as SECTIONS convex pieces, one per facet step round its axis: the
+    hull of two neighbouring (octagonal) cross-sections, whose side faces are the
+    ring's own planar trapezoids."""
+    v = np.asarray(ring().vertices)
+    turn = np.mod(np.arctan2(v[:, 1], v[:, 0] + RING_MAJOR), 2 * math.pi)
+    step = np.round(turn / (2 * math.pi / SECTIONS)).astype(int) % SECTIONS
+    return [_convex(v[(step == k) | (step == (k + 1) % SECTIONS)]) for k in range(SECTIONS)]
 
 
 def _tube(rings: list[np.ndarray]) -> trimesh.Trimesh:
@@ -185,6 +253,21 @@ def _export(mesh: trimesh.Trimesh, file_type: str, **kwargs: Any) -> bytes:
     return data
 
 
+def _write_pieces(folder: Path, name: str, pieces: list[trimesh.Trimesh], file_type: str,
+                  **kwargs: Any) -> str:
+    """Write ``pieces`` as ``{name}_pieces/NN.{file_type}`` under ``folder``; returns the
+    TOML list of their paths, one a line."""
+    sub = folder / f"{name}_pieces"
+    sub.mkdir(parents=True, exist_ok=True)
+    for old in sub.glob("*"):
+        old.unlink()
+    names = []
+    for i, piece in enumerate(pieces):
+        (sub / f"{i:02d}.{file_type}").write_bytes(_export(piece, file_type, **kwargs))
+        names.append(f'"{sub.name}/{i:02d}.{file_type}"')
+    return "[\n" + "".join(f"    {n},\n" for n in names) + "]"
+
+
 def _fmt(values: tuple[float, ...] | list[float]) -> str:
     return "[" + ", ".join(f"{v:g}" for v in values) + "]"
 
@@ -195,11 +278,17 @@ PEG_GOAL_Z = BLOCK[2] + PEG_LENGTH / 2 + 15.0
 """The peg's centre at the goal: 15 mm above the block."""
 
 
+PEG_RESOLUTION = 1.0
+"""mm: the peg problem's collision resolution; the clearance kept, half of it, is less
+than the mouth's play."""
+
+
 def write_peg_in_hole(folder: Path) -> Path:
     """problems/peg_in_hole: peg.toml, block.stl, peg.stl."""
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "block.stl").write_bytes(_export(peg_block(), "stl"))
     (folder / "peg.stl").write_bytes(_export(peg(), "stl"))
+    block_pieces = _write_pieces(folder, "block", peg_block_pieces(), "stl")
     toml = f'''# A peg in an undercut blind hole; written by treemission.assembly.examples.
 [problem]
 name = "peg_in_hole"
@@ -210,6 +299,9 @@ unit = "mm"
 name = "block"
 mesh = "block.stl"
 rgba = [0.45, 0.55, 0.75, 0.35]
+# Exact convex pieces for MuJoCo: a slab under the chamber and fans of prisms round the
+# chamber and the mouth.
+pieces = {block_pieces}
 
 [moving]
 name = "peg"
@@ -223,6 +315,10 @@ note = "the peg stands in the chamber below the mouth, 5 mm above its floor and 
 
 [goal]
 position = [0, 0, {PEG_GOAL_Z:g}]
+
+[planning]
+# The mouth leaves 1 mm of radial play; this resolution keeps {PEG_RESOLUTION / 2:g} mm of clearance.
+resolution = {PEG_RESOLUTION:g}
 
 [volume]
 lower = [-60, -60, 20]
@@ -255,6 +351,10 @@ def write_ring_on_hook(folder: Path) -> Path:
     (folder / "hook.obj").write_bytes(_export(hook().apply_scale(cm), "obj", include_normals=False,
                                               include_texture=False))
     (folder / "ring.ply").write_bytes(_export(ring().apply_scale(cm), "ply", encoding="ascii"))
+    hook_pieces_list = _write_pieces(folder, "hook", [p.apply_scale(cm) for p in hook_pieces()], "obj",
+                                     include_normals=False, include_texture=False)
+    ring_pieces_list = _write_pieces(folder, "ring", [p.apply_scale(cm) for p in ring_pieces()], "ply",
+                                     encoding="ascii")
     start = tuple(v * cm for v in RING_START)
     lower, upper = (tuple(v * cm for v in corner) for corner in RING_GOAL_BOX)
     vol_lo, vol_hi = (tuple(v * cm for v in corner) for corner in RING_VOLUME)
@@ -268,12 +368,15 @@ unit = "cm"
 name = "hook"
 mesh = "hook.obj"
 rgba = [0.55, 0.55, 0.6, 1]
+pieces = {hook_pieces_list}  # exact convex pieces for MuJoCo: post, arm, tip
 
 [moving]
 name = "ring"
 mesh = "ring.ply"
 density = 7850
 rgba = [0.85, 0.65, 0.2, 1]
+# Exact convex pieces for MuJoCo: the hull of each two neighbouring cross-sections.
+pieces = {ring_pieces_list}
 
 [start]
 # The ring's axis along the arm (+x); its frame origin, on the rim, at the bottom.
@@ -371,8 +474,10 @@ under its licence; no OMPL.app mesh is here (those may not be redistributed).
 - `bent_rod/bent_rod.cfg` (OMPL.app's format, Z-up COLLADA meshes; SE3): an L-shaped rod
   of 10 mm square section must turn to pass a 60 x 22 mm slot in a wall.
 
-The peg's mouth leaves exactly the checker's default clearance margin (1 mm): plan it
-with `--resolution 1` (a 0.5 mm margin). Try one with
+The peg's mouth leaves exactly the checker's default clearance margin (1 mm), so
+`peg.toml` sets `[planning] resolution = 1` (a 0.5 mm margin). The block, the hook
+and the ring come with exact convex pieces for MuJoCo (the `*_pieces/` folders). Try one
+with
 `treemission plan --problem problems/bent_rod/bent_rod.cfg`.
 """
 """problems/README.md."""
@@ -400,5 +505,5 @@ if __name__ == "__main__":
     raise SystemExit(main())
 
 
-__all__ = ["bent_rod", "collada_z_up", "hook", "main", "peg", "peg_block", "ring", "slotted_wall", "write_bent_rod",
-           "write_examples", "write_peg_in_hole", "write_ring_on_hook"]
+__all__ = ["bent_rod", "collada_z_up", "hook", "hook_pieces", "main", "peg", "peg_block", "peg_block_pieces", "ring",
+           "ring_pieces", "slotted_wall", "write_bent_rod", "write_examples", "write_peg_in_hole", "write_ring_on_hook"]

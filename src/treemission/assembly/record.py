@@ -209,6 +209,9 @@ class Assembly:
     cameras: tuple[Camera, ...] = ()
     notes: tuple[tuple[str, str], ...] = ()
     description: str = ""
+    resolution: float = 5.0
+    """Default collision resolution (mm) for this problem: how far any point of the part
+    may move between coarse samples; the clearance kept is min(1 mm, half of it)."""
 
     def __post_init__(self) -> None:
         names = [p.name for p in self.static]

@@ -4,7 +4,11 @@ The README's section "Problem files" documents the format with a complete exampl
 short: ``[problem]`` (name, description, the file's ``unit``), one ``[[static]]`` table
 per fixed part, ``[moving]`` (the part to take out, with its density or mass and
 optionally its axis of symmetry), ``[start]``, ``[goal]`` (a placement, or
-``outside = {lower, upper}``), ``[volume]``, optionally ``[floor]`` and ``[[camera]]``.
+``outside = {lower, upper}``), ``[volume]``, optionally ``[floor]``, ``[[camera]]`` and
+``[planning]`` (the problem's default collision ``resolution``). A part may list
+``pieces``: convex mesh files that together make up its solid, MuJoCo's collision
+pieces for it; their fidelity is measured (:func:`.decompose.hausdorff_mm`), and they
+count as exact only when the measurement says so.
 
 Every length in the file and in its meshes is in the file's unit and is stored in mm;
 angles are degrees; mesh paths are relative to the file. Every mistake (a missing key,
@@ -26,12 +30,15 @@ import trimesh
 from ..errors import InputError
 from ..pose import minimal_rotation
 from ..space import rotations
+from .decompose import hausdorff_mm
 from .meshes import closed, mass_properties, read_mesh, symmetry_error, transformed, unit_scale
 from .record import (
     RGBA,
     Assembly,
     Box,
     Camera,
+    ConvexPiece,
+    Decomposition,
     Floor,
     Goal,
     MovingPart,
@@ -44,18 +51,19 @@ from .record import (
 
 T = TypeVar("T")
 
-TABLES = ("problem", "static", "moving", "start", "goal", "volume", "floor", "camera")
+TABLES = ("problem", "static", "moving", "start", "goal", "volume", "floor", "camera", "planning")
 """The top-level tables of a problem file."""
 
 KEYS = {
     "problem": ("name", "description", "unit"),
-    "static": ("name", "mesh", "visual", "position", "quaternion", "rotation", "rgba"),
-    "moving": ("name", "mesh", "visual", "density", "mass", "axis", "rgba"),
+    "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba"),
+    "moving": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba"),
     "start": ("position", "quaternion", "rotation", "note"),
     "goal": ("position", "quaternion", "rotation", "outside", "note"),
     "volume": ("lower", "upper"),
     "floor": ("height",),
     "camera": ("name", "position", "target", "fovy"),
+    "planning": ("resolution",),
     "rotation": ("axis", "angle"),
     "outside": ("lower", "upper"),
 }
@@ -64,6 +72,16 @@ KEYS = {
 SYMMETRY_TOLERANCE = (0.1, 0.02)
 """A declared axis of symmetry is accepted when turning the part about it moves its
 surface by at most 0.1 mm + 2 % of its reach (room for a faceted round part)."""
+
+EXACT_MM = 1e-5
+"""Listed pieces count as exact when their measured two-sided Hausdorff distance from
+the collision mesh is at most this (mm, 10 nm): what rounding a mesh file's coordinates
+to single precision (STL, most PLY) moves a part some 100 mm across (the ring's pieces,
+read from float PLY in cm, measure 1.2e-6 mm)."""
+
+CONVEX_RTOL = 1e-6
+"""A listed piece is convex when trimesh says so or its volume is its hull's to this
+relative tolerance."""
 
 QUAT_TOLERANCE = 1e-3
 """A quaternion whose length is this close to 1 is normalised; any other is refused."""
@@ -222,11 +240,42 @@ class _Reader:
     def _visual(self, table: _Table) -> trimesh.Trimesh | None:
         return read_mesh(self._file(table, "visual"), self.scale) if table.has("visual") else None
 
+    def _piece_files(self, table: _Table) -> list[Path] | None:
+        """The files of a part's ``pieces`` list, or None without one."""
+        if not table.has("pieces"):
+            return None
+        files = table.data["pieces"]
+        if not isinstance(files, list) or not files or not all(isinstance(f, str) and f.strip() for f in files):
+            raise InputError(f"{table.where}: 'pieces' must be a non-empty list of mesh file names, got {files!r}")
+        return [(self.path.parent / f.strip()).resolve() for f in files]
+
+    def _pieces(self, table: _Table, name: str, mesh: trimesh.Trimesh,
+                align: np.ndarray | None = None) -> Decomposition | None:
+        """A part's listed convex pieces (in its mesh's frame, turned by ``align`` as its
+        mesh was), each checked closed and convex, with their measured fidelity."""
+        files = self._piece_files(table)
+        if files is None:
+            return None
+        width = max(2, len(str(len(files) - 1)))
+        pieces = []
+        for i, file in enumerate(files):
+            piece = closed(read_mesh(file, self.scale), file)
+            if not _convex(piece):
+                raise InputError(f"{table.where}: the piece {file.name} is not convex (its volume "
+                                 f"{float(piece.volume):.6g} mm^3 is less than its hull's "
+                                 f"{float(piece.convex_hull.volume):.6g}); a piece must be one convex solid")
+            if align is not None and not np.array_equal(align, np.eye(3)):
+                piece = transformed(piece, align)
+            pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=_fills_box(piece)))
+        error = hausdorff_mm(mesh, tuple(pieces))
+        return Decomposition(tuple(pieces), exact=error <= EXACT_MM, error_mm=error)
+
     def static(self) -> tuple[StaticPart, ...]:
         parts = []
         for table in self._tables("static"):
+            name, mesh = table.text("name"), self._mesh(table)
             parts.append(StaticPart(
-                name=table.text("name"), collision=self._mesh(table), visual=self._visual(table),
+                name=name, collision=mesh, visual=self._visual(table), pieces=self._pieces(table, name, mesh),
                 placement=_placement(table, self.scale, required=False),
                 rgba=_rgba(table, (0.6, 0.6, 0.65, 1.0))))
         return tuple(parts)
@@ -250,8 +299,9 @@ class _Reader:
             raise InputError(f"{table.where}: give 'density' (kg/m^3) or 'mass' (kg), exactly one")
         mass = (mass_properties(mesh, density=table.number("density", positive=True)) if table.has("density")
                 else mass_properties(mesh, mass=table.number("mass", positive=True)))
-        part = MovingPart(name=table.text("name"), collision=mesh, mass=mass, visual=visual, axis=axis,
-                          rgba=_rgba(table, (0.78, 0.22, 0.2, 1.0)))
+        name = table.text("name")
+        part = MovingPart(name=name, collision=mesh, mass=mass, visual=visual, axis=axis,
+                          pieces=self._pieces(table, name, mesh, align), rgba=_rgba(table, (0.78, 0.22, 0.2, 1.0)))
         if axis is not None:
             error, allowed = symmetry_error(mesh), SYMMETRY_TOLERANCE[0] + SYMMETRY_TOLERANCE[1] * part.reach
             if error > allowed:
@@ -280,10 +330,33 @@ class _Reader:
                             _vec3(t.vector("target"), self.scale), t.number("fovy", 45.0, positive=True))
                      for t in self._tables("camera"))
 
+    def resolution(self) -> float:
+        """``[planning] resolution`` (the file's unit) in mm; the record's default without it."""
+        if "planning" not in self.doc:
+            return float(Assembly.resolution)
+        table = self._table("planning")
+        if not table.has("resolution"):
+            return float(Assembly.resolution)
+        return table.number("resolution", positive=True) * self.scale
+
     def floor(self) -> Floor | None:
         if "floor" not in self.doc:
             return None
         return Floor(self._table("floor").number("height") * self.scale)
+
+
+def _convex(mesh: trimesh.Trimesh) -> bool:
+    """True when a closed mesh is convex: trimesh says so, or its volume is its hull's."""
+    if mesh.is_convex:
+        return True
+    hull = float(mesh.convex_hull.volume)
+    return hull > 0 and abs(float(mesh.volume) - hull) <= CONVEX_RTOL * hull
+
+
+def _fills_box(mesh: trimesh.Trimesh) -> bool:
+    """True when a convex mesh fills its axis-aligned bounding box."""
+    box = float(np.prod(np.ptp(np.asarray(mesh.vertices), axis=0)))
+    return box > 0 and abs(float(mesh.volume) - box) <= CONVEX_RTOL * box
 
 
 def _aligned(placement: Placement, align: np.ndarray) -> Placement:
@@ -314,6 +387,7 @@ def read_toml_problem(path: Path) -> Assembly:
     start, start_note = reader.placement("start", align)
     goal, goal_note = reader.goal(align)
     volume = _box(reader._table("volume"), reader.scale)
+    resolution = reader.resolution()
     _inside(volume, start, "start", path.name)
     if isinstance(goal, Placement):
         _inside(volume, goal, "goal", path.name)
@@ -321,9 +395,9 @@ def read_toml_problem(path: Path) -> Assembly:
     try:
         return Assembly(name=reader.name, static=static, moving=moving, start=start, goal=goal, volume=volume,
                         floor=reader.floor(), cameras=reader.cameras(), notes=notes,
-                        description=reader.description.strip())
+                        description=reader.description.strip(), resolution=resolution)
     except InputError as exc:
         raise InputError(f"{path.name}: {exc}") from None
 
 
-__all__ = ["KEYS", "TABLES", "read_toml_problem"]
+__all__ = ["EXACT_MM", "KEYS", "TABLES", "read_toml_problem"]

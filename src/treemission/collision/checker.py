@@ -67,13 +67,12 @@ class CollisionSettings:
 
 
 def max_resolution(part: MovingPart) -> float:
-    """The largest collision resolution (mm) the checker accepts for this part: twice
-    the radius of the largest ball about the part frame's origin that lies in the part
-    (at least 1 mm). A coarser spacing grows the part by more than its own thickness
-    there, so that nearly every coarse sample falls back to fine sampling. Soundness
-    does not depend on it: containment is tested at any margin."""
-    inside = float(trimesh.proximity.signed_distance(part.collision, np.zeros((1, 3)))[0])
-    return max(1.0, 2.0 * inside)
+    """The largest collision resolution (mm) the checker accepts for this part: half its
+    reach, rounded down to a whole mm (at least 1 mm). Coarse samples test the part grown
+    by half the resolution; beyond this the margin approaches the part's own size and
+    nearly every coarse sample falls back to fine sampling. Soundness does not depend on
+    it: containment is tested at any margin."""
+    return float(max(1, math.floor(part.reach / 2.0)))
 
 
 def check_resolution(resolution: float, part: MovingPart) -> None:
@@ -81,7 +80,7 @@ def check_resolution(resolution: float, part: MovingPart) -> None:
     limit = max_resolution(part)
     if resolution > limit + 1e-9:
         raise InputError(f"a collision resolution of {resolution:g} mm is more than the {part.name}'s geometry can "
-                         f"certify: at most {limit:g} mm (twice its thickness about its reference point)")
+                         f"certify: at most {limit:g} mm (half its reach)")
 
 
 @dataclass
