@@ -58,7 +58,8 @@ from treemission.pose import interpolate, to_axis_form, to_pose
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLE_PATH = REPO / "renders" / "sample_path.json"
-FORMAT = "treemission.path/1"
+FORMAT = "treemission.path/2"
+FORMAT_V1 = "treemission.path/1"
 UNITS = {"length": "mm", "angle": "rad"}
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
@@ -371,8 +372,27 @@ def _verdict(doc: object) -> str:
     breaks it, OK for one that follows it with poses inside the scene, UNKNOWN where the
     format leaves the answer to the implementation (seeds beyond the planner's, angles
     or coordinates beyond the scene but not absurd, extra keys)."""
-    if not isinstance(doc, dict) or doc.get("format") != FORMAT:
+    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
         return INVALID
+    extra_v2 = {"space", "pose_layout", "assembly"} if doc["format"] == FORMAT else set()
+    unknown_problem = False
+    if extra_v2:
+        if doc.get("space") not in ("R3xS2", "SE3"):
+            return INVALID
+        if doc["space"] == "SE3":
+            return UNKNOWN  # the poses here are 5-number ones: the reference reads R3xS2 only
+        if doc.get("pose_layout") != ["x", "y", "z", "theta", "phi"]:
+            return INVALID
+        source = doc.get("assembly")
+        if not isinstance(source, dict):
+            return INVALID
+        if "problem" in source:
+            unknown_problem = True  # a problem file: whether it exists is not the format's business
+        elif not (isinstance(source.get("builtin"), str) and isinstance(source.get("settings", {}), dict)
+                  and all(isinstance(k, str) and isinstance(v, str) for k, v in source.get("settings", {}).items())):
+            return INVALID
+        elif source != {"builtin": "sm465", "settings": {}}:
+            unknown_problem = True
     units = doc.get("units")
     if not (isinstance(units, dict) and units.keys() == UNITS.keys()
             and all(isinstance(units[k], str) and units[k] == UNITS[k] for k in UNITS)):
@@ -399,7 +419,9 @@ def _verdict(doc: object) -> str:
         verdict = UNKNOWN
     if any(abs(float(x)) > 100.0 for p in poses for x in p[3:]):
         verdict = UNKNOWN
-    if set(doc) - {"format", "units", "seed", "start", "goal", "raw", "smoothed", "stats"}:
+    if set(doc) - {"format", "units", "seed", "start", "goal", "raw", "smoothed", "stats", *extra_v2}:
+        verdict = UNKNOWN
+    if unknown_problem:
         verdict = UNKNOWN
     return verdict
 
@@ -449,7 +471,8 @@ json_values = st.recursive(
     max_leaves=16,
 )
 junk = st.one_of(st.sampled_from(JUNK), json_values)
-TOP_KEYS = ("format", "units", "seed", "start", "goal", "raw", "smoothed", "stats")
+TOP_KEYS = ("format", "units", "seed", "start", "goal", "raw", "smoothed", "stats", "space", "pose_layout",
+            "assembly")
 POSE_KEYS = ("start", "goal", "raw", "smoothed")
 
 
