@@ -141,7 +141,7 @@ def test_r3s2_cannot_tell_apart_two_rolls_of_the_bent_rod_that_se3_finds_free_an
 
     assert exact.is_free(se3.from_placement(arm_along_x))
     assert not exact.is_free(se3.from_placement(arm_into_wall))
-    assert exact.colliding_parts(se3.from_placement(arm_into_wall)) == ["world"]
+    assert exact.colliding_parts(se3.from_placement(arm_into_wall)) == ["environment"]
 
     read_free, read_blocked = r3s2.from_placement(arm_along_x), r3s2.from_placement(arm_into_wall)
     np.testing.assert_array_equal(read_free, read_blocked)  # the roll is gone
@@ -434,7 +434,7 @@ def _tiny(folder: Path, up: str = "Z_UP") -> Path:
 def test_ompl_z_up_meshes_are_read_y_up_and_the_robot_about_its_vertex_mean(tmp_path: Path) -> None:
     a = read_ompl_cfg(_tiny(tmp_path))
     (world,) = a.static
-    assert world.name == "world" and a.moving.name == "robot" and a.name == "tiny"
+    assert world.name == "environment" and a.moving.name == "robot" and a.name == "tiny"
     # (x, y, z) -> (x, z, -y): the box x 0..100, y 0..10, z 0..50 becomes x 0..100, y 0..50, z -10..0
     np.testing.assert_allclose(world.collision.bounds, [[0, 0, -10], [100, 50, 0]], atol=1e-9)
     # the robot box (extents 4, 6, 8) turned the same way and centred on its vertex mean

@@ -237,7 +237,7 @@ def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:
     centre_text = ", ".join(f"{v:.6g}" for v in centre)
     return Assembly(
         name=name,
-        static=(StaticPart("world", world),),
+        static=(StaticPart("environment", world),),
         moving=moving,
         start=start,
         goal=goal,

@@ -217,7 +217,7 @@ class Assembly:
         names = [p.name for p in self.static]
         if len(set(names)) != len(names):
             raise InputError(f"static part names must be unique, got {names}")
-        reserved = {"floor", self.moving.name}
+        reserved = {"floor", "world", self.moving.name}  # MuJoCo names its world body "world"
         clash = reserved & set(names)
         if clash:
             raise InputError(f"a static part may not be named {sorted(clash)[0]!r}")
