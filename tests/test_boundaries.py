@@ -84,7 +84,7 @@ stops a property before it draws any)."""
 def _settings(examples: int) -> settings:
     return settings(
         max_examples=max(1, round(examples * EXAMPLE_SCALE)), deadline=None, phases=PHASES, database=None,
-        print_blob=False,
+        print_blob=False, derandomize=os.environ.get("CI") == "true",  # CI: the same examples every run
         suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
                                HealthCheck.data_too_large, HealthCheck.filter_too_much],
     )
@@ -510,7 +510,7 @@ def mutated_documents(draw: st.DrawFn) -> tuple[bytes, bool]:
     if kind == "none":
         keeps_motion = True
     elif kind == "drop_key":
-        del doc[draw(st.sampled_from(TOP_KEYS))]
+        del doc[draw(st.sampled_from([k for k in TOP_KEYS if k in doc]))]
         keeps_motion = "stats" not in doc  # only stats is optional
     elif kind == "set_key":
         doc[draw(st.sampled_from(TOP_KEYS))] = draw(junk)

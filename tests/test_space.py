@@ -131,4 +131,4 @@ def test_densify_and_frame_count_agree() -> None:
 
 def test_settings_from_the_part_scale() -> None:
     s = SpaceSettings.for_part(Box((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0)), reach=50.0)
-    assert s.w_rot == 50.0 and s.step_size == pytest.approx(6.0)
+    assert s.w_rot == 50.0 and s.step_size == pytest.approx(6.0) and s.step_size_rot == pytest.approx(0.15)

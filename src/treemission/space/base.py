@@ -51,12 +51,14 @@ class SpaceSettings:
                              f"{self.step_size}, step_size_rot {self.step_size_rot}, w_rot {self.w_rot}")
 
     @classmethod
-    def for_part(cls, volume: Box, reach: float, steps: float = 0.12) -> SpaceSettings:
+    def for_part(cls, volume: Box, reach: float, steps: float = 0.12, turn_ratio: float = 1.25) -> SpaceSettings:
         """Settings from the problem's scale: the rotation weight is the part's ``reach``
         (mm, so a turn counts as far as its farthest point travels); one step moves the
-        part at most ``steps`` times its reach and turns it at most ``steps`` rad."""
+        part at most ``steps`` times its reach, and turns it at most so far that its
+        farthest point travels ``turn_ratio`` times that (for the built-in SM-465:
+        19.9 mm and 0.15 rad)."""
         step = steps * reach
-        return cls(lower=volume.lower, upper=volume.upper, step_size=step, step_size_rot=step / reach,
+        return cls(lower=volume.lower, upper=volume.upper, step_size=step, step_size_rot=turn_ratio * steps,
                    w_rot=reach)
 
 
