@@ -399,3 +399,11 @@ def test_a_v2_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixtu
     assert doc["format"] == "treemission.path/2" and doc["space"] == "R3xS2"
     assert doc["pose_layout"] == ["x", "y", "z", "theta", "phi"]
     assert doc["assembly"] == {"builtin": "sm465", "settings": {}}
+
+
+def test_bench_plans_a_problem_at_its_own_resolution(capsys: pytest.CaptureFixture[str]) -> None:
+    """The peg's 1 mm of play needs its file's finer resolution: bench must use it."""
+    problem = Path(__file__).parents[1] / "problems" / "peg_in_hole" / "peg.toml"
+    code, out, err = _main(capsys, "bench", "--problem", str(problem), "--seeds", "1")
+    assert code == 0, err
+    assert "success 1/1" in out

@@ -620,11 +620,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     """Exit 0 when every seed found a path (and, with --verify, MuJoCo found no
     penetration along any); otherwise 1, after the summary, naming the seeds."""
     from .bench import run_bench, summary
+    from .collision import CollisionSettings
     from .pipeline import PlanSettings
     from .planner import PlannerSettings
 
-    settings = PlanSettings(planner=PlannerSettings(max_iterations=args.iterations))
     assembly, source = _assembly(args)
+    res = assembly.resolution  # the problem's own, as plan and run use without --resolution
+    settings = PlanSettings(planner=PlannerSettings(max_iterations=args.iterations),
+                            collision=CollisionSettings(resolution=res, fine_margin=min(1.0, res / 2)))
     rows = run_bench(assembly, source, range(1, args.seeds + 1), settings, report=lambda r: print(
         f"seed {r.seed:3d}: {'ok    ' if r.success else 'FAILED'} plan {r.plan_seconds * 1e3:7.1f} ms, "
         f"smooth {r.smooth_seconds * 1e3:7.1f} ms, {r.checks:5d} checks, {r.fcl_queries:5d} FCL queries, "
