@@ -166,3 +166,13 @@ def test_lid_settings_shape_the_lid(variants: dict) -> None:
     assert case.contains(np.array([[155.0, 0.0, 318.0], [0.0, 85.0, 318.0]])).all()
     space = space_for(assembly)
     np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 510.0, 0.0, 0.0), atol=1e-9)
+
+
+def test_small_play_makes_the_planner_step_fit_the_bearing_pocket() -> None:
+    from treemission.assemblies import builtin
+    from treemission.space import space_for
+
+    assert builtin("sm465").step_size is None  # the default problem keeps the default steps
+    tight = builtin("sm465", {"bearing_radius": "26"})
+    assert tight.step_size == 8.0
+    assert space_for(tight).settings.step_size == 8.0

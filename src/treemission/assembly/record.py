@@ -212,6 +212,9 @@ class Assembly:
     resolution: float = 5.0
     """Default collision resolution (mm) for this problem: how far any point of the part
     may move between coarse samples; the clearance kept is min(1 mm, half of it)."""
+    step_size: float | None = None
+    """mm one planner step may move the part, where the problem's tight spots call for
+    less than the default (0.12 of the part's reach); None for the default."""
 
     def __post_init__(self) -> None:
         names = [p.name for p in self.static]

@@ -200,6 +200,10 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
                          visual=tr.countershaft_detailed, pieces=_prisms("countershaft", tr),
                          rgba=_RGBA["countershaft"])
     start, reason = derived_start(s)
+    play = s.case.bearing_radius - s.mainshaft.core_radius
+    # Less play than the derived start's full lift: the first steps out of the bearing
+    # pocket must fit in it, so a planner step moves the shaft at most the play.
+    step = play if play < FULL_LIFT_PLAY else None
     rise = s.case.lid_top - s.case.top
     volume = Box(VOLUME.lower, (VOLUME.upper[0], VOLUME.upper[1], VOLUME.upper[2] + rise))
     return Assembly(
@@ -213,6 +217,7 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
         cameras=CAMERAS,
         notes=(("start", reason),),
         description="SM-465 four-speed manual transmission: take the mainshaft out past the countershaft",
+        step_size=step,
     )
 
 
