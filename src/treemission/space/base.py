@@ -62,6 +62,22 @@ class SpaceSettings:
                    w_rot=reach)
 
 
+class BoxSampledSpace:
+    """What both spaces share: their settings, the part's reach (mm), and positions drawn
+    uniformly in the working volume. Subclasses add the orientation."""
+
+    def __init__(self, settings: SpaceSettings, reach: float) -> None:
+        self.settings = settings
+        self.reach = float(reach)
+        self._lo = np.asarray(settings.lower, dtype=np.float64)
+        self._span = np.asarray(settings.upper, dtype=np.float64) - self._lo
+
+    def _sample_position(self, rng: np.random.Generator) -> Array:
+        """A position (3,) uniform in the working volume, mm."""
+        position: Array = self._lo + self._span * rng.random(3)
+        return position
+
+
 class MotionSpace(Protocol):
     """A rigid part's state space (see the module docstring)."""
 

@@ -29,25 +29,19 @@ from ..pose import (
     transported_rotations,
 )
 from . import rotations
-from .base import Array, SpaceSettings
+from .base import Array, BoxSampledSpace
 
 
-class R3S2Space:
+class R3S2Space(BoxSampledSpace):
     """Axis-form states of an axially symmetric part (see the module docstring)."""
 
     name = "R3xS2"
     pose_layout: tuple[str, ...] = ("x", "y", "z", "theta", "phi")
     dim = 6
 
-    def __init__(self, settings: SpaceSettings, reach: float) -> None:
-        self.settings = settings
-        self.reach = float(reach)
-        self._lo = np.asarray(settings.lower, dtype=np.float64)
-        self._span = np.asarray(settings.upper, dtype=np.float64) - self._lo
-
     def sample(self, rng: np.random.Generator) -> Array:
-        """A uniform random state, (6,)."""
-        pos = self._lo + self._span * rng.random(3)
+        """A uniform random state, (6,): the position first, then the orientation."""
+        pos = self._sample_position(rng)
         return np.concatenate([pos, sample_axes(rng)])
 
     def distances(self, states: Array, q: Array) -> Array:

@@ -17,25 +17,19 @@ import numpy as np
 
 from ..assembly.record import Placement
 from . import rotations
-from .base import Array, SpaceSettings
+from .base import Array, BoxSampledSpace
 
 
-class SE3Space:
+class SE3Space(BoxSampledSpace):
     """Position + unit quaternion states (see the module docstring)."""
 
     name = "SE3"
     pose_layout: tuple[str, ...] = ("x", "y", "z", "qw", "qx", "qy", "qz")
     dim = 7
 
-    def __init__(self, settings: SpaceSettings, reach: float) -> None:
-        self.settings = settings
-        self.reach = float(reach)
-        self._lo = np.asarray(settings.lower, dtype=np.float64)
-        self._span = np.asarray(settings.upper, dtype=np.float64) - self._lo
-
     def sample(self, rng: np.random.Generator) -> Array:
-        """A uniform random state, (7,)."""
-        pos = self._lo + self._span * rng.random(3)
+        """A uniform random state, (7,): the position first, then the orientation."""
+        pos = self._sample_position(rng)
         return np.concatenate([pos, rotations.uniform(rng)])
 
     def distances(self, states: Array, q: Array) -> Array:
