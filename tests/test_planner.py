@@ -173,9 +173,30 @@ def test_shortcutting_a_loop_collapses_it_to_its_ends() -> None:
             return True
 
     loop = np.array([[0.1, 0.1], [0.4, 0.6], [0.4 + 1e-15, 0.6], [0.1, 0.1]])
-    smooth = shortcut(Plane(), Free(), loop, np.random.default_rng(5), SmoothingSettings(200))
-    assert np.array_equal(smooth.path, loop[[0, -1]]) and smooth.shortcuts == 1
-    assert shortcut(Plane(), Free(), loop, np.random.default_rng(5), SmoothingSettings(0)).path.shape == (4, 2)
+    for settings in (SmoothingSettings(200), SmoothingSettings(200, reduce=False), SmoothingSettings(0)):
+        smooth = shortcut(Plane(), Free(), loop, np.random.default_rng(5), settings)
+        assert np.array_equal(smooth.path, loop[[0, -1]]) and smooth.shortcuts == 1, settings
+    off = SmoothingSettings(0, reduce=False)
+    assert shortcut(Plane(), Free(), loop, np.random.default_rng(5), off).path.shape == (4, 2)
+
+
+def test_vertex_reduction_keeps_the_farthest_reachable_waypoint() -> None:
+    """Around a wall, the reduction keeps only the corner waypoints a straight motion needs."""
+
+    class Wall(WallWorld):
+        """Blocked where 0.4 < x < 0.6 and y < 0.8."""
+
+        def is_valid(self, q: np.ndarray) -> bool:
+            return not (0.4 < q[0] < 0.6 and q[1] < 0.8)
+
+    xs = np.linspace(0.0, 1.0, 11)
+    detour = np.array([[0.0, 0.0], *[[x, 0.9] for x in xs[1:-1]], [1.0, 0.0]])
+    smooth = shortcut(Plane(), Wall(), detour, np.random.default_rng(0), SmoothingSettings(0))
+    kept = {tuple(np.round(p, 6)) for p in smooth.path}
+    assert len(smooth.path) < len(detour) and (0.0, 0.0) in kept and (1.0, 0.0) in kept
+    checker = Wall()
+    assert all(checker.is_motion_valid(a, b) for a, b in zip(smooth.path[:-1], smooth.path[1:], strict=True))
+    assert _length(smooth.path) < _length(detour)
 
 
 @pytest.mark.parametrize("seed", range(4))

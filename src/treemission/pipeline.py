@@ -59,9 +59,9 @@ def plan_removal(assembly: Assembly, space: MotionSpace, seed: int, source: Asse
         check_free(checker, state, what, pose_text(space, state))
         check_in_volume(state, assembly.volume, what)
     c = checker.counters
-    checks0, fcl0 = c.poses, c.fcl
+    checks0, fcl0, motions0 = c.poses, c.fcl, c.segments
     search = RRTConnect(space, checker, settings.planner).plan(start, goal, rng, progress=progress)
-    plan_checks, plan_fcl = c.poses - checks0, c.fcl - fcl0
+    plan_checks, plan_fcl, plan_motions = c.poses - checks0, c.fcl - fcl0, c.segments - motions0
     if search.path is None:
         raise PlanningFailedError(
             f"no path found in {search.iterations} iterations (trees of {search.start_tree[0].shape[0]} "
@@ -74,6 +74,7 @@ def plan_removal(assembly: Assembly, space: MotionSpace, seed: int, source: Asse
         "goal_tree_nodes": int(search.goal_tree[0].shape[0]),
         "plan_collision_checks": int(plan_checks),
         "plan_fcl_queries": int(plan_fcl),
+        "plan_motion_checks": int(plan_motions),
         "smooth_collision_checks": int(c.poses - checks0 - plan_checks),
         "smooth_fcl_queries": int(c.fcl - fcl0 - plan_fcl),
         "plan_seconds": search.seconds,

@@ -1,14 +1,19 @@
-"""Probabilistic shortcutting (Geraerts & Overmars, IJRR 2007).
+"""Path shortening: vertex reduction, then probabilistic shortcutting (Geraerts &
+Overmars, IJRR 2007).
 
-Repeatedly pick two random points on the path (anywhere along it, by arc length in the
-planner's metric); when the direct motion between them is free and shorter, it replaces
-the stretch of path between them. Works on any state space and validity check.
+First, vertex reduction: from the first waypoint, the farthest later waypoint with a
+free direct motion is found by bisection over the waypoint index (trying the last one
+first), the waypoints between are dropped, and the search goes on from there. Free
+space is not convex, so bisection may miss a farther reachable waypoint; it only costs
+a little length, which the shortcuts then win back, and it takes a logarithmic number
+of motion checks per kept waypoint.
 
-The first attempt joins the path's two ends directly: random cut points never land
-exactly on them, so without it a path that returns to where it began (start equal to
-goal) would only shrink towards its end state, each cut adding a waypoint. A cut point
-within :data:`SNAP` (relative to the path's length) of its neighbouring waypoint is not
-kept as a waypoint, so no shortcut leaves a degenerate, zero-length segment behind.
+Then shortcutting: repeatedly pick two random points on the path (anywhere along it,
+by arc length in the planner's metric); when the direct motion between them is free and
+shorter, it replaces the stretch of path between them. Works on any state space and
+validity check. A cut point within :data:`SNAP` (relative to the path's length) of its
+neighbouring waypoint is not kept as a waypoint, so no shortcut leaves a degenerate,
+zero-length segment behind.
 """
 
 from __future__ import annotations
@@ -29,9 +34,12 @@ or to the other cut point, is not kept as a waypoint (in the space's distance un
 
 @dataclass(frozen=True)
 class SmoothingSettings:
-    """``attempts``: shortcut attempts (each costs at most a few motion checks)."""
+    """``attempts``: random shortcut attempts (each costs at most three motion checks);
+    ``reduce``: drop waypoints by vertex reduction first. With ``attempts`` = 0 and no
+    reduction the path is left as it is."""
 
-    attempts: int = 200
+    attempts: int = 40
+    reduce: bool = True
 
     def __post_init__(self) -> None:
         if self.attempts < 0:
@@ -59,23 +67,48 @@ def _point_at(space: StateSpace, path: Array, cum: Array, s: float) -> tuple[int
     return i, space.interpolate(path[i], path[i + 1], t)
 
 
+def _reduce_vertices(checker: ValidityChecker, path: Array) -> tuple[Array, int]:
+    """Drop waypoints (see the module docstring): the kept ones (k', dim), with the
+    first and last, and how many direct motions replaced a stretch of path."""
+    keep, i, n, taken = [0], 0, len(path), 0
+    while i < n - 1:
+        if checker.is_motion_valid(path[i], path[n - 1]):
+            j = n - 1
+        else:
+            j, blocked = i + 1, n - 1  # path[i] -> path[i + 1] is a path edge: free
+            while blocked - j > 1:
+                mid = (j + blocked) // 2
+                if checker.is_motion_valid(path[i], path[mid]):
+                    j = mid
+                else:
+                    blocked = mid
+        taken += j > i + 1
+        keep.append(j)
+        i = j
+    return path[keep], taken
+
+
 def shortcut(space: StateSpace, checker: ValidityChecker, path: Array, rng: np.random.Generator,
              settings: SmoothingSettings | None = None) -> SmoothingResult:
     """Shorten ``path`` (k, dim), which must be free, by random shortcuts.
 
     The result is never longer than the input, starts and ends at the same states, and
-    every edge it adds has passed ``checker.is_motion_valid``. The first attempt (which
-    draws no random number) is the direct motion between the two ends; then come
-    ``settings.attempts`` random ones. No waypoint it adds lies within :data:`SNAP` times
+    every edge it adds has passed ``checker.is_motion_valid``. Vertex reduction (which
+    draws no random number) comes first, when ``settings.reduce``; then come
+    ``settings.attempts`` random shortcuts. Without reduction the first attempt is the
+    direct motion between the two ends. No waypoint it adds lies within :data:`SNAP` times
     max(1, path length) of a neighbour.
     """
     settings = settings or SmoothingSettings()
     t0 = time.perf_counter()
     path = np.array(path, dtype=np.float64)
     taken = 0
+    if settings.reduce and len(path) >= 3:
+        path, taken = _reduce_vertices(checker, path)
     lengths = np.array([_dist(space, p, q) for p, q in itertools.pairwise(path)])
     snap = SNAP * max(1.0, float(lengths.sum()))
-    if settings.attempts > 0 and len(path) >= 3 and checker.is_motion_valid(path[0], path[-1]):
+    if not settings.reduce and settings.attempts > 0 and len(path) >= 3 \
+            and checker.is_motion_valid(path[0], path[-1]):
         path, lengths = path[[0, -1]], np.array([_dist(space, path[0], path[-1])])
         taken += 1
     for _ in range(settings.attempts):

@@ -21,18 +21,22 @@ mesh, as FCL's exact mesh-to-mesh distance.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 
 import fcl
 import numpy as np
 import trimesh
+from numpy.typing import NDArray
 
 from ..assembly.record import Assembly, MovingPart, Region
 from ..errors import InputError
 from ..space import MotionSpace, sweep_bound
 from .containment import NestingTest, Solid
-from .world import FLOOR, obstacle_meshes
+from .cylinders import CylinderStack, enclosing_stack
+from .separation import MAY, SURE, PieceSet
+from .world import FLOOR, obstacle_meshes, placed
 
 Array = np.ndarray
 
@@ -91,12 +95,25 @@ class CheckCounters:
     poses: int = 0
     fcl: int = 0
     segments: int = 0
+    exact: int = 0
+    """Queries the cylinder pre-check could not settle, judged by FCL."""
 
 
-def _bvh(mesh: trimesh.Trimesh) -> fcl.BVHModel:
+EDGE_FRACTION = 1.0 / 16.0
+"""FCL models are built from meshes whose triangles are split (in their own planes, so
+the surface is the same) until no edge is longer than this times the moving part's
+reach: long thin triangles (the fans of a plate with a hole, the sides of a cylinder)
+make poor bounding volumes, and a query against them visits far more of them. For the
+SM-465 (reach 166 mm) that is 10 mm; its case query then takes 18 instead of 41 us."""
+
+
+def _bvh(mesh: trimesh.Trimesh, max_edge: float | None = None) -> fcl.BVHModel:
+    vertices, faces = np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+    if max_edge is not None and len(faces):
+        vertices, faces = trimesh.remesh.subdivide_to_size(vertices, faces, max_edge=max_edge)
     model = fcl.BVHModel()
-    model.beginModel(len(mesh.vertices), len(mesh.faces))
-    model.addSubModel(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int32))
+    model.beginModel(len(vertices), len(faces))
+    model.addSubModel(np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int32))
     model.endModel()
     return model
 
@@ -106,12 +123,23 @@ class _Probe:
 
     With ``margin`` > 0 and no grown mesh, a hit is a distance below ``margin``."""
 
-    def __init__(self, mesh: trimesh.Trimesh, solids: dict[str, Solid], margin: float = 0.0) -> None:
-        self.obj = fcl.CollisionObject(_bvh(mesh), fcl.Transform())
+    def __init__(self, mesh: trimesh.Trimesh, solids: dict[str, Solid], margin: float = 0.0,
+                 max_edge: float | None = None, axis: Array | None = None) -> None:
+        self.obj = fcl.CollisionObject(_bvh(mesh, max_edge), fcl.Transform())
+        self.stack: CylinderStack | None = None
+        """For a part with an axis: cylinders enclosing this copy (grown by ``margin``)."""
+        if axis is not None:
+            self.stack = enclosing_stack(mesh, np.asarray(axis, dtype=np.float64)).grown(margin)
         solid = Solid(mesh)
         tests = {name: NestingTest(solid, ob) for name, ob in solids.items()}
         self.nesting = {name: t for name, t in tests.items() if t.possible}
         self.margin = margin
+        self.hull = np.asarray(mesh.convex_hull.vertices, dtype=np.float64)
+        """Vertices (k, 3) of the mesh's convex hull, part frame: its lowest point."""
+
+    def lowest(self, rotation: Array, z: float) -> float:
+        """World height (mm) of the copy's lowest point, placed at (rotation, z of the origin)."""
+        return z + float(np.min(self.hull @ rotation[2]))
 
 
 def bisection_order(n: int) -> np.ndarray:
@@ -140,19 +168,45 @@ class AssemblyChecker:
         check_resolution(s.resolution, part)
         self.counters = CheckCounters()
         meshes = obstacle_meshes(assembly)
-        self._obstacles = {name: fcl.CollisionObject(_bvh(m), fcl.Transform()) for name, m in meshes.items()}
-        solids = {name: Solid(m) for name, m in meshes.items()}
-        self._true = _Probe(part.collision, solids)
+        self._max_edge = EDGE_FRACTION * part.reach
+        self._obstacles = {name: fcl.CollisionObject(_bvh(m, None if name == FLOOR else self._max_edge),
+                                                     fcl.Transform())
+                           for name, m in meshes.items()}
+        # The floor slab reaches farther to every side and below than the part can go
+        # in the working volume, so the part meets it exactly when its lowest point is
+        # at or below the floor's top: tested from the part's convex hull, not by FCL.
+        self._floor_top = None if assembly.floor is None else float(assembly.floor.height)
+        self._queried = {name: o for name, o in self._obstacles.items() if name != FLOOR}
+        solids = {name: Solid(m) for name, m in meshes.items() if name != FLOOR}
+        self._axis = None if part.axis is None else np.asarray(part.axis, dtype=np.float64)
+        # Obstacles with exact convex pieces get the cylinder pre-check (a part with an
+        # axis only); FCL judges what it cannot settle, and every other obstacle.
+        exact = {p.name: [placed(piece.mesh, p.placement) for piece in p.pieces.pieces]
+                 for p in assembly.static if p.pieces is not None and p.pieces.exact and p.pieces.pieces}
+        self._pieces = PieceSet(exact) if self._axis is not None and exact else None
+        covered = set(self._pieces.names) if self._pieces is not None else set()
+        self._always = tuple(name for name in self._queried if name not in covered)
+        self._true = _Probe(part.collision, solids, max_edge=self._max_edge, axis=self._axis)
         self._fine = self._grown(part, solids, s.fine_margin)
         self._coarse = self._grown(part, solids, s.resolution / 2.0)
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
         self.reach = space.reach
 
+    def fresh(self) -> AssemblyChecker:
+        """A checker on the same prepared geometry with counters of its own.
+
+        What the two share is read only, or caches of exact answers (the containment
+        grids) that never depend on the order of queries: so a query through one never
+        changes an answer of the other. Not for use from two threads at once."""
+        twin = copy.copy(self)
+        twin.counters = CheckCounters()
+        return twin
+
     def _grown(self, part: MovingPart, solids: dict[str, Solid], margin: float) -> _Probe:
         if part.grow is not None:
-            return _Probe(part.grow(margin), solids)
-        return _Probe(part.collision, solids, margin=margin)
+            return _Probe(part.grow(margin), solids, max_edge=self._max_edge, axis=self._axis)
+        return _Probe(part.collision, solids, margin=margin, max_edge=self._max_edge, axis=self._axis)
 
     @property
     def obstacle_names(self) -> tuple[str, ...]:
@@ -164,19 +218,71 @@ class AssemblyChecker:
         probe.obj.setTransform(fcl.Transform(rotation, q[:3]))
         return rotation
 
-    def _hits(self, probe: _Probe, q: Array) -> bool:
+    def _answers(self, probe: _Probe, states: Array) -> NDArray[np.int8] | None:
+        """The cylinder pre-check's answers (n, n_covered + 1) for states (n, dim), the
+        floor last; None when the part or its obstacles have no pre-check."""
+        if probe.stack is None or self._pieces is None:
+            return None
+        axes = self.space.world_axes(states, probe.stack.axis)
+        return self._pieces.classify_many(probe.stack, states[:, :3], axes, self._floor_top)[0]
+
+    def _first_hit(self, probe: _Probe, states: Array) -> int:
+        """Index of the first of ``states`` (n, dim) at which ``probe`` touches anything,
+        in order, or -1. States after it are not tested. The pre-check runs over the
+        states in one call until it meets one it cannot settle."""
+        if probe.stack is None or self._pieces is None:
+            return next((k for k, q in enumerate(states) if self._hits(probe, q)), -1)
+        axes = self.space.world_axes(states, probe.stack.axis)
+        k = 0
+        while k < len(states):
+            rows, filled = self._pieces.classify_many(probe.stack, states[k:, :3], axes[k:], self._floor_top,
+                                                      until_unsettled=True)
+            # Every row but the last filled one is settled apart: free.
+            self.counters.fcl += filled - 1
+            last = k + filled - 1
+            if self._hits(probe, states[last], rows[filled - 1]):
+                return last
+            k += filled
+        return -1
+
+    def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None) -> bool:
+        """Does the copy ``probe`` at ``q`` touch anything? ``answers``: the pre-check's
+        row for ``q`` (made here when None and the part has one)."""
         self.counters.fcl += 1
-        rotation = self._place(probe, q)
-        req = self._request
+        if answers is None:
+            batch = self._answers(probe, q[None, :])
+            answers = None if batch is None else batch[0]
+        names: tuple[str, ...] = tuple(self._queried)
+        floor = self._floor_top is not None
+        if answers is not None and self._pieces is not None:
+            if (answers == SURE).any():
+                return True  # a point inside the copy (grown by its margin) lies in an obstacle
+            # An obstacle whose every piece is apart from the enclosing cylinders (grown
+            # by the copy's margin) is apart from the copy, solid from solid.
+            floor = floor and answers[-1] == MAY
+            names = self._always + tuple(n for n, a in zip(self._pieces.names, answers[:-1], strict=True) if a == MAY)
+            if not names and not floor:
+                return False
+        rotation = self.space.rotation(q)
+        if floor and probe.lowest(rotation, float(q[2])) <= self._floor_top + probe.margin:  # type: ignore[operator]
+            return True
+        if not names:
+            return False
+        self.counters.exact += 1
         obj = probe.obj
-        if any(fcl.collide(obj, o, req, fcl.CollisionResult()) for o in self._obstacles.values()):
-            return True
-        if any(test.nested(rotation, q[:3]) for test in probe.nesting.values()):
-            return True
+        obj.setTransform(fcl.Transform(rotation, q[:3]))
+        req = self._request
+        for name in names:
+            if fcl.collide(obj, self._queried[name], req, fcl.CollisionResult()):
+                return True
+        for name in names:
+            test = probe.nesting.get(name)
+            if test is not None and test.nested(rotation, q[:3]):
+                return True
         if probe.margin > 0.0:
             dreq = fcl.DistanceRequest()
-            return any(fcl.distance(obj, o, dreq, fcl.DistanceResult()) < probe.margin
-                       for o in self._obstacles.values())
+            return any(fcl.distance(obj, self._queried[name], dreq, fcl.DistanceResult()) < probe.margin
+                       for name in names)
         return False
 
     def is_free(self, q: Array) -> bool:
@@ -197,6 +303,10 @@ class AssemblyChecker:
         hits: list[str] = []
         for name, obstacle in self._obstacles.items():
             result = fcl.CollisionResult()
+            if name == FLOOR:
+                if self._floor_top is not None and self._true.lowest(rotation, float(q[2])) <= self._floor_top:
+                    hits.append(FLOOR)
+                continue
             if fcl.collide(self._true.obj, obstacle, request, result):
                 points = [np.asarray(c.pos) for c in result.contacts]
             elif name in self._true.nesting and self._true.nesting[name].nested(rotation, q[:3]):
@@ -237,12 +347,17 @@ class AssemblyChecker:
         states = space.interpolate(a, b, np.arange(n + 1) / n)
         c.poses += n + 1
         near = np.zeros(n + 1, dtype=bool)  # the coarse copy touches at this sample
-        for i in (n, *bisection_order(n - 1)) if n > 1 else (n,):
-            if not self._hits(self._coarse, states[i]):
-                continue
+        order = np.array([n, *bisection_order(n - 1)] if n > 1 else [n])
+        rest = order
+        while len(rest):
+            k = self._first_hit(self._coarse, states[rest])
+            if k < 0:
+                break
+            i = int(rest[k])
             if self._hits(self._fine, states[i]):
                 return False
             near[i] = True
+            rest = rest[k + 1:]
         near[0] = self._hits(self._coarse, states[0])
         if near[0] and self._hits(self._fine, states[0]):
             # ``a`` need not be a checked state (smoothing cuts segments anywhere), and
@@ -255,7 +370,7 @@ class AssemblyChecker:
         for i in np.flatnonzero(near[:-1] | near[1:]):
             fine = space.interpolate(a, b, (i + np.arange(1, per_interval) / per_interval) / n)
             c.poses += len(fine)
-            if any(self._hits(self._fine, q) for q in fine):
+            if len(fine) and self._first_hit(self._fine, fine) >= 0:
                 return False
         return True
 

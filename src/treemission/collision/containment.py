@@ -270,6 +270,16 @@ class NestingTest:
         """False when neither solid can ever lie inside the other."""
         return self._static_interior is not None or self._moving_interior is not None
 
+    def moving_inside(self, rotation: Array, translation: Array) -> bool:
+        """True when, placed at (rotation (3, 3), translation (3,) mm), a piece of
+        ``moving`` lies inside ``static``: the one way round that remains when no surface
+        of ``static`` meets the moving solid."""
+        if self._static_interior is not None:
+            for p in self._moving_points @ rotation.T + translation:
+                if self._static_interior.contains(p):
+                    return True
+        return False
+
     def nested(self, rotation: Array, translation: Array) -> bool:
         """True when, with ``moving`` placed at (rotation (3, 3), translation (3,) mm),
         a piece of one solid lies inside the other."""

@@ -7,6 +7,7 @@ iterations the roles swap. The path is assembled start to goal.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -21,16 +22,21 @@ from .tree import Tree
 @dataclass(frozen=True)
 class PlannerSettings:
     """``max_iterations``: EXTEND attempts at most; ``connect_radius``: distance (in the
-    space's metric) within which CONNECT tries a direct edge."""
+    space's metric) within which CONNECT tries a direct edge; ``max_seconds``: a budget
+    of wall-clock time (s) the search gives up after, None for none. Without a time
+    budget the result depends on the seed alone."""
 
     max_iterations: int = 30_000
     connect_radius: float = 30.0
+    max_seconds: float | None = None
 
     def __post_init__(self) -> None:
         if self.max_iterations < 1:
             raise InputError(f"max_iterations must be >= 1, got {self.max_iterations}")
         if not self.connect_radius >= 0:
             raise InputError(f"connect_radius must be >= 0, got {self.connect_radius}")
+        if self.max_seconds is not None and not self.max_seconds > 0:
+            raise InputError(f"a planning time budget must be more than 0 s, got {self.max_seconds}")
 
 
 @dataclass(frozen=True)
@@ -71,7 +77,8 @@ class RRTConnect:
         or -1 when the step or its motion is blocked."""
         q_near = tree.nodes[i]
         q_new = self.space.steer(q_near, target)
-        if not self.checker.is_valid(q_new) or not self.checker.is_motion_valid(q_near, q_new):
+        # The motion check tests its end state first, with the valid state's margin.
+        if not self.checker.is_motion_valid(q_near, q_new):
             return -1
         return tree.add(q_new, i)
 
@@ -95,7 +102,10 @@ class RRTConnect:
         start_tree, goal_tree = Tree(np.asarray(start)), Tree(np.asarray(goal))
         path = None
         k = 0
+        deadline = math.inf if self.settings.max_seconds is None else t0 + self.settings.max_seconds
         for k in range(1, self.settings.max_iterations + 1):
+            if k % 16 == 0 and time.perf_counter() > deadline:
+                break
             active, other = (start_tree, goal_tree) if k % 2 == 0 else (goal_tree, start_tree)
             q_rand = self.space.sample(rng)
             new = self._extend_from(active, active.nearest(self.space, q_rand)[0], q_rand)

@@ -126,6 +126,11 @@ class MotionSpace(Protocol):
         """Rotations (n, 3, 3) of states (n, dim)."""
         ...
 
+    def world_axes(self, states: Array, axis: Array) -> Array:
+        """Where the part-frame direction ``axis`` (3,) points at each of ``states`` (n,
+        dim), in the world frame; (n, 3)."""
+        ...
+
     def quaternions(self, states: Array) -> Array:
         """Orientations (n, 4) (w, x, y, z), w >= 0, of states (n, dim)."""
         ...

@@ -86,6 +86,15 @@ class R3S2Space(BoxSampledSpace):
         """Rotations (n, 3, 3)."""
         return rotation_from_axis(states[:, 3:6] / np.linalg.norm(states[:, 3:6], axis=1, keepdims=True))
 
+    def world_axes(self, states: Array, axis: Array) -> Array:
+        """Where the part-frame direction ``axis`` (3,) points at each of ``states`` (n, 6),
+        world frame; (n, 3). For the symmetry axis (+z) that is the state's own axis."""
+        if axis[0] == 0.0 and axis[1] == 0.0 and axis[2] > 0.0:
+            unit: Array = states[:, 3:6] / np.linalg.norm(states[:, 3:6], axis=1, keepdims=True)
+            return unit
+        turned: Array = self.rotations(states) @ axis
+        return turned
+
     def quaternions(self, states: Array) -> Array:
         """Orientations (n, 4), w >= 0."""
         return rotations.from_matrix(self.rotations(states))

@@ -82,6 +82,12 @@ class SE3Space(BoxSampledSpace):
         """Rotations (n, 3, 3)."""
         return rotations.to_matrix(rotations.normalise(states[:, 3:7]))
 
+    def world_axes(self, states: Array, axis: Array) -> Array:
+        """Where the part-frame direction ``axis`` (3,) points at each of ``states`` (n, 7),
+        world frame; (n, 3)."""
+        turned: Array = self.rotations(states) @ axis
+        return turned
+
     def quaternions(self, states: Array) -> Array:
         """Orientations (n, 4), w >= 0."""
         return rotations.canonical(rotations.normalise(states[:, 3:7]))

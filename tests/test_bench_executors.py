@@ -1,0 +1,207 @@
+"""The bench executors: one small job list on the SM-465 gives the same rows (timings
+aside), in job order, in this process, in a pool of local worker processes and on a real
+Dask cluster; a worker's error reaches the caller with its traceback; bad executor specs
+and an unreachable scheduler are refused at once."""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import signal
+import socket
+import sys
+import threading
+import time
+from collections.abc import Iterator
+
+import pytest
+
+from treemission.assembly.source import AssemblySource
+from treemission.bench.executors import (
+    DaskExecutor,
+    Executor,
+    LocalPool,
+    SerialExecutor,
+    default_workers,
+    executor_from_spec,
+    scheduler_address,
+)
+from treemission.bench.rows import TIMING_FIELDS, BenchJob, BenchRow, PlannerSpec
+from treemission.errors import InputError
+
+SOURCE = AssemblySource(builtin="sm465", settings=())
+JOBS = [BenchJob(SOURCE, PlannerSpec(), seed, verify=False) for seed in (1, 2, 3, 4)] + [
+    BenchJob(SOURCE, PlannerSpec(), 2, verify=True)]
+BAD = BenchJob(SOURCE, PlannerSpec(name="no-such-planner"), 1, verify=False)
+
+
+def untimed(row: BenchRow) -> dict[str, object]:
+    """A row's fields without the ones that vary from run to run (NaN as text, so that
+    two rows with NaN in the same field compare equal)."""
+    return {k: "NaN" if isinstance(v, float) and math.isnan(v) else v
+            for k, v in row.to_dict().items() if k not in TIMING_FIELDS}
+
+
+def run_recording(executor: Executor, jobs: list[BenchJob]) -> tuple[list[BenchRow], list[tuple[int, BenchRow]]]:
+    calls: list[tuple[int, BenchRow]] = []
+    rows = executor.run(jobs, on_row=lambda index, row: calls.append((index, row)))
+    return rows, calls
+
+
+def bench_children() -> list[str]:
+    return [p.name for p in multiprocessing.active_children() if p.name.startswith("treemission-bench")]
+
+
+@pytest.fixture(scope="module")
+def serial_rows() -> list[BenchRow]:
+    rows, calls = run_recording(SerialExecutor(), JOBS)
+    assert [index for index, _ in calls] == list(range(len(JOBS)))  # in this process: in order
+    assert [row for _, row in calls] == rows
+    return rows
+
+
+@pytest.fixture(scope="module")
+def dask_address() -> Iterator[str]:
+    """A real two-process Dask cluster, started with a MUJOCO_GL that cannot load: its
+    workers must turn rendering off before they import MuJoCo."""
+    distributed = pytest.importorskip("distributed")
+    saved = os.environ.get("MUJOCO_GL")
+    os.environ["MUJOCO_GL"] = "no-such-backend"
+    try:
+        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                           dashboard_address=None, silence_logs=40)
+    finally:
+        if saved is None:
+            del os.environ["MUJOCO_GL"]
+        else:
+            os.environ["MUJOCO_GL"] = saved
+    with cluster:
+        yield "dask://" + cluster.scheduler_address.removeprefix("tcp://")
+
+
+def check_same_rows(rows: list[BenchRow], calls: list[tuple[int, BenchRow]], reference: list[BenchRow]) -> None:
+    assert [untimed(r) for r in rows] == [untimed(r) for r in reference]
+    assert sorted(index for index, _ in calls) == list(range(len(JOBS)))  # once per job
+    assert all(rows[index] is row for index, row in calls)  # on_row saw the very rows returned
+
+
+def test_serial_rows_are_the_jobs_in_order(serial_rows: list[BenchRow]) -> None:
+    assert [(r.seed, r.success) for r in serial_rows] == [(1, True), (2, True), (3, True), (4, True), (2, True)]
+    assert [r.verdict for r in serial_rows] == ["", "", "", "", "verified"]
+    assert serial_rows[1].pose_checks == serial_rows[4].pose_checks  # the same seed, the same search
+    assert all(r.pose_checks > 0 and r.smoothed_waypoints >= 2 for r in serial_rows)
+
+
+def test_local_pool_gives_the_serial_rows_in_job_order(serial_rows: list[BenchRow],
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    # The workers inherit this environment; bench renders nothing, so they import MuJoCo
+    # with rendering off and a MUJOCO_GL that cannot load does not stop the verification.
+    monkeypatch.setenv("MUJOCO_GL", "no-such-backend")
+    rows, calls = run_recording(LocalPool(2), JOBS)
+    check_same_rows(rows, calls, serial_rows)
+    assert rows[4].verdict == "verified"
+    assert not bench_children()
+
+
+def test_dask_gives_the_serial_rows_in_job_order(serial_rows: list[BenchRow], dask_address: str) -> None:
+    rows, calls = run_recording(DaskExecutor(dask_address), JOBS)
+    check_same_rows(rows, calls, serial_rows)
+    assert rows[4].verdict == "verified"
+
+
+@pytest.mark.parametrize("where", ["serial", "local", "dask"])
+def test_a_job_that_raises_reaches_the_caller_with_its_traceback(where: str, request: pytest.FixtureRequest) -> None:
+    executor: Executor = {"serial": SerialExecutor, "local": lambda: LocalPool(2),
+                          "dask": lambda: DaskExecutor(request.getfixturevalue("dask_address"))}[where]()
+    calls: list[int] = []
+    jobs = [BAD, *JOBS[:1]] if where == "local" else [BAD]
+    with pytest.raises(ValueError, match="unknown planner 'no-such-planner'") as caught:
+        executor.run(jobs, on_row=lambda index, row: calls.append(index))
+    notes = "\n".join(getattr(caught.value, "__notes__", []))
+    assert "job 0 (no-such-planner/own/default range, seed 1)" in notes
+    if where != "serial":  # the worker's frames, as text
+        assert "Traceback (most recent call last)" in notes and "bench/worker.py" in notes
+    assert 0 not in calls
+    assert not bench_children()  # the pool stopped: no worker left behind
+
+
+def test_a_worker_that_dies_is_an_error_naming_its_job() -> None:
+    def kill_the_worker() -> None:  # from outside, while it starts or runs its job
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            children = [p for p in multiprocessing.active_children() if p.name.startswith("treemission-bench")]
+            if children and children[0].pid is not None:
+                time.sleep(0.3)
+                os.kill(children[0].pid, signal.SIGKILL)
+                return
+            time.sleep(0.02)
+
+    killer = threading.Thread(target=kill_the_worker, daemon=True)
+    killer.start()
+    calls: list[int] = []
+    with pytest.raises(RuntimeError, match=r"bench worker process \d+ was killed by SIGKILL while running job 0 "):
+        LocalPool(1).run(JOBS[:1], on_row=lambda index, row: calls.append(index))
+    killer.join()
+    assert not calls and not bench_children()
+
+
+FORMS = "'local' (one worker process per core), 'local:N' (N worker processes), 'serial'"
+
+
+@pytest.mark.parametrize(("spec", "says"), [
+    ("", FORMS), ("locl", FORMS), ("LOCAL", FORMS), ("serial:2", FORMS), ("tcp://host:8786", FORMS),
+    ("local:", "whole number of at least 1"), ("local:0", "whole number of at least 1"),
+    ("local:-1", "whole number of at least 1"), ("local:two", "whole number of at least 1"),
+    ("local:\u00b2", "whole number of at least 1"),
+    ("dask://", "form dask://HOST:PORT"), ("dask://host", "form dask://HOST:PORT"),
+    ("dask://host:port", "form dask://HOST:PORT"), ("dask://host:0", "form dask://HOST:PORT"),
+    ("dask://host:99999", "form dask://HOST:PORT"), ("dask://host:8786/path", "form dask://HOST:PORT"),
+])
+def test_bad_specs_are_refused_with_what_is_accepted(spec: str, says: str) -> None:
+    with pytest.raises(InputError) as caught:
+        executor_from_spec(spec)
+    assert says in str(caught.value) and repr(spec) in str(caught.value)
+
+
+def test_specs_make_their_executors() -> None:
+    assert isinstance(executor_from_spec(), LocalPool)
+    for spec, workers, expected in (("local", None, default_workers()), ("local:3", None, 3), ("local", 5, 5),
+                                    ("local:2", 2, 2)):
+        pool = executor_from_spec(spec, workers)
+        assert isinstance(pool, LocalPool) and pool.workers == expected
+    assert default_workers() == len(os.sched_getaffinity(0))
+    assert isinstance(executor_from_spec("serial"), SerialExecutor)
+    dask = executor_from_spec("dask://127.0.0.1:8786")  # nothing connects yet
+    assert isinstance(dask, DaskExecutor) and dask.address == "tcp://127.0.0.1:8786"
+    assert scheduler_address("dask://[::1]:8786") == "tcp://[::1]:8786"
+    for spec, workers in (("serial", 2), ("dask://127.0.0.1:8786", 2), ("local:3", 2)):
+        with pytest.raises(InputError, match="worker processes"):
+            executor_from_spec(spec, workers=workers)
+    with pytest.raises(InputError, match="at least 1"):
+        LocalPool(0)
+
+
+def test_an_unreachable_scheduler_is_refused_quickly_before_any_work() -> None:
+    pytest.importorskip("distributed")
+    with socket.socket() as probe:  # a port nobody listens on
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    executor = DaskExecutor(f"dask://127.0.0.1:{port}", connect_timeout=2.0)
+    calls: list[int] = []
+    t0 = time.monotonic()
+    with pytest.raises(InputError, match=rf"Dask scheduler at tcp://127\.0\.0\.1:{port}"):
+        executor.run(JOBS, on_row=lambda index, row: calls.append(index))
+    assert time.monotonic() - t0 < 10.0
+    assert not calls
+
+
+def test_without_the_dask_extra_the_message_names_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "distributed", None)  # makes `import distributed` fail
+    with pytest.raises(InputError, match="optional extra 'dask'"):
+        executor_from_spec("dask://127.0.0.1:8786")
+
+
+def test_no_jobs_no_rows() -> None:
+    assert SerialExecutor().run([]) == [] and LocalPool(2).run([]) == []
+    assert not bench_children()
