@@ -37,6 +37,7 @@ import json
 import logging
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -719,7 +720,12 @@ FLAGS: dict[str, tuple[Flag, ...]] = {
     "figures": (Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD),),
     "export": (Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD), Flag("--no-thumbnail")),
     "bench": (Flag("--seeds", ("1", "2"), ("0", "-1", "ten", "2.5", "", "inf", "nan")),
-              Flag("--iterations", ("1", "20", "50", "2000"), ("0", "-5", "x", "2.5", "")), Flag("--verify")),
+              Flag("--iterations", ("1", "20", "50", "2000"), ("0", "-5", "x", "2.5", "")),
+              Flag("--budget", ("0.5", "30"), ("0", "-1", "x", "", "inf", "nan")),
+              Flag("--executor", ("serial",), ("", "nosuch", "local:0", "local:x", "dask://")),
+              Flag("--sweep", ("bearing_radius=40",), ("", "x", "bearing_radius=", "=40", "nosuch=1",
+                                                       "bearing_radius=abc", "bearing_radius=40,40")),
+              Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD)),
 }
 POSITIONAL_AS_OUTPUT = ("verification.json", "removal.mp4", "removal_still.png", "overview.png", "sequence.png")
 """Names under which ``in.json`` is copied when drawn as the positional: a path file named
@@ -771,7 +777,7 @@ def argument_lists(draw: st.DrawFn, command: str) -> tuple[list[str], list[str]]
     if command == "render":
         prefix += TINY_VIDEO
     if command == "bench":
-        prefix += ["--seeds", "1", "--iterations", "50"]
+        prefix += ["--seeds", "1", "--iterations", "50", "--no-verify", "--executor", "serial"]
     if command == "export" and draw(st.booleans()):
         prefix.append("--no-thumbnail")
     flags = st.sampled_from(FLAGS[command]).flatmap(flag_uses)
@@ -823,7 +829,7 @@ KNOWN_ARGUMENTS: dict[str, list[list[str]]] = {
     + [["figures", "overview.png"]],
     "export": [["export", "--no-thumbnail", "--out-dir", d]
                for d in ("model", "/proc/foo", "notes", "file.txt", LONG_NAME, f"out/{LONG_NAME}", NEAR_LIMIT)],
-    "bench": [["bench", "--seeds", "2", "--iterations", "1"]],                       # item 13: all runs fail
+    "bench": [["bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor", "serial"]],  # all fail
 }
 
 
@@ -910,7 +916,7 @@ def test_export_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[st
 @given(case=argument_lists("bench"))
 def test_bench_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[str], case: tuple) -> None:
     o = _check_arguments("bench", case, _BASES["short"], capfd)
-    if "success 0/" in o.out:
+    if re.search(r"^treemission +0/", o.out, re.M):
         assert o.code == 1, f"bench exited {o.code} although every run failed"
 
 

@@ -335,10 +335,12 @@ def test_start_equal_to_goal_smooths_to_one_motion(tmp_path: Path, capsys: pytes
     assert doc["smoothed"] == [[0.0, 0.0, 500.0, 0.0, 0.0]] * 2
 
 
-def test_bench_exits_1_when_a_seed_fails(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1")
-    assert code == 1 and "success 0/2" in out
-    assert err.count("\n") == 1 and "2 of 2 seeds found no path in 1 iterations (seeds 1, 2" in err
+def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor",
+                           "serial", "--out-dir", str(tmp_path))
+    assert code == 1 and re.search(r"^treemission +0/2 ", out, re.M), out
+    assert err.count("\n") == 1 and "2 of 2 treemission runs found no path within 30 s or 1 iterations (seeds 1, 2" in err
+    assert (tmp_path / "runs.csv").is_file() and (tmp_path / "summary.json").is_file()
 
 
 @pytest.mark.parametrize(("word", "hint"), [("plna", " (did you mean 'plan'?)"), ("xyzzy", "")])
@@ -401,9 +403,10 @@ def test_a_v2_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixtu
     assert doc["assembly"] == {"builtin": "sm465", "settings": {}}
 
 
-def test_bench_plans_a_problem_at_its_own_resolution(capsys: pytest.CaptureFixture[str]) -> None:
+def test_bench_plans_a_problem_at_its_own_resolution(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The peg's 1 mm of play needs its file's finer resolution: bench must use it."""
     problem = Path(__file__).parents[1] / "problems" / "peg_in_hole" / "peg.toml"
-    code, out, err = _main(capsys, "bench", "--problem", str(problem), "--seeds", "1")
+    code, out, err = _main(capsys, "bench", "--problem", str(problem), "--seeds", "1", "--executor", "serial",
+                           "--out-dir", str(tmp_path))
     assert code == 0, err
-    assert "success 1/1" in out
+    assert re.search(r"^treemission +1/1 +1/1 ", out, re.M), out  # solved, and certified by MuJoCo

@@ -27,18 +27,22 @@ largest extent (268 mm here)."""
 class BenchSettings:
     """``seeds`` (runs 1..seeds per planner), ``budget`` (s of planning time a run may
     take), ``verify`` (replay every smoothed path in MuJoCo), ``peers`` (e.g.
-    ``("ompl",)``), ``ompl_ranges`` (None: OMPL's default) and ``ompl_checkers``
+    ``("ompl",)``), ``iterations`` (treemission's RRT-Connect iterations at most; None:
+    the budget alone), ``ompl_ranges`` (None: OMPL's default) and ``ompl_checkers``
     (``"own"``: the project's certified checks; ``"fcl"``: plain FCL with discrete
     motion checks)."""
 
     seeds: int = 100
     budget: float = 30.0
     verify: bool = True
+    iterations: int | None = None
     peers: tuple[str, ...] = ()
     ompl_ranges: tuple[float | None, ...] = (None, OMPL_BEST_RANGE)
     ompl_checkers: tuple[str, ...] = ("own", "fcl")
 
     def __post_init__(self) -> None:
+        if self.iterations is not None and self.iterations < 1:
+            raise InputError(f"a search needs at least 1 iteration, got {self.iterations}")
         if self.seeds < 1:
             raise InputError(f"a benchmark needs at least 1 seed, got {self.seeds}")
         if not 0 < self.budget < float("inf"):
@@ -72,7 +76,8 @@ class Variant:
 
 def bench_jobs(variants: Sequence[Variant], settings: BenchSettings) -> list[BenchJob]:
     """Every run, variant by variant, seed by seed, planner by planner."""
-    return [BenchJob(v.source, planner, seed, settings.budget, v.resolution, settings.verify, v.sweep)
+    return [BenchJob(v.source, planner, seed, settings.budget, v.resolution, settings.verify, v.sweep,
+                     settings.iterations)
             for v in variants for seed in range(1, settings.seeds + 1) for planner in settings.planners()]
 
 

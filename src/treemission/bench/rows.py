@@ -45,7 +45,8 @@ class BenchJob:
     ``resolution`` (mm) is the collision resolution of the project's checker, and for
     OMPL on plain FCL the most any point moves between two of its checks.
     ``sweep`` names the swept parameter and its value (``("bearing_radius", "26")``), or
-    is empty.
+    is empty. ``iterations`` caps treemission's RRT-Connect iterations (None: the time
+    budget alone ends a search).
     """
 
     source: AssemblySource
@@ -55,6 +56,7 @@ class BenchJob:
     resolution: float = 5.0
     verify: bool = True
     sweep: tuple[str, str] | tuple[()] = ()
+    iterations: int | None = None
 
 
 @dataclass(frozen=True)

@@ -119,7 +119,8 @@ def _run_treemission(world: World, job: BenchJob) -> BenchRow:
 
     assembly = world.assembly
     res = job.resolution
-    settings = PlanSettings(planner=PlannerSettings(max_iterations=10**9, max_seconds=job.budget),
+    iterations = 10**12 if job.iterations is None else job.iterations
+    settings = PlanSettings(planner=PlannerSettings(max_iterations=iterations, max_seconds=job.budget),
                             collision=CollisionSettings(resolution=res, fine_margin=min(1.0, res / 2)))
     space = space_for(assembly)
     checker = world.checker(space, settings.collision)
@@ -129,8 +130,9 @@ def _run_treemission(world: World, job: BenchJob) -> BenchRow:
         outcome = plan_removal(assembly, space, job.seed, world.source, settings, checker=checker)
     except PlanningFailedError:
         c = checker.counters
-        return BenchRow(label, job.seed, False, time.perf_counter() - t0, pose_checks=c.poses,
-                        motion_checks=c.segments, fcl_queries=c.fcl, error="budget")
+        spent = time.perf_counter() - t0
+        return BenchRow(label, job.seed, False, spent, pose_checks=c.poses, motion_checks=c.segments,
+                        fcl_queries=c.fcl, error="budget" if spent >= job.budget else "iterations")
     s = outcome.path.stats
     search = outcome.search
     smoothed = space.from_poses(outcome.path.smoothed)

@@ -191,6 +191,7 @@ class AssemblyChecker:
         self._coarse = self._grown(part, solids, s.resolution / 2.0)
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
+        self._orders: dict[int, NDArray[np.int64]] = {}
         self.reach = space.reach
 
     def fresh(self) -> AssemblyChecker:
@@ -326,6 +327,13 @@ class AssemblyChecker:
         local = placement.rotation().T @ (point - np.asarray(placement.position))
         return f"{name} ({_nearest(regions, local).label})"
 
+    def _order(self, n: int) -> NDArray[np.int64]:
+        """Coarse sample indices n, then 1..n-1 in bisection order (kept per n)."""
+        order = self._orders.get(n)
+        if order is None:
+            order = self._orders[n] = np.array([n, *bisection_order(n - 1)] if n > 1 else [n], dtype=np.int64)
+        return order
+
     def sample_count(self, a: Array, b: Array) -> int:
         """Coarse samples on the motion a -> b: no point of the part moves more than the
         resolution between two of them."""
@@ -343,12 +351,12 @@ class AssemblyChecker:
         c = self.counters
         c.segments += 1
         space = self.space
-        n = self.sample_count(a, b)
+        sweep = sweep_bound(space, a, b)
+        n = max(self.settings.min_samples, math.ceil(sweep / self.settings.resolution))
         states = space.interpolate(a, b, np.arange(n + 1) / n)
         c.poses += n + 1
         near = np.zeros(n + 1, dtype=bool)  # the coarse copy touches at this sample
-        order = np.array([n, *bisection_order(n - 1)] if n > 1 else [n])
-        rest = order
+        rest = self._order(n)
         while len(rest):
             k = self._first_hit(self._coarse, states[rest])
             if k < 0:
@@ -365,7 +373,6 @@ class AssemblyChecker:
             return False
         if not near.any():
             return True
-        sweep = sweep_bound(space, a, b)
         per_interval = math.ceil(sweep / n / (2.0 * self.settings.fine_margin))
         for i in np.flatnonzero(near[:-1] | near[1:]):
             fine = space.interpolate(a, b, (i + np.arange(1, per_interval) / per_interval) / n)

@@ -114,6 +114,10 @@ class MotionSpace(Protocol):
         """States at fractions ``t`` of the motion a -> b: (dim,) or (k, dim)."""
         ...
 
+    def turn(self, a: Array, b: Array) -> float:
+        """Rotation angle (rad) between the orientations of two states (dim,)."""
+        ...
+
     def turns(self, a: Array, b: Array) -> Array:
         """Rotation angle (rad) between consecutive orientations: ``a``, ``b`` (n, dim) -> (n,)."""
         ...
@@ -157,9 +161,8 @@ class MotionSpace(Protocol):
 def sweep_bound(space: MotionSpace, a: Array, b: Array) -> float:
     """Upper bound (mm) on how far any point of the part moves on the motion a -> b:
     the travel of the frame origin plus reach times the turn."""
-    d = b[:3] - a[:3]
-    turn = float(space.turns(a[None, :], b[None, :])[0])
-    return math.sqrt(float(d @ d)) + space.reach * turn
+    dx, dy, dz = float(b[0] - a[0]), float(b[1] - a[1]), float(b[2] - a[2])
+    return math.sqrt(dx * dx + dy * dy + dz * dz) + space.reach * space.turn(a, b)
 
 
 def segment_lengths(space: MotionSpace, states: Array, weight: float) -> Array:

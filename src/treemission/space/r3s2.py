@@ -68,11 +68,21 @@ class R3S2Space(BoxSampledSpace):
             t = s.step_size / dp
         if da > s.step_size_rot:
             t = min(t, s.step_size_rot / da)
-        return b.copy() if t >= 1.0 else interpolate(a, b, t)
+        return b.copy() if t >= 1.0 else self.interpolate(a, b, np.array([t]))[0]
 
     def interpolate(self, a: Array, b: Array, t: float | Array) -> Array:
         """Linear in position, SLERP on the axis; (6,) or (k, 6)."""
+        ts = np.asarray(t, dtype=np.float64)
+        if ts.ndim == 1 and a.dtype == np.float64 and b.dtype == np.float64:
+            from .kernels import interpolate_axis_form
+
+            states: Array = interpolate_axis_form(a, b, ts)
+            return states
         return interpolate(a, b, t)
+
+    def turn(self, a: Array, b: Array) -> float:
+        """Great-circle angle (rad) between the axes of two states (6,)."""
+        return axis_angle(a[3:6], b[3:6])
 
     def turns(self, a: Array, b: Array) -> Array:
         """Great-circle angles (rad) between the axes of ``a`` and ``b`` (n, 6); (n,)."""

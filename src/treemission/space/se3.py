@@ -70,6 +70,10 @@ class SE3Space(BoxSampledSpace):
         quat = np.where(inner, rotations.canonical(quat), quat)
         return np.concatenate([pos, quat], axis=-1)
 
+    def turn(self, a: Array, b: Array) -> float:
+        """Rotation angle (rad) from the orientation of ``a`` to that of ``b`` (7,)."""
+        return rotations.angle_one(a[3:7], b[3:7])
+
     def turns(self, a: Array, b: Array) -> Array:
         """Rotation angles (rad) from the orientations of ``a`` to ``b`` (n, 7); (n,)."""
         return rotations.angle_between(a[:, 3:7], b[:, 3:7])
