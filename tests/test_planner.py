@@ -208,3 +208,27 @@ def test_shortcutting_adds_no_degenerate_segment(seed: int) -> None:
     smooth = shortcut(Plane(), world, result.path, np.random.default_rng(seed), SmoothingSettings(400))
     steps = np.linalg.norm(np.diff(smooth.path, axis=0), axis=1)
     assert steps.min() > SNAP * max(1.0, _length(result.path))
+
+
+@pytest.mark.parametrize("lazy", [True, False])
+def test_lazy_and_eager_searches_both_return_free_paths(lazy: bool) -> None:
+    """A lazy search checks tree edges only on a joining path; what it returns is free."""
+    for seed in range(3):
+        world = WallWorld()
+        result = RRTConnect(Plane(), world, PlannerSettings(max_iterations=5000, connect_radius=0.1, lazy=lazy)).plan(
+            START, GOAL, np.random.default_rng(seed))
+        assert result.success and _dense_free(world, result.path)
+
+
+def test_removing_a_subtree_takes_its_descendants_only() -> None:
+    tree = Tree(np.zeros(2))
+    a = tree.add(np.array([1.0, 0.0]), 0)
+    b = tree.add(np.array([2.0, 0.0]), a)
+    c = tree.add(np.array([0.0, 1.0]), 0)
+    tree.add(np.array([3.0, 0.0]), b)
+    assert tree.remove_subtree(b) == 2 and tree.live == 3
+    assert tree.nearest(Plane(), np.array([3.0, 0.0]))[0] == a  # b and d are gone
+    assert tree.nearest(Plane(), np.array([0.0, 2.0]))[0] == c
+    assert tree.remove_subtree(a) == 1 and tree.live == 2  # b, d were already gone
+    with pytest.raises(ValueError):
+        tree.remove_subtree(0)

@@ -24,11 +24,16 @@ class PlannerSettings:
     """``max_iterations``: EXTEND attempts at most; ``connect_radius``: distance (in the
     space's metric) within which CONNECT tries a direct edge; ``max_seconds``: a budget
     of wall-clock time (s) the search gives up after, None for none. Without a time
-    budget the result depends on the seed alone."""
+    budget the result depends on the seed alone. ``lazy``: see below."""
 
     max_iterations: int = 30_000
     connect_radius: float = 30.0
     max_seconds: float | None = None
+    lazy: bool = True
+    """Check the motions of tree edges only when they lie on a path that joins the trees
+    (each new node's own state is checked at once); an edge found blocked takes its
+    subtree with it and the search goes on. The path returned is checked edge by edge
+    either way."""
 
     def __post_init__(self) -> None:
         if self.max_iterations < 1:
@@ -74,9 +79,13 @@ class RRTConnect:
 
     def _extend_from(self, tree: Tree, i: int, target: Array) -> int:
         """One step from node ``i`` of ``tree`` towards ``target``: the new node's index,
-        or -1 when the step or its motion is blocked."""
+        or -1 when the step (lazy: its end state; else its motion) is blocked."""
         q_near = tree.nodes[i]
         q_new = self.space.steer(q_near, target)
+        if self.settings.lazy:
+            if not self.checker.is_valid(q_new):
+                return -1
+            return tree.add(q_new, i, checked=False)
         # The motion check tests its end state first, with the valid state's margin.
         if not self.checker.is_motion_valid(q_near, q_new):
             return -1
@@ -84,16 +93,42 @@ class RRTConnect:
 
     def _connect(self, tree: Tree, target: Array) -> int:
         """Extend ``tree`` greedily towards ``target`` until it is blocked (-1) or a node
-        within ``connect_radius`` has a free direct edge to it (that node's index)."""
+        within ``connect_radius`` has a direct edge to it (that node's index; the edge is
+        checked now unless the search is lazy)."""
         radius = self.settings.connect_radius
         i, d = tree.nearest(self.space, target)
         while True:
-            if d <= radius and self.checker.is_motion_valid(tree.nodes[i], target):
+            if d <= radius and (self.settings.lazy or self.checker.is_motion_valid(tree.nodes[i], target)):
                 return i
             i = self._extend_from(tree, i, target)
             if i < 0:
                 return -1
             d = float(self.space.distances(tree.nodes[i : i + 1], target)[0])
+
+    def _confirm(self, active: Tree, new: int, other: Tree, joint: int) -> bool:
+        """Check every unchecked edge of the path root -> ``new`` (``active``), the
+        joining edge ``new`` -> ``joint``, and ``joint`` -> root (``other``). A blocked
+        tree edge removes its subtree; a blocked joining edge is just dropped. True when
+        the whole path is free."""
+        ok = True
+        for tree, leaf in ((active, new), (other, joint)):
+            chain = []
+            i = leaf
+            while i > 0:
+                chain.append(i)
+                i = int(tree.parents[i])
+            for j in reversed(chain):  # from the root outwards
+                if tree.edge_checked(j):
+                    continue
+                if self.checker.is_motion_valid(tree.nodes[int(tree.parents[j])], tree.nodes[j]):
+                    tree.mark_checked(j)
+                    continue
+                tree.remove_subtree(j)
+                ok = False
+                break
+        if not ok:
+            return False
+        return self.checker.is_motion_valid(active.nodes[new], other.nodes[joint])
 
     def plan(self, start: Array, goal: Array, rng: np.random.Generator,
              progress: ProgressFn | None = None, progress_every: int = 250) -> PlanResult:
@@ -112,7 +147,7 @@ class RRTConnect:
             if new >= 0:
                 q_new = active.nodes[new]
                 joint = self._connect(other, q_new)
-                if joint >= 0:
+                if joint >= 0 and (not self.settings.lazy or self._confirm(active, new, other, joint)):
                     path = self._assemble(active, new, other, joint, start_tree)
                     break
             if progress is not None and k % progress_every == 0:
