@@ -374,8 +374,8 @@ class AssemblyChecker:
         if not near.any():
             return True
         per_interval = math.ceil(sweep / n / (2.0 * self.settings.fine_margin))
-        for i in np.flatnonzero(near[:-1] | near[1:]):
-            fine = space.interpolate(a, b, (i + np.arange(1, per_interval) / per_interval) / n)
+        for j in np.flatnonzero(near[:-1] | near[1:]).tolist():
+            fine = space.interpolate(a, b, (j + np.arange(1, per_interval) / per_interval) / n)
             c.poses += len(fine)
             if len(fine) and self._first_hit(self._fine, fine) >= 0:
                 return False

@@ -343,7 +343,8 @@ def _classify_many(positions: Array, axes: Array, z0: Array, z1: Array, rad: Arr
             for k in range(n_obs + 1):
                 if out[i, k] != APART:
                     return i + 1
-    return positions.shape[0]
+    count: int = positions.shape[0]
+    return count
 
 
 __all__ = ["APART", "MAY", "SLACK", "SURE", "PieceSet", "face_planes"]

@@ -29,11 +29,13 @@ class PlannerSettings:
     max_iterations: int = 30_000
     connect_radius: float = 30.0
     max_seconds: float | None = None
-    lazy: bool = True
+    lazy: bool = False
     """Check the motions of tree edges only when they lie on a path that joins the trees
     (each new node's own state is checked at once); an edge found blocked takes its
     subtree with it and the search goes on. The path returned is checked edge by edge
-    either way."""
+    either way. Off by default: on the built-in SM-465 it plans 1.3 times faster, but
+    with a 26 mm bearing it solved 2 of 6 seeds within 30 s where the eager search
+    solved 4."""
 
     def __post_init__(self) -> None:
         if self.max_iterations < 1:
