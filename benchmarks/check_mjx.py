@@ -105,7 +105,8 @@ def main(argv: list[str] | None = None) -> int:
         r = json.loads(lines[-1])
         print(f"{name}: {r['ngeom']} geoms, {r['npair']} explicit pairs, {r['contact_slots']} contact slots; "
               f"put_model {r['put_model_s']:.2f} s (peak {r['peak_after_put_model_gb']:.2f} GB); first jitted step "
-              f"{r['first_step_s']:.1f} s, second {r['second_step_s'] * 1e3:.1f} ms; peak resident {r['peak_gb']:.2f} GB")
+              f"{r['first_step_s']:.1f} s, second {r['second_step_s'] * 1e3:.1f} ms; "
+              f"peak resident {r['peak_gb']:.2f} GB")
     return 1 if failed else 0
 
 

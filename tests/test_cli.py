@@ -313,8 +313,8 @@ def test_work_beyond_the_budgets_is_refused_with_the_numbers(planned: Path, tmp_
                      err)
     assert "--resolution" in err
     zigzag = _zigzag(tmp_path, 60)  # 59 legs of 18 m, inside the working volume: 1062 m
-    err = _refused(capsys, "render", str(zigzag))  # 4 mm a frame, and 2 x 30 held frames
-    assert "takes 265561 frames at 30 frames/s and 120 mm/s, more than the budget of 100000 frames" in err
+    err = _refused(capsys, "render", str(zigzag))  # 10 mm a frame, and the held frames
+    assert "takes 106297 frames at 24 frames/s and 240 mm/s, more than the budget of 100000 frames" in err
     err = _refused(capsys, "verify", str(zigzag))  # 0.5 mm a frame
     assert "takes 2.12e+06 frames, more than the budget of 2000000" in err
     assert sorted(f.name for f in tmp_path.iterdir()) == ["path.json", "zigzag.json"]
@@ -339,7 +339,8 @@ def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureF
     code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor",
                            "serial", "--out-dir", str(tmp_path))
     assert code == 1 and re.search(r"^treemission +0/2 ", out, re.M), out
-    assert err.count("\n") == 1 and "2 of 2 treemission runs found no path within 30 s or 1 iterations (seeds 1, 2" in err
+    assert err.count("\n") == 1
+    assert "2 of 2 treemission runs found no path within 30 s or 1 iterations (seeds 1, 2" in err
     assert (tmp_path / "runs.csv").is_file() and (tmp_path / "summary.json").is_file()
 
 

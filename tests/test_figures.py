@@ -18,15 +18,19 @@ import treemission.figures as figures
 from treemission.assembly.record import Assembly
 from treemission.assembly.source import AssemblySource
 from treemission.errors import InputError
-from treemission.figures import FigureSettings, draw_figures, draw_overview
+from treemission.figures import ClearanceData, FigureSettings, draw_figures, draw_overview, kept_margin
+from treemission.figures import clearance as clearance_fig
 from treemission.figures import models as models_fig
 from treemission.figures import overview as overview_fig
 from treemission.figures import path_figure as path_fig
+from treemission.figures import pose as pose_fig
 from treemission.figures import sequence as sequence_fig
 from treemission.figures import trees as trees_fig
 from treemission.figures.along import along_path, states_at_fractions
+from treemission.figures.arc import metric_fraction
 from treemission.figures.canvas import new_figure, pixel_size, save_png
 from treemission.figures.display import display_models, part_at
+from treemission.figures.panels import distinct_colours
 from treemission.figures.scene import lambert, reduce_faces
 from treemission.figures.trees import tree_edges
 from treemission.path import PathFile, load_path
@@ -39,7 +43,8 @@ RAW = np.array([START, (60.0, 0.0, 260.0, H, 0.0), (40.0, 10.0, 320.0, 1.2, 0.1)
                 (10.0, -5.0, 390.0, 0.8, 0.0), (5.0, 0.0, 450.0, 0.3, 0.0), GOAL])
 SMOOTHED = RAW[[0, 2, 5]]
 SETTINGS = FigureSettings(dpi=45, panel_inches=3.0)
-MODULES = {m.FILENAME: m for m in (overview_fig, models_fig, path_fig, trees_fig, sequence_fig)}
+MODULES = {m.FILENAME: m for m in (overview_fig, models_fig, path_fig, trees_fig, sequence_fig, clearance_fig,
+                                   pose_fig)}
 SAMPLE = Path(__file__).parents[1] / "renders" / "sample_path.json"
 
 
@@ -67,13 +72,22 @@ def sample() -> PathFile:
 
 
 @pytest.fixture(scope="module")
+def replayed(sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> dict:
+    """verification.json's document of the sample path, from a real MuJoCo replay."""
+    from treemission.mjcf import build_model
+    from treemission.verify import verify_path
+
+    return verify_path(sample, sm465_space, build_model(sm465)).to_json()
+
+
+@pytest.fixture(scope="module")
 def drawn(tmp_path_factory: pytest.TempPathFactory, sm465: Assembly, sm465_space: MotionSpace,
-          sample: PathFile) -> list[Path]:
+          sample: PathFile, replayed: dict) -> list[Path]:
     rng = np.random.default_rng(3)
     ends = sm465_space.from_poses(np.array([sample.start, sample.goal]))
     trees = (_tree(sm465_space, ends[0], 15, 60.0, rng), _tree(sm465_space, ends[1], 40, 60.0, rng))
     out = tmp_path_factory.mktemp("figs")
-    return draw_figures(sm465, sm465_space, sample, out, trees, SETTINGS)
+    return draw_figures(sm465, sm465_space, sample, out, trees, SETTINGS, clearance=ClearanceData.from_json(replayed))
 
 
 def _rgb(png: Path) -> np.ndarray:
@@ -84,7 +98,7 @@ def _rgb(png: Path) -> np.ndarray:
 
 def test_every_figure_is_written_as_a_png_of_its_size(drawn: list[Path]) -> None:
     assert [p.name for p in drawn] == ["overview.png", "models.png", "path.png", "trees.png",
-                                       "sequence.png"]
+                                       "sequence.png", "clearance.png", "pose.png"] == figures.figure_files(True)
     for png in drawn:
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         rgb = _rgb(png)
@@ -133,7 +147,8 @@ def test_overview_red_comes_from_the_goal_pose(tmp_path: Path, sm465: Assembly,
 def test_without_trees_the_trees_figure_is_skipped(tmp_path: Path, sm465: Assembly,
                                                    sm465_space: MotionSpace) -> None:
     written = draw_figures(sm465, sm465_space, _path(), tmp_path, None, SETTINGS)
-    assert [p.name for p in written] == ["overview.png", "models.png", "path.png", "sequence.png"]
+    assert [p.name for p in written] == ["overview.png", "models.png", "path.png", "sequence.png", "pose.png"]
+    assert [p.name for p in written] == figures.figure_files(False, clearance=False)
     assert not (tmp_path / "trees.png").exists()
 
 
@@ -281,7 +296,7 @@ def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path, sm465: A
     path = PathFile(seed=0, start=START, goal=START, raw=one, smoothed=one)
     root = (sm465_space.from_poses(one), np.array([-1]))
     written = draw_figures(sm465, sm465_space, path, tmp_path, (root, root), SETTINGS)
-    assert len(written) == 5 and all(_rgb(p).std() > 0.05 for p in written)
+    assert len(written) == 6 and all(_rgb(p).std() > 0.05 for p in written)
 
 
 def test_pngs_get_ordinary_file_permissions(tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace) -> None:
@@ -332,7 +347,7 @@ def test_every_figure_of_an_se3_assembly_is_drawn(tmp_path: Path, slot: Assembly
     rng = np.random.default_rng(5)
     trees = (_tree(space, ends[0], 8, 10.0, rng), _tree(space, ends[1], 8, 10.0, rng))
     written = draw_figures(slot, space, path, tmp_path, trees, SETTINGS)
-    assert [p.name for p in written] == figures.figure_files(True)
+    assert [p.name for p in written] == figures.figure_files(True, clearance=False)
     for png in written:
         rgb = _rgb(png)
         assert rgb.shape[:2] == pixel_size(MODULES[png.name].PANELS, SETTINGS)[::-1], png.name
@@ -343,3 +358,130 @@ def test_every_figure_of_an_se3_assembly_is_drawn(tmp_path: Path, slot: Assembly
     shown = display_models(slot, SETTINGS)
     foot = part_at(shown, space, ends[1]).reshape(-1, 3)
     assert foot[:, 1].max() == pytest.approx(30.0 + 15.0) and foot[:, 0].max() == pytest.approx(3.0)
+
+
+# --- issue 9: clearance and pose figures, honest labels, the fixes ----------------------------------
+
+
+def _texts(fig: object) -> str:
+    """Every text of a figure (titles, labels, legends, annotations, tick labels), joined."""
+    from matplotlib.text import Text
+
+    return "\n".join(t.get_text() for t in fig.findobj(Text))  # type: ignore[attr-defined]
+
+
+def test_the_replay_record_gives_the_clearance_data(replayed: dict) -> None:
+    data = ClearanceData.from_json(replayed)
+    n = replayed["frames"]
+    assert data.clearance_mm.shape == data.travel_mm.shape == data.capped.shape == (n,)
+    assert int(data.capped.sum()) == replayed["capped_frames"]
+    assert np.all(data.clearance_mm[data.capped] == replayed["clearance_cutoff_mm"])
+    k = data.tightest
+    assert k == replayed["min_clearance_frame"]
+    assert data.parts[data.nearest[k]] == tuple(replayed["min_clearance_parts"])
+    with pytest.raises(InputError, match="per-frame"):
+        ClearanceData.from_json({"format": "treemission.verification/1"})
+
+
+def test_the_clearance_figure_names_the_tightest_moment_the_margin_and_the_cutoff(
+        replayed: dict, sm465_space: MotionSpace) -> None:
+    data = ClearanceData.from_json(replayed)
+    fig = clearance_fig.clearance_figure(data, sm465_space, 1.0, "part", SETTINGS)
+    text = _texts(fig)
+    k = data.tightest
+    moving, other = replayed["min_clearance_parts"]
+    assert f"tightest: {data.clearance_mm[k]:.2f} mm at frame {k}" in text
+    assert f"{moving} \N{LEFT RIGHT ARROW} {other}" in text
+    assert "planner's kept margin: 1 mm" in text
+    assert f"beyond the replay's search cutoff ({int(data.capped.sum())} of {data.capped.size} frames)" in text
+    assert "translation" in text and "rotation" in text and "planner's metric" in text
+    # Capped frames are drawn at the cutoff as their own (dashed) line, never in the measured curve.
+    measured, capped = fig.axes[0].lines[0].get_ydata(), fig.axes[0].lines[1].get_ydata()
+    assert np.all(np.isnan(measured[data.capped])) and np.all(capped[data.capped] == data.cutoff_mm)
+    assert np.all(np.isnan(capped[~data.capped]))
+
+
+def test_without_anything_measured_there_is_no_tightest_moment(sm465_space: MotionSpace) -> None:
+    n = 5
+    data = ClearanceData(np.linspace(0, 50, n), np.zeros(n), np.full(n, 25.0), np.ones(n, bool),
+                         np.full(n, -1), (), (), 25.0, 0.5)
+    assert data.tightest is None
+    text = _texts(clearance_fig.clearance_figure(data, sm465_space, None, "part", SETTINGS))
+    assert "tightest" not in text and "kept margin" not in text and "(5 of 5 frames)" in text
+
+
+def test_the_kept_margin_is_the_paths_fine_margin(sample: PathFile) -> None:
+    assert kept_margin(sample) == sample.stats["settings"]["collision"]["fine_margin"]
+    assert kept_margin(_path()) is None
+
+
+def test_the_metric_fraction_weighs_rotation_by_w_rot() -> None:
+    f = metric_fraction(np.array([0.0, 10.0, 10.0]), np.array([0.0, 0.0, 0.1]), 100.0)
+    assert np.allclose(f, [0.0, 0.5, 1.0])
+
+
+def test_the_pose_figure_plots_position_and_rotation_from_the_start(sm465_space: MotionSpace) -> None:
+    path = _path()
+    fig = pose_fig.pose_figure(path, sm465_space, "part", SETTINGS)
+    top, bottom = fig.axes
+    z = top.lines[2].get_ydata()
+    assert z[0] == pytest.approx(START[2]) and z[-1] == pytest.approx(GOAL[2])
+    from_start, turned = bottom.lines[0].get_ydata(), bottom.lines[1].get_ydata()
+    assert from_start[0] == pytest.approx(0.0) and from_start[-1] == pytest.approx(90.0)  # horizontal -> upright
+    assert np.all(np.diff(turned) >= -1e-9) and turned[-1] >= from_start[-1] - 1e-9
+    assert "rotation" in _texts(fig)
+
+
+def test_labels_say_translation_and_rotation_and_name_the_metric(sm465: Assembly, sm465_space: MotionSpace,
+                                                                sample: PathFile) -> None:
+    shown = display_models(sm465, SETTINGS)
+    seq = _texts(sequence_fig.sequence_figure(sample, sm465_space, shown, SETTINGS, "lifted 10 mm"))
+    assert "translation" in seq and "rotation" in seq and "planner's metric" in seq
+    assert "travel" not in seq and "turn" not in seq
+    assert "Frame 1, the start: lifted 10 mm" in seq
+    text = _texts(path_fig.path_figure(sample, sm465_space, shown, SETTINGS))
+    assert text.count("planner's metric") >= 3 and "not a distance travelled" in text
+
+
+def test_the_sequence_explains_the_start_only_when_the_path_starts_there(
+        tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> None:
+    from treemission.figures.draw import _start_note
+
+    assert sm465.note("start") and _start_note(sm465, sm465_space, sample) == sm465.note("start")
+    moved = RAW.copy()
+    moved[0, 0] += 5.0
+    other = PathFile(seed=0, start=tuple(moved[0]), goal=GOAL, raw=moved, smoothed=moved)
+    assert _start_note(sm465, sm465_space, other) is None
+
+
+def test_intermediate_colours_keep_away_from_every_part_colour(sm465: Assembly) -> None:
+    avoid = [p.rgba[:3] for p in sm465.static] + [(0.1, 0.7, 0.2), (0.9, 0.05, 0.05)]
+    chosen = distinct_colours(avoid, 2)
+    assert chosen[0] != chosen[1]
+    for c in chosen:
+        assert min(float(np.linalg.norm(np.subtract(c, a))) for a in avoid) > 0.25
+
+
+def test_the_trees_figure_draws_the_start_tree_on_top_with_nodes_in_equal_panels(
+        sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> None:
+    rng = np.random.default_rng(1)
+    ends = sm465_space.from_poses(np.array([sample.start, sample.goal]))
+    trees = (_tree(sm465_space, ends[0], 6, 30.0, rng), _tree(sm465_space, ends[1], 20, 30.0, rng))
+    fig = trees_fig.trees_figure(sample, sm465_space, trees, display_models(sm465, SETTINGS), SETTINGS)
+    flat = fig.axes[1:3]
+    sizes = {tuple(np.round(ax.get_position().size, 3)) for ax in flat}
+    assert len(sizes) == 1, sizes
+    for ax in flat:
+        from matplotlib.collections import LineCollection, PathCollection, PolyCollection
+
+        lines = [c for c in ax.collections if isinstance(c, LineCollection)]
+        start = max(lines, key=lambda c: c.get_zorder())
+        assert np.allclose(start.get_colors()[0][:3], SETTINGS.palette.start_tree)  # the start tree is on top
+        nodes = [c for c in ax.collections if isinstance(c, PathCollection)]
+        assert nodes and nodes[0].get_offsets().shape[0] == 6
+        assert any(isinstance(c, PolyCollection) and not isinstance(c, PathCollection) for c in ax.collections)
+
+
+def test_the_models_figure_has_a_scale_bar(sm465: Assembly) -> None:
+    assert models_fig.scale_length(330.0) == 50.0 and models_fig.scale_length(9.0) == 2.0
+    assert "50 mm" in _texts(models_fig.models_figure(sm465.moving, SETTINGS))

@@ -171,11 +171,11 @@ def test_committed_folder_is_what_the_generator_writes(generated: Path) -> None:
     def listing(folder: Path) -> set[str]:
         return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
 
-    committed, fresh = listing(COMMITTED) - {"thumbnail.png"}, listing(generated)
+    committed, fresh = listing(COMMITTED) - {"sm465.png"}, listing(generated)
     assert committed == fresh, f"stale or missing files: {sorted(committed ^ fresh)}; run 'uv run treemission export'"
     changed = [rel for rel in sorted(fresh) if (COMMITTED / rel).read_bytes() != (generated / rel).read_bytes()]
     assert not changed, f"models/sm465 is out of date ({changed[:5]}); run 'uv run treemission export'"
-    image = iio.imread(COMMITTED / "thumbnail.png")
+    image = iio.imread(COMMITTED / "sm465.png")
     assert image.shape == (480, 640, 3)
 
 
@@ -185,8 +185,10 @@ def test_folder_layout_is_menagerie_style(generated: Path) -> None:
     assert root.get("model") == "sm465"
     order = [child.tag for child in root if child.tag in ("compiler", "default", "asset", "worldbody", "keyframe")]
     assert order == ["compiler", "default", "asset", "worldbody", "keyframe"]
-    assert root.find("compiler").get("meshdir") == "assets"
-    assert [d.get("class") for d in root.find("default")] == ["visual", "collision"]
+    assert root.find("compiler").get("meshdir") is None  # paths name assets/: they resolve when included
+    assert [d.get("class") for d in root.find("default")] == ["sm465"]
+    assert [d.get("class") for d in root.find("default/default")] == ["sm465_visual", "sm465_collision"]
+    assert root.find("size") is None  # no <size nkey>: it warns on every attach
     glob = root.find("visual/global")
     assert (glob.get("offwidth"), glob.get("offheight")) == ("1920", "1080")
     indents = {len(line) - len(line.lstrip(" ")) for line in text.splitlines() if line.strip()}
@@ -196,7 +198,8 @@ def test_folder_layout_is_menagerie_style(generated: Path) -> None:
     assert scene.find("include").get("file") == "sm465.xml"
     assert {c.get("name") for c in scene.iter("camera")} == {"overview", "side"}
     meshes = {m.get("file") for m in root.iter("mesh")}
-    assert meshes == {p.name for p in (generated / "assets").iterdir()}
+    mjx_meshes = {m.get("file") for m in ET.parse(generated / "mjx_sm465.xml").getroot().iter("mesh")}
+    assert meshes | mjx_meshes == {f"assets/{p.name}" for p in (generated / "assets").iterdir()}
     readme = (generated / "README.md").read_text()
     assert "uv run treemission export" in readme
     assert "Decomposition error: 0 mm" in readme
@@ -209,7 +212,7 @@ def test_scene_loads_from_any_directory_without_output(tmp_path: Path, monkeypat
     out, err = capfd.readouterr()
     assert (out, err) == ("", "")
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
-    assert loaded.ngeom == 1 + 274 + 7 + 12  # floor, case, countershaft, mainshaft
+    assert loaded.ngeom == 1 + 200 + 7 + 12  # floor, case, countershaft, mainshaft
 
 
 def test_in_memory_model_equals_the_folder(model: mujoco.MjModel) -> None:
@@ -251,14 +254,14 @@ def test_static_bodies_sit_at_their_placements(model: mujoco.MjModel, sm465: Ass
 def test_geom_classes(model: mujoco.MjModel) -> None:
     visual = [g for g in range(model.ngeom) if model.geom_group[g] == VISUAL_GROUP]
     collision = [g for g in range(model.ngeom) if model.geom_group[g] == COLLISION_GROUP]
-    assert len(visual) == 3 and len(collision) == 273 + 6 + 11
+    assert len(visual) == 3 and len(collision) == 199 + 6 + 11
     assert all(model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0 for g in visual)
     assert all(model.geom_contype[g] and model.geom_conaffinity[g] for g in collision)
     assert all(model.geom_margin[g] == 0.0 and model.geom_gap[g] == 0.0 for g in collision)
     convex = {int(mujoco.mjtGeom.mjGEOM_BOX), int(mujoco.mjtGeom.mjGEOM_MESH)}
     assert all(model.geom_type[g] in convex for g in collision)
     assert model.mat_rgba[model.material("case").id][3] == pytest.approx(0.3)
-    for name in ("mainshaft_gear_1st", "countershaft_counter_3rd", "case_end_px_main_07", "case_base",
+    for name in ("mainshaft_gear_1st", "countershaft_counter_3rd", "case_end_px_07_between", "case_base",
                  "mainshaft_visual", "countershaft_visual", "case_visual"):
         model.geom(name)  # KeyError if missing
     assert model.geom("floor").type[0] == mujoco.mjtGeom.mjGEOM_PLANE
@@ -389,7 +392,8 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
     out = tmp_path / "model"
     files = export_model(out, sm465, keys, thumbnail=False)
     assert files == sorted(files) and all(f.is_file() for f in files)
-    assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "README.md", "mainshaft_gear_1st.stl"}
+    assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "mjx_sm465.xml", "mjx_scene.xml", "README.md",
+                                       "LICENSE", "CHANGELOG.md", "mainshaft_gear_1st.stl"}
     assert {stat.S_IMODE(f.stat().st_mode) for f in files} == {0o644}
     (out / "assets" / "renamed_part.stl").write_bytes(b"an older export's mesh")
 
@@ -440,7 +444,7 @@ def test_export_checks_its_folder_before_any_work(tmp_path: Path) -> None:
 
 def test_export_renders_a_thumbnail(tmp_path: Path, sm465: Assembly, keys: dict[str, Placement]) -> None:
     files = export_model(tmp_path / "sm465", sm465, keys, thumbnail=True)
-    thumb = tmp_path / "sm465" / "thumbnail.png"
+    thumb = tmp_path / "sm465" / "sm465.png"
     assert thumb in files
     image = iio.imread(thumb)
     assert image.shape == (480, 640, 3)
@@ -553,7 +557,7 @@ def test_model_of_an_imported_assembly(holed: Assembly, holed_pieces: tuple[Deco
     assert list(keys) == ["start"]
     files = export_model(tmp_path / "holed", holed, keys, thumbnail=True)
     names = {f.relative_to(tmp_path / "holed").as_posix() for f in files}
-    assert {"holed_block.xml", "scene.xml", "README.md", "thumbnail.png", "assets/block_visual.stl",
+    assert {"holed_block.xml", "scene.xml", "README.md", "holed_block.png", "assets/block_visual.stl",
             "assets/rod_visual.stl", "assets/rod_00.stl"} <= names
     assert {f"assets/{p.name}.stl" for p in pieces.pieces} <= names
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "holed" / "scene.xml"))
@@ -572,7 +576,7 @@ def test_model_of_an_imported_assembly(holed: Assembly, holed_pieces: tuple[Deco
     readme = (tmp_path / "holed" / "README.md").read_text()
     assert f"within {pieces.error_mm:.3g} mm" in readme and f"Decomposition error: {pieces.error_mm:.3g} mm" in readme
     assert "A rod in a round hole through a block" in readme
-    image = iio.imread(tmp_path / "holed" / "thumbnail.png")
+    image = iio.imread(tmp_path / "holed" / "holed_block.png")
     assert image.reshape(-1, 3).std(axis=0).min() > 10
     # In the hole the rod stands free; dropped from above onto the block it comes to rest on it.
     data = mujoco.MjData(model)

@@ -4,6 +4,8 @@ SM-465 at many poses near contact, and by identical planned paths."""
 
 from __future__ import annotations
 
+import itertools
+
 import fcl
 import numpy as np
 import pytest
@@ -138,7 +140,7 @@ def test_motion_checks_agree(sm465, sm465_space, twin_checkers):
     fast, plain = twin_checkers
     rng = np.random.default_rng(5)
     states = _near_contact_states(sm465, sm465_space, plain, rng, 300)
-    for a, b in zip(states[:-1], states[1:], strict=True):
+    for a, b in itertools.pairwise(states):
         assert fast.is_motion_valid(a, b) == plain.is_motion_valid(a, b)
 
 

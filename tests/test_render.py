@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import re
 import stat
 import subprocess
 import sys
@@ -22,6 +23,9 @@ from treemission.errors import InputError, RenderBackendError
 from treemission.mjcf import build_model
 from treemission.path import PathFile, load_path
 from treemission.render import RenderResult, RenderSettings, render_video, still_path
+from treemission.render.closeup import clearances, closeup_view, find_tightest
+from treemission.render.framing import View, Window, fit, track
+from treemission.render.overlay import Caption, Painter
 from treemission.render.scene import add_polyline, decimate_polyline, resolve_camera
 from treemission.render.trajectory import (
     constant_speed_states,
@@ -29,9 +33,11 @@ from treemission.render.trajectory import (
     display_qpos,
     frame_schedule,
     motion_frame_count,
+    sweep_length,
 )
 from treemission.render.video import check_frame_budget, video_frames
 from treemission.space import MotionSpace, densify, segment_lengths, space_for
+from treemission.verify import verify_states
 from treemission.verify.body import MovingBody
 
 START = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
@@ -77,7 +83,11 @@ def test_video_decodes_with_the_reported_frames(
     assert result.size_bytes == result.mp4.stat().st_size > 0
     assert result.fps_achieved > 0
     travel = segment_lengths(sm465_space, sm465_space.from_poses(WAYPOINTS), reach).sum()
-    assert result.frames == math.ceil(travel / SMALL.step_mm) + 1 + 2 * SMALL.hold_frames
+    ramp, hold = SMALL.closeup_frames
+    assert result.closeup is not None  # the start sits within the search cutoff of the countershaft
+    assert result.frames == math.ceil(travel / SMALL.step_mm) + 1 + 2 * SMALL.hold_frames + 2 * ramp + hold
+    assert result.frames == video_frames(_path(WAYPOINTS), sm465_space, SMALL, reach)
+    assert result.rendered == math.ceil(travel / SMALL.step_mm) + 1 + 2 * ramp + 1  # a held picture is drawn once
 
 
 def test_the_part_moves_between_frames_and_holds_at_the_ends(
@@ -87,11 +97,17 @@ def test_the_part_moves_between_frames_and_holds_at_the_ends(
     frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG"))).astype(np.float64)
     diffs = np.abs(np.diff(frames, axis=0)).mean(axis=(1, 2, 3))
     hold = SMALL.hold_frames
-    assert hold >= 2
-    held = np.concatenate([diffs[: hold], diffs[-hold:]])
-    moving = diffs[hold : -hold]
-    assert held.max() < 0.5, f"hold frames differ by {held.max():.2f} grey levels"
+    ramp, close_hold = SMALL.closeup_frames
+    assert hold >= 2 and close_hold >= 2 and result.closeup_index is not None
+    c = result.closeup_index
+    # Held pictures: the start, the close-up's tightest state, the goal. One keyframe for the
+    # whole video, so a held picture never changes when the encoder refreshes it.
+    held = np.concatenate([diffs[:hold], diffs[c:c + close_hold - 1], diffs[-hold:]])
+    assert held.max() < 0.05, f"hold frames differ by {held.max():.3f} grey levels"
+    moving = np.concatenate([diffs[hold:c - ramp - 1], diffs[c + close_hold + ramp:-hold]])
     assert moving.min() > 5 * max(held.max(), 0.05), f"frames {moving.argmin()} do not move"
+    slow = diffs[c - ramp:c - 1]  # the close-up's approach moves too, slowly
+    assert slow.min() > 0.0
 
 
 def test_still_is_the_middle_frame(rendered: tuple[RenderResult, list]) -> None:
@@ -99,9 +115,13 @@ def test_still_is_the_middle_frame(rendered: tuple[RenderResult, list]) -> None:
     assert result.still == still_path(result.mp4) == result.mp4.with_name("removal_still.png")
     still = iio.imread(result.still)
     assert still.shape == (SMALL.height, SMALL.width, 3)
-    middle = iio.imread(result.mp4, index=result.frames // 2, plugin="FFMPEG")
+    middle = iio.imread(result.mp4, index=result.still_index, plugin="FFMPEG")
     assert np.abs(still.astype(float) - middle).mean() < 3.0
     assert still.std() > 10, "the still is blank"
+    assert result.closeup == result.mp4.with_name("removal_closeup.png")
+    closeup = iio.imread(result.closeup)
+    shown = iio.imread(result.mp4, index=result.closeup_index, plugin="FFMPEG")
+    assert np.abs(closeup.astype(float) - shown).mean() < 3.0 and closeup.std() > 10
 
 
 def test_progress_counts_every_frame_and_no_temporaries_remain(
@@ -110,7 +130,7 @@ def test_progress_counts_every_frame_and_no_temporaries_remain(
     result, calls = rendered
     assert calls == [(i, result.frames) for i in range(1, result.frames + 1)]
     assert sorted(p.name for p in result.mp4.parent.iterdir()) == [
-        "removal.mp4", "removal_still.png"]
+        "removal.mp4", "removal_closeup.png", "removal_still.png"]
 
 
 def test_interrupted_render_leaves_no_file(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace,
@@ -330,10 +350,11 @@ def test_a_polyline_longer_than_the_scene_still_draws(model: mujoco.MjModel) -> 
 def test_the_frame_count_is_known_and_budgeted_before_anything_is_made(
         model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace, reach: float, tmp_path: Path) -> None:
     waypoints = sm465_space.from_poses(WAYPOINTS)
+    ramp, hold = SMALL.closeup_frames
     assert video_frames(_path(WAYPOINTS), sm465_space, SMALL, reach) == len(constant_speed_states(
-        sm465_space, waypoints, SMALL.step_mm, reach)) + 2 * SMALL.hold_frames
+        sm465_space, waypoints, SMALL.step_mm, reach)) + 2 * SMALL.hold_frames + 2 * ramp + hold
     assert motion_frame_count(sm465_space, waypoints[:1], 1.0, reach) == 1
-    long_hold = RenderSettings(fps=10, speed=400.0, hold_seconds=60.0)
+    long_hold = RenderSettings(fps=10, speed=400.0, hold_seconds=60.0, closeup_seconds=0.0)
     frames = video_frames(_path(WAYPOINTS), sm465_space, long_hold, reach)
     assert frames == motion_frame_count(sm465_space, waypoints, 40.0, reach) + 1200
     with pytest.raises(InputError, match=rf"takes {frames} frames at 10 frames/s and 400 mm/s, more than the "
@@ -375,7 +396,7 @@ def test_an_mp4_is_written_whatever_its_name_ends_in(model: mujoco.MjModel, sm46
                           model=model)  # FFMPEG refused it before
     frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG", extension=".mp4")))
     assert frames.shape == (result.frames, 48, 64, 3)
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["video", "video_still.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["video", "video_closeup.png", "video_still.png"]
 
 
 # --- any assembly, any space (issue 7) -------------------------------------------------------
@@ -404,8 +425,14 @@ def test_an_se3_part_of_another_assembly_renders(slot: Assembly, tmp_path: Path)
     hold = TINY.hold_frames
     held = np.concatenate([diffs[:hold], diffs[-hold:]])
     assert held.max() < 0.5, f"hold frames differ by {held.max():.2f} grey levels"  # one frame, repeated
-    # Every frame moves (less towards the end, where the part passes behind the see-through wall).
-    assert diffs[hold:-hold].min() > 2 * max(held.max(), 0.05)
+    # Every frame of the main motion moves (less towards the end, where the part passes behind
+    # the see-through wall); the close-up is cut out of it.
+    ramp, close_hold = TINY.closeup_frames
+    motion = np.ones(diffs.size, dtype=bool)
+    motion[:hold] = motion[-hold:] = False
+    if result.closeup_index is not None:
+        motion[result.closeup_index - ramp - 1:result.closeup_index + close_hold + ramp] = False
+    assert diffs[motion].min() > 2 * max(held.max(), 0.05)
     assert np.abs(frames[0] - frames[-1]).mean() > 2.0
     assert iio.imread(result.still).std() > 10
     # The last frame shows the part at the goal: the SE(3) orientation as it is, no transport.
@@ -424,3 +451,127 @@ def test_without_a_camera_name_the_first_camera_or_a_free_one_films(slot: Assemb
     plain = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom size="0.1"/></worldbody></mujoco>')
     free = resolve_camera(plain, None)
     assert isinstance(free, mujoco.MjvCamera) and free.distance > 0
+
+
+# --- issue 9: framing, the close-up, the caption, the encoder -------------------------------------
+
+
+def _project(points: np.ndarray, view: View, lookat: np.ndarray, distance: float) -> np.ndarray:
+    """Picture coordinates (n, 2) as fractions of width and height from the left and top."""
+    right, up, forward = view.axes
+    rel = points - (lookat - distance * forward)
+    z = rel @ forward
+    return np.stack([0.5 + (rel @ right) / z / (2 * view.tan_x), 0.5 - (rel @ up) / z / (2 * view.tan_y)], axis=1)
+
+
+def test_fit_puts_every_point_in_the_window_and_touches_it() -> None:
+    rng = np.random.default_rng(0)
+    points = rng.normal(0.0, [0.3, 0.1, 0.2], (200, 3)) + np.array([1.0, 2.0, 0.5])
+    view = View.looking((-1.0, 0.5, -0.4), 45.0, 16 / 9)
+    window = Window(0.1, 0.9, 0.2, 0.95)
+    lookat, distance = fit(points, view, window)
+    uv = _project(points, view, lookat, distance)
+    eps = 1e-9
+    assert uv[:, 0].min() >= 0.1 - eps and uv[:, 0].max() <= 0.9 + eps
+    assert uv[:, 1].min() >= 0.2 - eps and uv[:, 1].max() <= 0.95 + eps
+    # The least distance: the points touch both sides of the window in one direction.
+    assert (np.isclose(uv[:, 0].min(), 0.1) and np.isclose(uv[:, 0].max(), 0.9)) or \
+           (np.isclose(uv[:, 1].min(), 0.2) and np.isclose(uv[:, 1].max(), 0.95))
+
+
+def test_the_tracking_camera_keeps_the_part_in_view_and_glides() -> None:
+    static = np.array(np.meshgrid([-0.1, 0.1], [-0.1, 0.1], [0.0, 0.2])).reshape(3, -1).T
+    part = np.array([[-0.02, 0, 0], [0.02, 0, 0], [0, 0, 0.15]])
+    heights = np.linspace(0.05, 0.6, 80)
+    moving = [part + np.array([0.0, 0.0, h]) for h in heights]
+    view = View.looking((0.0, 1.0, -0.3), 45.0, 16 / 9)
+    window = Window(0.05, 0.95, 0.15, 0.95)
+    lookat, distance = track(static, moving, view, window, smooth_frames=12)
+    for i, pts in enumerate(moving):
+        uv = _project(np.vstack([static, pts]), view, lookat[i], float(distance[i]))
+        assert uv.min() >= -1e-9 and uv[:, 0].max() <= 1 + 1e-9 and uv[:, 1].min() >= 0.15 - 1e-6
+        assert uv[:, 1].max() <= 0.95 + 1e-6
+    assert np.all(np.abs(np.diff(distance, 2)) < 0.02)  # no jumps
+    assert distance[-1] > 1.5 * distance[0]  # it pulls back as the part rises
+
+
+def test_the_first_frame_fills_the_picture_with_the_assembly(rendered: tuple[RenderResult, list]) -> None:
+    result, _ = rendered
+    first = iio.imread(result.mp4, index=0, plugin="FFMPEG").astype(np.float64)
+    last = iio.imread(result.mp4, index=result.frames - 1, plugin="FFMPEG").astype(np.float64)
+    # The see-through blue case and the red part: well over a third of the picture at the start.
+    blue = (first[..., 2] > first[..., 0] + 40) & (first[..., 2] > 120)
+    rows, cols = np.nonzero(blue)
+    assert np.ptp(cols) > 0.5 * SMALL.width or np.ptp(rows) > 0.5 * SMALL.height
+    red = (last[..., 0] > 120) & (last[..., 0] > 2 * last[..., 1])
+    assert red.mean() > 0.003  # the part at the goal is still in view
+
+
+def test_the_tightest_moment_is_found_along_the_whole_path(model: mujoco.MjModel, sm465: Assembly,
+                                                           sm465_space: MotionSpace, reach: float) -> None:
+    body = MovingBody.of(model, sm465.moving.name)
+    waypoints = sm465_space.from_poses(WAYPOINTS)
+    states = constant_speed_states(sm465_space, waypoints, 20.0, reach)
+    report = clearances(sm465_space, states, model, body)
+    sweep = np.linspace(0.0, sweep_length(sm465_space, waypoints, reach), states.shape[0])
+    tight = find_tightest(sm465_space, waypoints, model, body, sweep, report)
+    dense = verify_states(densify(sm465_space, waypoints, 0.2), sm465_space, model)
+    assert tight is not None
+    assert tight.clearance_mm <= report.clearance_profile.min() + 1e-9
+    assert abs(tight.clearance_mm - dense.min_clearance) < 0.2
+    assert tight.parts[0] == sm465.moving.name and tight.parts[1] in sm465.obstacle_names
+
+
+def test_the_closeup_looks_across_the_gap_from_a_free_line_of_sight(model: mujoco.MjModel) -> None:
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    a, b = np.array([0.0, 0.0, 0.5]), np.array([0.0, 0.0, 0.502])
+    groups = np.array([1, 1, 1, 0, 0, 0], dtype=np.uint8)
+    view, lookat, distance = closeup_view(model, data, a, b, np.array([1.0, 0.0, 0.0]), 45.0, 16 / 9, 0.024, groups)
+    _, _, forward = view.axes
+    assert abs(forward @ (b - a) / np.linalg.norm(b - a)) < 1e-6  # perpendicular to the gap
+    assert np.allclose(lookat, (a + b) / 2) and distance == pytest.approx(0.012 / math.tan(math.radians(22.5)))
+
+
+def test_the_caption_is_drawn_and_leaves_the_rest_alone() -> None:
+    frame = np.full((180, 320, 3), 90, dtype=np.uint8)
+    painter = Painter(320, 180)
+    out = painter.draw(frame, Caption(("a", "b", "clearance 1.86 mm to block"), progress=0.5, warn=True))
+    assert out.shape == frame.shape and np.any(out != frame) and np.all(frame == 90)
+    assert np.all(out[80:160, 200:] == 90)  # away from the panel and the bar
+    bar = out[-1]
+    assert np.all(bar[:150] == bar[0]) and np.any(bar[:150] != bar[-1])  # half the bar filled
+
+
+def test_video_settings_are_validated() -> None:
+    for bad in ({"framing": "orbit"}, {"preset": "placebo"}, {"multisamples": 3}, {"margin": 0.4},
+                {"closeup_seconds": -1.0}, {"overlay": 1}):
+        with pytest.raises(InputError):
+            RenderSettings(**bad)
+    assert RenderSettings(closeup_seconds=0.0).closeup_frames == (0, 0)
+    assert RenderSettings(fps=24, closeup_seconds=2.0).closeup_frames == (8, 32)
+
+
+def test_the_fixed_camera_framing_and_no_closeup_still_render(model: mujoco.MjModel, sm465: Assembly,
+                                                              sm465_space: MotionSpace, tmp_path: Path) -> None:
+    plain = dataclasses.replace(SMALL, framing="camera", closeup_seconds=0.0, overlay=False, multisamples=0)
+    result = render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "plain.mp4", plain, model=model)
+    assert result.closeup is None and result.closeup_index is None
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plain.mp4", "plain_still.png"]
+    assert model.vis.global_.offwidth == 1920  # the model handed in is not changed
+
+
+def test_keyframes_come_only_at_the_start_and_at_cuts(rendered: tuple[RenderResult, list]) -> None:
+    """No keyframe inside a held picture (it would re-code it and show as a jump): the
+    only keyframes are the first frame and, where the encoder chooses, the cuts to and
+    from the close-up."""
+    import imageio_ffmpeg
+
+    result, _ = rendered
+    probe = subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-hide_banner", "-i", str(result.mp4), "-vf",
+                            "showinfo", "-f", "null", "-"], capture_output=True, text=True, check=True)
+    keys = [int(n) for n, key in re.findall(r"n:\s*(\d+).*?iskey:(\d)", probe.stderr) if key == "1"]
+    ramp, hold = SMALL.closeup_frames
+    assert result.closeup_index is not None
+    cuts = {0, result.closeup_index - ramp, result.closeup_index + hold + ramp}
+    assert keys and keys[0] == 0 and set(keys) <= cuts, keys

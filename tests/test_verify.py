@@ -141,7 +141,8 @@ def test_tail_pushed_into_the_bearing_wall_fails(model: mujoco.MjModel, sm465_sp
     raised = WIGGLE + 25.0 * UP  # the tail (r 18) rises past the hole's 22 mm of play
     report = verify_path(_path(raised), sm465_space, model)
     assert not report.ok
-    assert report.first is not None and report.first.other_geom.startswith("case_end_px_main_")
+    first = report.first
+    assert first is not None and first.other_geom.startswith("case_end_px_") and first.other_geom.endswith("_above")
     assert report.first.moving_geom == "mainshaft_core"
 
 
@@ -161,7 +162,8 @@ def test_contact_probes_on_the_committed_scene(committed: mujoco.MjModel, sm465_
     lowered = _penetrating_geoms(committed, sm465_space, ASSEMBLED - 2.0 * UP)
     assert lowered and all(name.startswith("countershaft_") for name in lowered)
     raised = _penetrating_geoms(committed, sm465_space, ASSEMBLED + 25.0 * UP)
-    assert raised and all(name.startswith("case_end_px_main_") for name in raised)
+    # the +x end wall's pieces above the mainshaft's hole
+    assert raised and all(n.startswith("case_end_px_") and n.endswith("_above") for n in raised)
 
 
 def test_clearance_matches_a_brute_force_search(model: mujoco.MjModel, sm465_space: MotionSpace) -> None:

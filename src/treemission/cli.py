@@ -19,8 +19,9 @@ import math
 import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
+from functools import partial
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn, TypeVar
 
 # Only light modules at import: main() must install its SIGINT handler before the heavy
 # ones load (numpy, trimesh, fcl, mujoco are imported by main() or the commands).
@@ -28,6 +29,8 @@ from .errors import PlanningFailedError, RenderBackendError, TreemissionError, V
 from .interrupt import EXIT_CODE as INTERRUPTED_EXIT_CODE
 from .interrupt import InterruptGuard, forget_handled_interrupt
 from .limits import MAX_ANGLE_RAD, MAX_FPS, OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
+
+T = TypeVar("T")
 
 if TYPE_CHECKING:  # the stages are imported when used, so `treemission plan` stays light
     import mujoco
@@ -121,6 +124,32 @@ def _path(text: str) -> Path:
     return Path(text)
 
 
+def _range_list(text: str) -> tuple[float | None, ...]:
+    """An argparse type: OMPL ranges as ``default,100`` (mm)."""
+    out: list[float | None] = []
+    for item in text.split(","):
+        item = item.strip()
+        if item == "default":
+            out.append(None)
+            continue
+        try:
+            value = float(item)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected numbers of mm or 'default', got '{item}'") from None
+        if not (math.isfinite(value) and value > 0):
+            raise argparse.ArgumentTypeError(f"a range must be a positive number of mm, got '{item}'")
+        out.append(value)
+    return tuple(out)
+
+
+def _checker_list(text: str) -> tuple[str, ...]:
+    """An argparse type: ``own``, ``fcl`` or ``own,fcl``."""
+    items = tuple(dict.fromkeys(item.strip() for item in text.split(",")))
+    if not items or any(item not in ("own", "fcl") for item in items):
+        raise argparse.ArgumentTypeError(f"expected own, fcl or own,fcl, got '{text}'")
+    return items
+
+
 _count = _number(int, 1)
 _non_negative = _number(int, 0)
 _seed = _number(int, 0, upper=2**63)
@@ -149,8 +178,8 @@ def _add_plan_args(p: argparse.ArgumentParser) -> None:
                         "symmetry, X Y Z QW QX QY QZ otherwise (default: the assembly's start; -v says why)")
     g.add_argument("--goal", type=_finite, nargs="+", metavar="N",
                    help="goal pose, as --start (default: the assembly's goal)")
-    g.add_argument("--smooth-attempts", type=_non_negative, default=200,
-                   help="shortcut attempts when smoothing (default 200; 0 turns smoothing off)")
+    g.add_argument("--smooth-attempts", type=_non_negative, default=40,
+                   help="random shortcut attempts after vertex reduction (default 40; 0 leaves only the reduction)")
     g.add_argument("--resolution", type=_positive_float, default=None,
                    help="mm any point of the part may move between collision samples; the planner keeps "
                         "min(1, half of it) mm of clearance (default: the problem's, 5 for the SM-465)")
@@ -168,10 +197,13 @@ def _add_render_args(p: argparse.ArgumentParser) -> None:
                    help=f"video width in pixels, even, 2 to {OFFSCREEN_WIDTH} (default 1280)")
     g.add_argument("--height", type=_int_range(2, OFFSCREEN_HEIGHT, even=True), default=720,
                    help=f"video height in pixels, even, 2 to {OFFSCREEN_HEIGHT} (default 720)")
-    g.add_argument("--fps", type=_int_range(1, MAX_FPS), default=30,
-                   help=f"frames per second, 1 to {MAX_FPS} (default 30)")
+    g.add_argument("--fps", type=_int_range(1, MAX_FPS), default=24,
+                   help=f"frames per second, 1 to {MAX_FPS} (default 24)")
     g.add_argument("--camera", default=None,
                    help="camera of the model to film with (default: the assembly's first camera)")
+    g.add_argument("--antialias", type=int, choices=(0, 2, 4, 8), default=4, metavar="SAMPLES",
+                   help="anti-aliasing samples per pixel, 0, 2, 4 or 8 (default 4; 0 renders about 2.5 times "
+                        "faster on a software renderer, with jagged edges)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -208,11 +240,28 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--out-dir", type=_path, default=None,
                         help="folder (default models/NAME, NAME the assembly's)")
     export.add_argument("--no-thumbnail", action="store_true", help="do not render thumbnail.png")
-    bench = sub.add_parser("bench", help="plan seeds 1..N and print success rate, times and checks")
+    bench = sub.add_parser("bench", help="plan seeds 1..N (with peers, over a sweep) and report reliability and speed")
     _add_problem_args(bench)
-    bench.add_argument("--seeds", type=_count, default=20, help="how many seeds, from 1 (default 20)")
-    bench.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most")
-    bench.add_argument("--verify", action="store_true", help="also replay each path in MuJoCo")
+    bench.add_argument("--seeds", type=_count, default=100, help="runs per planner, seeds 1..N (default 100)")
+    bench.add_argument("--iterations", type=_count, default=None,
+                       help="RRT-Connect iterations at most for treemission (default: the time budget alone)")
+    bench.add_argument("--budget", type=_positive_float, default=30.0,
+                       help="seconds of planning a run may take before it counts as failed (default 30)")
+    bench.add_argument("--peer", action="append", default=[], choices=["ompl"],
+                       help="also run this planner on the same problems, interleaved seed by seed (needs the "
+                            "optional extra of that name)")
+    bench.add_argument("--ompl-range", type=_range_list, default=None, metavar="R1,R2",
+                       help="OMPL RRTConnect ranges in mm, 'default' for OMPL's own (default: default,100)")
+    bench.add_argument("--ompl-checker", type=_checker_list, default=None, metavar="own,fcl",
+                       help="OMPL's collision checks: own (the project's certified checks), fcl (plain FCL with "
+                            "discrete motion checks), or both (default own,fcl)")
+    bench.add_argument("--sweep", default=None, metavar="NAME=V1,V2,...",
+                       help="run the benchmark once per value of a --set parameter, e.g. bearing_radius=40,34,30")
+    bench.add_argument("--executor", default="local", metavar="SPEC",
+                       help="where runs go: local (one process per core), local:N, serial, or dask://HOST:PORT")
+    bench.add_argument("--no-verify", action="store_true", help="do not replay the smoothed paths in MuJoCo")
+    bench.add_argument("--out-dir", type=_path, default=Path("renders") / "bench",
+                       help="folder for runs.csv, summary.json and the plots (default renders/bench)")
     return parser
 
 
@@ -303,6 +352,17 @@ def _check_outputs(option: str, folder: Path | None = None, files: Sequence[Path
         raise InputError(f"{exc}; choose another {option}") from None
 
 
+def _advised(work: Callable[[], T], advice: str) -> T:
+    """Run a library call and return its result; an :class:`InputError` it raises gets
+    ``advice`` appended."""
+    from .errors import InputError
+
+    try:
+        return work()
+    except InputError as exc:
+        raise InputError(f"{exc}; {advice}") from None
+
+
 def _advise(check: Callable[[], object], advice: str) -> None:
     """Run a library check; an :class:`InputError` it raises gets ``advice`` appended."""
     from .errors import InputError
@@ -316,6 +376,9 @@ def _advise(check: Callable[[], object], advice: str) -> None:
 PATH_FILE = "path.json"
 VERIFICATION_FILE = "verification.json"
 VIDEO_FILE = "removal.mp4"
+PAGE_FILE = "index.html"
+"""The run's report page (:data:`treemission.report.PAGE_FILE`, spelled here so that
+this module stays light to import)."""
 MANIFEST_NAME = "manifest.json"
 """The manifest's file name (:data:`treemission.outputs.MANIFEST_FILE`, spelled here so
 that this module stays light to import)."""
@@ -412,7 +475,8 @@ def _verify(path_file: PathFile, assembly: Assembly, space: MotionSpace, resolut
 def _render_settings(args: argparse.Namespace) -> RenderSettings:
     from .render import RenderSettings
 
-    return RenderSettings(width=args.width, height=args.height, fps=args.fps, camera=args.camera)
+    return RenderSettings(width=args.width, height=args.height, fps=args.fps, camera=args.camera,
+                          multisamples=args.antialias)
 
 
 def _check_video(model: mujoco.MjModel, settings: RenderSettings) -> None:
@@ -451,10 +515,61 @@ def _render(path_file: PathFile, assembly: Assembly, space: MotionSpace, args: a
 
 
 def _figures(path_file: PathFile, assembly: Assembly, space: MotionSpace, out_dir: Path,
-             trees: TreePair | None = None) -> list[Path]:
-    from .figures import draw_figures
+             trees: TreePair | None = None, verification: dict[str, Any] | None = None) -> list[Path]:
+    """The figures; ``clearance.png`` from ``verification`` (a report's JSON document)."""
+    from .figures import ClearanceData, draw_figures
 
-    return draw_figures(assembly, space, path_file, out_dir, trees=trees)
+    clearance = None if verification is None else ClearanceData.from_json(verification)
+    return draw_figures(assembly, space, path_file, out_dir, trees=trees, clearance=clearance)
+
+
+def _verification_of(path_file: PathFile, assembly: Assembly, space: MotionSpace) -> dict[str, Any]:
+    """The replay report of ``path_file`` for its figures: ``verification.json`` next to
+    it when that file verified these very bytes (same SHA-256), else a replay run now
+    (written nowhere)."""
+    import json
+
+    report_file = Path(path_file.source or ".").with_name(VERIFICATION_FILE)
+    try:
+        doc = json.loads(report_file.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        doc = None
+    if (isinstance(doc, dict) and isinstance(doc.get("path"), dict) and path_file.sha256
+            and doc["path"].get("sha256") == path_file.sha256 and "per_frame" in doc):
+        return doc
+    from .assembly.decompose import decomposition_error
+    from .verify import ReplaySettings, verify_path
+
+    _check_replay_frames(path_file, space, RUN_RESOLUTION)
+    report = verify_path(path_file, space, model=_model(assembly), settings=ReplaySettings(resolution=RUN_RESOLUTION),
+                         decomposition_error_mm=decomposition_error(assembly))
+    return report.to_json()
+
+
+def _page(out_dir: Path, path_file: PathFile, assembly: Assembly, space: MotionSpace, verdict: str,
+          verification: dict[str, Any] | None, figures: Sequence[Path], video: RenderResult | None,
+          timings: dict[str, float]) -> Path:
+    """Write the run's ``index.html`` (:mod:`treemission.report`)."""
+    from .report import run_page, write_page
+
+    stills: list[tuple[Path, str]] = []
+    tightest = None
+    if video is not None:
+        stills.append((video.still, "The middle of the motion (a frame of the video, as rendered)."))
+        if video.closeup is not None and video.tightest is not None:
+            t = video.tightest
+            tightest = (f"{t.clearance_mm:.2f} mm between {t.parts[0]} and {t.parts[1]} "
+                        f"({t.geoms[0]} / {t.geoms[1]}), seen across the gap")
+            stills.append((video.closeup, f"The tightest moment, seen across the gap: {tightest}."))
+    links = [("path.json", out_dir / PATH_FILE)]
+    if verification is not None:
+        links.append(("verification.json", out_dir / VERIFICATION_FILE))
+    if video is not None:
+        links.append(("video (MP4)", video.mp4))
+    page = run_page(out_dir, path_file, space, verdict, verification=verification, figures=figures,
+                    video=None if video is None else video.mp4, stills=stills, links=links, timings=timings,
+                    tightest=tightest, part=assembly.moving.name)
+    return write_page(page, out_dir)
 
 
 def _keyframes(assembly: Assembly) -> dict[str, Any]:
@@ -484,11 +599,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if not args.no_viz:
         from .figures import figure_files
         from .glbackend import choose_gl_backend
-        from .render import still_path
+        from .render import closeup_path, still_path
 
         choose_gl_backend()
         settings = _render_settings(args)  # bad video settings fail now, not after planning
-        files += [*figure_files(trees=True), VIDEO_FILE, still_path(Path(VIDEO_FILE)).name]
+        files += [*figure_files(trees=True, clearance=not args.no_verify), VIDEO_FILE,
+                  still_path(Path(VIDEO_FILE)).name, closeup_path(Path(VIDEO_FILE)).name]
+    files.append(PAGE_FILE)
     _check_outputs("--out-dir", out_dir, [out_dir / name for name in files])
     _advise(lambda: check_manifest_slot(out_dir), "choose another --out-dir")
     assembly, source = _assembly(args)
@@ -509,21 +626,37 @@ def _cmd_run(args: argparse.Namespace) -> int:
     _say(args, f"path: {path_file.source}")
     verdict = "MuJoCo check skipped (--no-verify)"
     report = None
+    doc = None
+    timings: dict[str, float] = {}
     if not args.no_verify:
         assert model is not None
         report = _verify(path_file, assembly, space, RUN_RESOLUTION, out_dir / VERIFICATION_FILE, args.quiet, model)
         manifest.add(out_dir / VERIFICATION_FILE)
         verdict = report.summary_line()
+        doc = report.to_json()
         _say(args, f"verification: {out_dir / VERIFICATION_FILE}")
+    figures: list[Path] = []
+    video = None
     if not args.no_viz:
         trees = (outcome.search.start_tree, outcome.search.goal_tree)
-        for f in _figures(path_file, assembly, space, out_dir, trees):
+        started = time.perf_counter()
+        figures = _figures(path_file, assembly, space, out_dir, trees, doc)
+        timings["figures"] = time.perf_counter() - started
+        for f in figures:
             manifest.add(f)
             _say(args, f"figure: {f}")
         video = _render(path_file, assembly, space, args, out_dir / VIDEO_FILE, model)
-        manifest.add(video.mp4)
-        manifest.add(video.still)
-        _say(args, f"video: {video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB); still: {video.still}")
+        timings["video"] = video.wall_seconds
+        for out in (video.mp4, video.still, video.closeup):
+            if out is not None:
+                manifest.add(out)
+        closeup = f"; close-up: {video.closeup}" if video.closeup is not None else ""
+        _say(args, f"video: {video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB); still: {video.still}"
+                   f"{closeup}")
+    timings["run in all, so far"] = time.perf_counter() - t0
+    page = _page(out_dir, path_file, assembly, space, verdict, doc, figures, video, timings)
+    manifest.add(page)
+    _say(args, f"page: {page}")
     _say(args, f"manifest: {manifest.finish()}")
     print(f"{verdict} ({time.perf_counter() - t0:.1f} s in all)")
     if report is not None and not report.ok:
@@ -567,21 +700,23 @@ def _cmd_render(args: argparse.Namespace) -> int:
     choose_gl_backend()
     from .outputs import update_manifest
     from .path import load_path
-    from .render import still_path
+    from .render import closeup_path, still_path
 
     settings = _render_settings(args)
     path_file = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VIDEO_FILE)
     _check_outputs("--out", files=[out], inputs=[args.path_json])
-    _check_outputs("--out", files=[still_path(out)], inputs=[args.path_json])
+    _check_outputs("--out", files=[still_path(out), closeup_path(out)], inputs=[args.path_json])
     assembly, space = _path_problem(path_file)
     _check_video_frames(path_file, space, settings)
     model = _model(assembly)
     _check_video(model, settings)
     video = _render(path_file, assembly, space, args, out, model)
-    update_manifest([video.mp4, video.still], path_file.sha256 or "")
+    written = [f for f in (video.mp4, video.still, video.closeup) if f is not None]
+    update_manifest(written, path_file.sha256 or "")
+    closeup = f"; close-up: {video.closeup}" if video.closeup is not None else ""
     print(f"video: {video.mp4} ({video.frames} frames, {video.seconds:.1f} s long, {video.size_bytes / 1e6:.2f} MB; "
-          f"rendered in {video.wall_seconds:.1f} s, {video.fps_achieved:.1f} frames/s); still: {video.still}")
+          f"rendered in {video.wall_seconds:.1f} s, {video.rendered} pictures); still: {video.still}{closeup}")
     return 0
 
 
@@ -595,7 +730,7 @@ def _cmd_figures(args: argparse.Namespace) -> int:
     _check_outputs("--out-dir", out_dir, [out_dir / name for name in figure_files(trees=False)],
                    inputs=[args.path_json])
     assembly, space = _path_problem(path_file)
-    written = _figures(path_file, assembly, space, out_dir)
+    written = _figures(path_file, assembly, space, out_dir, verification=_verification_of(path_file, assembly, space))
     update_manifest(written, path_file.sha256 or "")
     for f in written:
         print(f"figure: {f}")
@@ -617,33 +752,104 @@ def _cmd_export(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    """Exit 0 when every seed found a path (and, with --verify, MuJoCo found no
-    penetration along any); otherwise 1, after the summary, naming the seeds."""
-    from .bench import run_bench, summary
-    from .collision import CollisionSettings
-    from .pipeline import PlanSettings
-    from .planner import PlannerSettings
+    """Exit 0 when every treemission run found a path (in a sweep: whatever was found)
+    and no path penetrates in MuJoCo; otherwise 1, after the summary, naming the seeds."""
+    from .assembly.source import load_assembly
+    from .bench.campaign import BenchSettings, Variant, bench_jobs, parse_sweep, sweep_sources
+    from .bench.executors import executor_from_spec
+    from .bench.plots import write_plots
+    from .bench.report import OURS, summarize, sweep_table, table, write_csv
+    from .errors import InputError
+    from .outputs import check_folder, write_json_atomic
 
     assembly, source = _assembly(args)
-    res = assembly.resolution  # the problem's own, as plan and run use without --resolution
-    settings = PlanSettings(planner=PlannerSettings(max_iterations=args.iterations),
-                            collision=CollisionSettings(resolution=res, fine_margin=min(1.0, res / 2)))
-    rows = run_bench(assembly, source, range(1, args.seeds + 1), settings, report=lambda r: print(
-        f"seed {r.seed:3d}: {'ok    ' if r.success else 'FAILED'} plan {r.plan_seconds * 1e3:7.1f} ms, "
-        f"smooth {r.smooth_seconds * 1e3:7.1f} ms, {r.checks:5d} checks, {r.fcl_queries:5d} FCL queries, "
-        f"{r.smoothed_length:6.0f} mm", flush=True), verify=args.verify)
-    print(summary(rows), flush=True)
-    failed = [r.seed for r in rows if not r.success]
-    penetrating = [r.seed for r in rows if r.verify_frames and r.penetrating_contacts]
+    settings = BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
+                             iterations=args.iterations,
+                             peers=tuple(dict.fromkeys(args.peer)),
+                             **({} if args.ompl_range is None else {"ompl_ranges": args.ompl_range}),
+                             **({} if args.ompl_checker is None else {"ompl_checkers": args.ompl_checker}))
+    if settings.peers:
+        from .bench.ompl_peer import ompl_available
+
+        if not ompl_available():
+            raise InputError("the OMPL peer needs the optional extra 'ompl' (PyPI ompl 2.x), which is not "
+                             "installed")
+    variants = [Variant(source, assembly.resolution)]
+    if args.sweep is not None:
+        name, values = parse_sweep(args.sweep)
+        variants = []
+        for variant_source, value in _advised(lambda: sweep_sources(source, name, values),
+                                              "sweep a --set parameter of a built-in assembly"):
+            variant = _advised(partial(load_assembly, variant_source), f"check the values given to --sweep {name}")
+            variants.append(Variant(variant_source, variant.resolution, (name, value)))
+    out_dir = _advised(lambda: check_folder(args.out_dir), "choose another --out-dir")
+    executor = executor_from_spec(args.executor)
+    check = getattr(executor, "check", None)
+    if callable(check):
+        check()  # a cluster that cannot be reached is refused before any work
+    jobs = bench_jobs(variants, settings)
+    planners = len(settings.planners())
+    print(f"bench: {source.describe()}, {len(variants)} problem{'s' if len(variants) > 1 else ''} x "
+          f"{settings.seeds} seeds x {planners} planner{'s' if planners > 1 else ''} = {len(jobs)} runs on "
+          f"{executor.describe()}", flush=True)
+    rows = executor.run(jobs, on_row=_bench_progress(len(jobs)))
+    summary = summarize(rows, settings.budget)
+    written = [write_csv(rows, out_dir / "runs.csv"), write_json_atomic(summary, out_dir / "summary.json")]
+    print(table(summary), flush=True)
+    if args.sweep is not None:
+        print(sweep_table(summary), flush=True)
+    title = f"{source.describe()}, seeds 1-{settings.seeds}"
+    written += write_plots(rows, out_dir, settings.budget, title=title)
+    for f in written:
+        print(f"wrote {f}")
+    ours = [r for r in rows if r.planner == OURS]
+    failed = [r.seed for r in ours if not r.success]
+    penetrating = sorted({r.seed for r in ours if r.verdict == "penetration"})
     problems = []
-    if failed:
-        problems.append(f"{len(failed)} of {len(rows)} seeds found no path in {args.iterations} iterations "
-                        f"(seeds {_seed_list(failed)}; more --iterations may help)")
+    if failed and args.sweep is None:
+        limit = f"{settings.budget:g} s" + ("" if args.iterations is None else f" or {args.iterations} iterations")
+        problems.append(f"{len(failed)} of {len(ours)} treemission runs found no path within {limit} "
+                        f"(seeds {_seed_list(failed)}; a larger --budget or more --iterations may help)")
     if penetrating:
-        problems.append(f"{len(penetrating)} paths penetrate in MuJoCo (seeds {_seed_list(penetrating)})")
+        problems.append(f"treemission paths penetrate in MuJoCo (seeds {_seed_list(penetrating)})")
     if problems:
         raise TreemissionError("bench: " + "; ".join(problems))
     return 0
+
+
+def _bench_progress(total: int) -> Callable[[int, Any], None]:
+    """Progress of a benchmark: a bar on a terminal, else a line every tenth of the runs."""
+    from .progress import ProgressLine, bar
+
+    line = ProgressLine()
+    start = time.perf_counter()
+    state = {"done": 0, "solved": 0, "said": 0}
+
+    def report(index: int, row: Any) -> None:
+        state["done"] += 1
+        state["solved"] += bool(row.success)
+        done = state["done"]
+        elapsed = time.perf_counter() - start
+        left = elapsed / done * (total - done)
+        text = f"{done}/{total} runs, {state['solved']} solved, {_duration(left)} left"
+        if line.enabled:
+            line.update(f"bench {bar(done, total)} {text}", force=done == total)
+            if done == total:
+                line.done()
+        elif done == total or done * 10 // total > state["said"]:
+            state["said"] = done * 10 // total
+            print(f"bench: {text}", flush=True)
+
+    return report
+
+
+def _duration(seconds: float) -> str:
+    """E.g. '42 s', '3 min', '1.5 h'."""
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.1f} h"
 
 
 def _seed_list(seeds: list[int], shown: int = 10) -> str:
@@ -695,14 +901,15 @@ def _stage_modules(args: argparse.Namespace) -> list[str]:
             names.append("verify")
         if not args.no_viz:
             names += ["figures", "render"]
-        return names
+        return [*names, "report"]
     return {
         "plan": ["pipeline", "path"],
         "verify": ["path", "verify"],
         "render": ["path", "render"],
-        "figures": ["path", "figures"],
+        "figures": ["path", "figures", "mjcf", "verify"],
         "export": ["mjcf"],
-        "bench": ["bench", *(["mjcf", "verify"] if getattr(args, "verify", False) else [])],
+        "bench": ["bench.campaign", "bench.report", "bench.executors",
+                  *([] if getattr(args, "no_verify", False) else ["mjcf", "verify"])],
     }[command]
 
 

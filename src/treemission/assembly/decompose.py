@@ -75,6 +75,7 @@ class Options:
 
 
 _cache: OrderedDict[tuple[str, str, Options], Decomposition] = OrderedDict()
+_merged: OrderedDict[tuple[str, ...], Decomposition] = OrderedDict()
 
 
 def _fingerprint(mesh: trimesh.Trimesh) -> str:
@@ -245,6 +246,182 @@ def decomposition_error(assembly: Assembly, options: Options | None = None) -> f
     return max(decomposition_errors(assembly, options).values(), default=0.0)
 
 
+def _touching(vertices: list[Array], hulls: list[ConvexHull], alive: list[int], i: int, tol: float) -> list[int]:
+    """The alive pieces (other than ``i``) that share a point with piece ``i``: a vertex of
+    one lies in (or within ``tol`` of) the other."""
+    out = []
+    for j in alive:
+        if j == i:
+            continue
+        a = np.max(vertices[j] @ hulls[i].equations[:, :3].T + hulls[i].equations[:, 3], axis=1)
+        b = np.max(vertices[i] @ hulls[j].equations[:, :3].T + hulls[j].equations[:, 3], axis=1)
+        if np.min(a) <= tol or np.min(b) <= tol:
+            out.append(j)
+    return out
+
+
+def _hull_probes(points: Array, per_face: int, rng: np.random.Generator) -> Array:
+    """Points on the hull of ``points``: its vertices, every triangle's centroid and edge
+    midpoints (where a face bridging a concavity is deepest for prisms and fans), and
+    ``per_face`` random points per triangle; (m, 3) mm."""
+    hull = ConvexHull(points)
+    tri = points[hull.simplices]  # (f, 3, 3)
+    mids = np.vstack([(tri[:, 0] + tri[:, 1]) / 2, (tri[:, 1] + tri[:, 2]) / 2, (tri[:, 2] + tri[:, 0]) / 2])
+    w = rng.dirichlet(np.ones(3), size=(len(tri), per_face))  # (f, per_face, 3)
+    random = np.einsum("fkj,fjd->fkd", w, tri).reshape(-1, 3)
+    return np.vstack([points[hull.vertices], tri.mean(axis=1), mids, random])
+
+
+def _overshoot(solid: trimesh.Trimesh, probes: Array, hulls: list[ConvexHull], tol: float) -> float:
+    """Largest distance (mm) from the solid's surface of the probes that lie outside every
+    original piece (``hulls``); 0 when none does."""
+    outside = probes[~_inside_any(probes, hulls, tol)]
+    if not len(outside):
+        return 0.0
+    _, dist, _ = trimesh.proximity.closest_point(solid, outside)
+    return float(np.max(dist))
+
+
+def merge_pieces(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
+                 seed: int = SEED) -> Decomposition:
+    """Fewer convex pieces for ``solid`` (closed, mm): touching pieces of
+    ``decomposition`` are merged into their common convex hull, cheapest first, while the
+    hull reaches no more than ``tolerance`` mm outside ``solid`` (as probed on the hull's
+    surface: vertices, triangle centroids and edge midpoints, and random points, seeded).
+
+    For simulators that pay per geom pair (MJX, MuJoCo Warp), not for proofs: a merged
+    hull spans a concavity (e.g. several sides of a hole), so the result is exact only
+    when every merge cost 0 (then ``exact`` is kept). Otherwise ``error_mm`` is the largest
+    accepted overshoot, or the decomposition's own error when larger; an estimate from
+    below, like :func:`hausdorff_mm`. Pieces are named ``{name_prefix}_00``, ... in
+    order; a merged piece keeps the place of its first member. Raises :class:`InputError`
+    for a negative tolerance.
+    """
+
+    if not tolerance >= 0.0:
+        raise InputError(f"the merge tolerance must be at least 0 mm, got {tolerance}")
+    key = (_fingerprint(solid), *(_fingerprint(p.mesh) for p in decomposition.pieces), repr(tolerance), name_prefix,
+           str(seed), repr(decomposition.exact), repr(decomposition.error_mm))
+    if key in _merged:
+        _merged.move_to_end(key)
+        return _merged[key]
+    result = _merge(solid, decomposition, tolerance, name_prefix, seed)
+    _merged[key] = result
+    if len(_merged) > _CACHE_SIZE:
+        _merged.popitem(last=False)
+    return result
+
+
+def _merge(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
+           seed: int) -> Decomposition:
+    """:func:`merge_pieces` without its cache."""
+    import heapq
+
+    rng = np.random.default_rng(seed)
+    scale = float(np.linalg.norm(np.ptp(np.asarray(solid.vertices), axis=0)))
+    tol = _INSIDE_RTOL * scale
+    vertices = [np.asarray(_hull_mesh(np.asarray(p.mesh.vertices)).vertices, dtype=np.float64)
+                for p in decomposition.pieces]
+    originals = [ConvexHull(v) for v in vertices]
+    hulls = list(originals)
+    boxes = [p.is_box for p in decomposition.pieces]
+    alive = list(range(len(vertices)))
+    heap: list[tuple[float, int, int]] = []
+
+    def push(i: int) -> None:
+        for j in _touching(vertices, hulls, alive, i, tol):
+            cost = _overshoot(solid, _hull_probes(np.vstack([vertices[i], vertices[j]]), 2, rng), originals, tol)
+            if cost <= tolerance:
+                heapq.heappush(heap, (cost, min(i, j), max(i, j)))
+
+    for i in list(alive):
+        push(i)
+    worst = 0.0
+    while heap:
+        cost, i, j = heapq.heappop(heap)
+        if i not in alive or j not in alive:
+            continue
+        merged = np.vstack([vertices[i], vertices[j]])
+        hull = ConvexHull(merged)
+        vertices[i], hulls[i] = merged[hull.vertices], ConvexHull(merged[hull.vertices])
+        boxes[i] = False
+        alive.remove(j)
+        worst = max(worst, cost)
+        push(i)
+    width = max(2, len(str(len(alive) - 1)))
+    pieces = []
+    for n, i in enumerate(alive):
+        mesh = _hull_mesh(vertices[i])
+        pieces.append(ConvexPiece(f"{name_prefix}_{n:0{width}d}", mesh, is_box=boxes[i] or _is_box(mesh)))
+    exact = decomposition.exact and worst == 0.0
+    return Decomposition(tuple(pieces), exact=exact, error_mm=0.0 if exact else max(worst, decomposition.error_mm))
+
+
+def simplify_piece(piece: ConvexPiece, angle: float) -> tuple[ConvexPiece, float]:
+    """A convex piece with fewer faces that holds ``piece``, and how far (mm) it reaches
+    beyond it.
+
+    The piece's face normals are thinned by farthest-point selection (from the largest
+    face's, each next one the normal farthest from those kept) until every face normal is
+    within ``angle`` / 2 (rad) of a kept one; each kept plane is moved out to the piece's
+    farthest vertex along its normal, so their intersection holds the piece (a 64-gon
+    prism with ``angle`` = 2 pi / 16 becomes the 16-gon prism around it).
+    The overshoot is exact: the distance from a convex piece is convex, so it is largest
+    at a vertex of the new piece. Boxes are returned as they are."""
+    from scipy.spatial import HalfspaceIntersection
+
+    if piece.is_box:
+        return piece, 0.0
+    points = np.asarray(piece.mesh.vertices, dtype=np.float64)
+    hull = ConvexHull(points)
+    normals = hull.equations[:, :3]
+    areas = np.zeros(len(normals))
+    keys = np.round(normals, 9)
+    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+    tri = points[hull.simplices]
+    np.add.at(areas, np.arange(len(normals)), np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]),
+                                                              axis=1) / 2)
+    group_area = np.bincount(inverse.ravel(), weights=areas, minlength=len(unique))
+    dirs = unique / np.linalg.norm(unique, axis=1, keepdims=True)
+    kept = [int(np.argmax(group_area))]
+    gap = np.arccos(np.clip(dirs @ dirs[kept[0]], -1.0, 1.0))
+    while np.max(gap) > angle / 2.0 + 1e-9:
+        far = np.flatnonzero(gap >= np.max(gap) - 1e-9)
+        pick = int(far[np.argmax(group_area[far])])
+        kept.append(pick)
+        gap = np.minimum(gap, np.arccos(np.clip(dirs @ dirs[pick], -1.0, 1.0)))
+    planes = dirs[kept]
+    offsets = np.max(points @ planes.T, axis=0)
+    centre = points.mean(axis=0)
+    corners = HalfspaceIntersection(np.column_stack([planes, -offsets]), centre).intersections
+    mesh = _hull_mesh(np.asarray(corners, dtype=np.float64))
+    _, dist, _ = trimesh.proximity.closest_point(piece.mesh, np.asarray(mesh.vertices))
+    inside = np.max(np.asarray(mesh.vertices) @ hull.equations[:, :3].T + hull.equations[:, 3], axis=1) <= 1e-9
+    overshoot = float(np.max(np.where(inside, 0.0, dist)))
+    return ConvexPiece(piece.name, mesh, is_box=_is_box(mesh)), overshoot
+
+
+def largest_face(piece: ConvexPiece) -> int:
+    """How many vertices the piece's planar face with the most of them has."""
+    points = np.asarray(piece.mesh.vertices, dtype=np.float64)
+    hull = ConvexHull(points)
+    _, inverse = np.unique(np.round(hull.equations, 9), axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    return max(len(np.unique(hull.simplices[inverse == g])) for g in np.unique(inverse))
+
+
+def simplify_pieces(decomposition: Decomposition, angle: float, max_face_vertices: int) -> Decomposition:
+    r"""The pieces with a planar face of more than ``max_face_vertices`` vertices
+    :func:`simplify_piece`\ d, the others kept: exact only if no piece grew; the error
+    grows by the largest overshoot (mm)."""
+    results = [simplify_piece(p, angle) if largest_face(p) > max_face_vertices else (p, 0.0)
+               for p in decomposition.pieces]
+    grown = max((o for _, o in results), default=0.0)
+    exact = decomposition.exact and grown == 0.0
+    return Decomposition(tuple(p for p, _ in results), exact=exact,
+                         error_mm=0.0 if exact else decomposition.error_mm + grown)
+
+
 __all__ = [
     "SAMPLES",
     "SEED",
@@ -255,6 +432,10 @@ __all__ = [
     "decomposition_errors",
     "hausdorff_mm",
     "is_convex",
+    "largest_face",
+    "merge_pieces",
     "part_pieces",
+    "simplify_piece",
+    "simplify_pieces",
     "with_pieces",
 ]

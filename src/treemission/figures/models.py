@@ -51,14 +51,29 @@ def _part_panel(ax: Axes3D, mesh: trimesh.Trimesh, rotation: Array, colour: RGBA
     ax.view_init(elev=settings.elev_deg, azim=settings.azim_deg)
     ax.set_proj_type("persp", focal_length=1.0)
     draw_layers(ax, [Layer(tris, colour)], light_direction(settings), settings.ambient)
-    frame_axes(ax, tris.reshape(-1, 3), pad=0.02, zoom=1.0)
+    pts = tris.reshape(-1, 3)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    length = scale_length(float(hi[0] - lo[0]))
+    y, z = float(lo[1]), float(lo[2] - 0.12 * max(float(hi[2] - lo[2]), 1.0))
+    ax.plot([lo[0], lo[0] + length], [y, y], [z, z], color="k", lw=2.0, solid_capstyle="butt")
+    ax.text(lo[0] + length / 2, y, z - 0.06 * max(float(hi[2] - lo[2]), 1.0), f"{length:g} mm", ha="center",
+            va="top", fontsize=8)
+    frame_axes(ax, np.vstack([pts, [[lo[0], y, z - 0.1 * max(float(hi[2] - lo[2]), 1.0)]]]), pad=0.02, zoom=1.0)
     style_axes(ax, visible=False)
+
+
+def scale_length(span: float) -> float:
+    """A round length (1, 2 or 5 times a power of ten, mm) about a quarter of ``span``
+    (mm), for a scale bar."""
+    target = max(span / 4.0, 1e-9)
+    power = 10.0 ** np.floor(np.log10(target))
+    return float(max((m * power for m in (1.0, 2.0, 5.0) if m * power <= target), default=power))
 
 
 def models_figure(part: MovingPart, settings: FigureSettings) -> Figure:
     """Left: the moving part's visual mesh (what pictures and the video show); right:
     its collision mesh (what the planner checks). Both in the part's frame, turned to
-    lie along +x (mm)."""
+    lie along +x (mm), each with a scale bar."""
     budget = BUDGET * settings.max_faces
     visual = reduce_faces(part.visual if part.visual is not None else part.collision, budget)
     collision = reduce_faces(part.collision, budget)

@@ -132,3 +132,25 @@ def style_axes(ax: Axes3D, visible: bool) -> None:
     ax.tick_params(labelsize=7, pad=0)
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_major_locator(MaxNLocator(nbins=4))
+
+
+CANDIDATES: tuple[RGB, ...] = (
+    (0.55, 0.25, 0.85), (0.95, 0.75, 0.05), (0.1, 0.75, 0.85), (0.9, 0.3, 0.7), (0.2, 0.35, 0.95),
+    (0.55, 0.8, 0.1), (0.95, 0.45, 0.0), (0.35, 0.2, 0.45), (0.0, 0.5, 0.45), (0.6, 0.4, 0.2),
+)
+"""Colours :func:`distinct_colours` chooses from."""
+
+
+def distinct_colours(avoid: Sequence[Sequence[float]], count: int) -> list[RGB]:
+    """``count`` colours of :data:`CANDIDATES`, each as far (in RGB) from every colour of
+    ``avoid`` and from those chosen before it as can be: legend entries never share a
+    colour with a part, whatever colours an assembly gives its parts."""
+    taken = [np.asarray(c[:3], dtype=np.float64) for c in avoid]
+    chosen: list[RGB] = []
+    for _ in range(count):
+        def gap(c: RGB) -> float:
+            return min((float(np.linalg.norm(np.asarray(c) - t)) for t in taken), default=np.inf)
+        best = max((c for c in CANDIDATES if c not in chosen), key=gap)
+        chosen.append(best)
+        taken.append(np.asarray(best))
+    return chosen

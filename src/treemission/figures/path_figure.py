@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..path import PathFile
-from ..space import MotionSpace, path_length
+from ..space import MotionSpace, arc_lengths, path_length
 from ..space.base import Array
 from .along import states_at_fractions
 from .canvas import new_figure
@@ -63,8 +65,9 @@ def path_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
     """Left: the raw planner path; right: the smoothed one. Each shows the trajectory of
     the part frame's origin (black, waypoints crossed), the part at start (green), goal
     (red) and a few poses between (grey), among the faint static parts; both panels
-    share one frame so that they compare directly. Lengths are in the planner's metric
-    (travel + w_rot x turn)."""
+    share one frame so that they compare directly. Each title gives the translation (mm)
+    and rotation (degrees) along the path and, by its name, the planner's metric
+    (translation + w_rot x rotation). The legend sits below the axes' labels."""
     panels = [("Raw", space.from_poses(path.raw)), ("Smoothed", space.from_poses(path.smoothed))]
     layers = [path_layers(space, states, models, settings) for _, states in panels]
     lines = [trajectory_lines(states, mark_size(models)) for _, states in panels]
@@ -74,14 +77,18 @@ def path_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
         ax = scene_panel(fig, (1, 2, k + 1), models, layers[k], settings, faint=True,
                          overlay=lines[k], frame=frame)
         length = path_length(space, states)
-        ax.set_title(f"{name} path: {states.shape[0]} waypoints, {length:.0f} mm\n(length in the planner's metric)",
-                     fontsize=10)
+        travel, turn = arc_lengths(space, states)
+        ax.set_title(f"{name} path: {states.shape[0]} waypoints\ntranslation {travel[-1]:.0f} mm, rotation "
+                     f"{math.degrees(turn[-1]):.0f}\N{DEGREE SIGN}; planner's metric {length:.0f}", fontsize=9)
     pal = settings.palette
     handles = [Line2D([], [], color=TRAJECTORY, lw=1.2, marker="+", label=f"{models.moving_name} origin"),
                Line2D([], [], color=pal.start, lw=6, label="start"),
                Line2D([], [], color=pal.goal, lw=6, label="goal"),
                Line2D([], [], color=rgba(pal.ghost, 0.6), lw=6, label="poses along path")]
     fig.legend(handles=handles, loc="lower center", ncol=4, fontsize=8, frameon=False,
-               bbox_to_anchor=(0.5, 0.0))
-    fig.subplots_adjust(left=0.0, right=0.97, bottom=0.13, top=0.9, wspace=0.05)
+               bbox_to_anchor=(0.5, 0.03))
+    fig.text(0.5, 0.01, f"planner's metric = translation + {space.settings.w_rot:.4g} mm/rad "
+                        "\N{MULTIPLICATION SIGN} rotation (a weighted sum, not a distance travelled)",
+             ha="center", va="bottom", fontsize=7)
+    fig.subplots_adjust(left=0.0, right=0.97, bottom=0.19, top=0.88, wspace=0.05)
     return fig

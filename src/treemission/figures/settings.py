@@ -37,7 +37,9 @@ class FigureSettings:
     show each part's ``"visual"`` mesh (its collision mesh where it has none) or its
     ``"collision"`` mesh. ``max_faces``: a part's mesh with more triangles is drawn
     decimated to at most that many (matplotlib sorts every triangle in Python), the
-    models figure allows four times as many. Static parts are drawn see-through: their
+    models figure allows four times as many; ``panel_faces``: the same bound for the
+    figures of many small panels (path, sequence), whose panels cannot show more.
+    Static parts are drawn see-through: their
     colour's alpha times ``static_alpha`` (times ``faint_alpha`` in the diagram figures
     that put them in the background); see-through parts (alpha below 1) are outlined by
     the creases of their collision mesh, edges where faces meet at more than
@@ -49,6 +51,7 @@ class FigureSettings:
     panel_inches: float = 4.0
     mesh: str = "visual"
     max_faces: int = 6000
+    panel_faces: int = 4000
     static_alpha: float = 0.35
     faint_alpha: float = 0.15
     edge_alpha: float = 0.45
@@ -64,8 +67,10 @@ class FigureSettings:
                              f"panel_inches {self.panel_inches}")
         if self.mesh not in MESHES:
             raise InputError(f"mesh must be one of {', '.join(MESHES)}, got {self.mesh!r}")
-        if not isinstance(self.max_faces, int) or self.max_faces < 100:
-            raise InputError(f"max_faces must be an integer >= 100, got {self.max_faces!r}")
+        for name in ("max_faces", "panel_faces"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 100:
+                raise InputError(f"{name} must be an integer >= 100, got {value!r}")
         if not 0.0 < self.crease_deg < 180.0:
             raise InputError(f"crease_deg must lie between 0 and 180, got {self.crease_deg}")
         alphas = (self.static_alpha, self.faint_alpha, self.edge_alpha)

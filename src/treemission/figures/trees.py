@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.collections import LineCollection
+from matplotlib.collections import LineCollection, PolyCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from ..errors import InputError
 from ..path import PathFile
@@ -16,7 +17,7 @@ from .canvas import new_figure
 from .display import DisplayModels
 from .panels import crease_colour, polyline, rgba, scene_panel
 from .scene import Lines
-from .settings import FigureSettings
+from .settings import RGB, FigureSettings
 
 FILENAME = "trees.png"
 PANELS = (3.0, 1.1)
@@ -46,51 +47,78 @@ def tree_edges(tree: Tree) -> Array:
 
 def _tree_lines(path: PathFile, space: MotionSpace, trees: tuple[Tree, Tree],
                 settings: FigureSettings) -> list[Lines]:
+    """Goal tree (thin), raw solution, then the start tree (thick) last, so on top."""
     pal = settings.palette
     return [Lines(tree_edges(trees[1]), rgba(pal.goal_tree, 0.8), 0.8),
-            Lines(tree_edges(trees[0]), rgba(pal.start_tree, 1.0), 1.6),
-            Lines(polyline(space.from_poses(path.raw)[:, :3]), rgba(pal.solution, 1.0), 1.1)]
+            Lines(polyline(space.from_poses(path.raw)[:, :3]), rgba(pal.solution, 0.9), 1.1),
+            Lines(tree_edges(trees[0]), rgba(pal.start_tree, 1.0), 2.2)]
 
 
-def _flat_panel(ax: Axes, lines: list[Lines], context: list[Lines], dims: tuple[int, int],
-                labels: tuple[str, str], title: str) -> None:
-    """Project segments onto two world axes; the static parts' creases give context."""
-    for ln in [*context, *lines]:
-        ax.add_collection(LineCollection(list(ln.segments[:, :, dims]), colors=[ln.rgba],
-                                         linewidths=ln.width))
-    pts = np.concatenate([np.empty((0, 3)), *(ln.segments.reshape(-1, 3) for ln in [*context, *lines])])
-    if pts.shape[0] == 0:
-        pts = np.zeros((1, 3))
+def _flat_panel(ax: Axes, fig: Figure, lines: list[Lines], models: DisplayModels, nodes: Array, colour: RGB,
+                dims: tuple[int, int], labels: tuple[str, str], title: str) -> None:
+    """Project the static parts (filled, faint, in their colours, outlined by their
+    creases), the tree edges and the start tree's nodes onto two world axes."""
+    for part in models.static:
+        if part.triangles.size:
+            ax.add_collection(PolyCollection(list(part.triangles[:, :, dims]), facecolors=[rgba(part.rgba, 0.06)],
+                                             edgecolors="none", zorder=1))
+        if part.edges.size:
+            ax.add_collection(LineCollection(list(part.edges[:, :, dims]), colors=[rgba(crease_colour(part), 0.5)],
+                                             linewidths=0.6, zorder=2))
+    for k, ln in enumerate(lines):
+        ax.add_collection(LineCollection(list(ln.segments[:, :, dims]), colors=[ln.rgba], linewidths=ln.width,
+                                         zorder=3 + k))
+    ax.scatter(nodes[:, dims[0]], nodes[:, dims[1]], s=9, color=colour, edgecolors="white", linewidths=0.4,
+               zorder=3 + len(lines))
+    pts = np.concatenate([models.view, *(ln.segments.reshape(-1, 3) for ln in lines), nodes[:, :3]])
     lo, hi = pts[:, dims].min(axis=0), pts[:, dims].max(axis=0)
     pad = 0.04 * max(float((hi - lo).max()), 1.0)
-    ax.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax.set_ylim(lo[1] - pad, hi[1] + pad)
-    ax.set_aspect("equal")
+    lo, hi = lo - pad, hi + pad
+    # Widen the shorter range so that equal scale fills the panel's box exactly: every
+    # panel keeps the same size whatever the shape of its view.
+    box = ax.get_position()
+    fig_w, fig_h = fig.get_size_inches()
+    box_ratio = (box.height * fig_h) / (box.width * fig_w)
+    span = hi - lo
+    want = np.array([max(span[0], span[1] / box_ratio), max(span[1], span[0] * box_ratio)])
+    mid = (lo + hi) / 2.0
+    ax.set_xlim(mid[0] - want[0] / 2, mid[0] + want[0] / 2)
+    ax.set_ylim(mid[1] - want[1] / 2, mid[1] + want[1] / 2)
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel(labels[0], fontsize=8)
     ax.set_ylabel(labels[1], fontsize=8)
     ax.tick_params(labelsize=7)
     ax.set_title(title, fontsize=10)
 
 
+PANEL_RECTS = ((0.01, 0.17, 0.3, 0.74), (0.36, 0.17, 0.29, 0.74), (0.69, 0.17, 0.29, 0.74))
+"""Figure-fraction rects of the three panels: the same size (the 3-D one a little wider
+for its tick labels)."""
+
+
 def trees_figure(path: PathFile, space: MotionSpace, trees: tuple[Tree, Tree], models: DisplayModels,
                  settings: FigureSettings) -> Figure:
-    """Start tree (blue) and goal tree (green) as edges between the nodes' positions
-    (the part frame's origin), with the raw solution path (red): a 3-D view among the
-    faint static parts, then the front (y-z) and top (x-y) projections over the static
-    parts' outlines."""
+    """Start tree (blue, thick, nodes marked, drawn on top) and goal tree (green) as
+    edges between the nodes' positions (the part frame's origin), with the raw solution
+    path (red): a 3-D view among the faint static parts, then the front (y-z) and top
+    (x-y) projections over the static parts (filled, in their colours)."""
     lines = _tree_lines(path, space, trees, settings)
-    context = [Lines(p.edges, rgba(crease_colour(p), 0.35), 0.6) for p in models.static]
+    pal = settings.palette
+    start_nodes = np.asarray(trees[0][0], dtype=np.float64)[:, :3].reshape(-1, 3)
     fig = new_figure(PANELS, settings)
-    ax = scene_panel(fig, (1, 3, 1), models, [], settings, faint=True, overlay=lines)
+    ax = scene_panel(fig, PANEL_RECTS[0], models, [], settings, faint=True, overlay=lines)
+    ax.scatter(start_nodes[:, 0], start_nodes[:, 1], start_nodes[:, 2], s=8, color=pal.start_tree,
+               depthshade=False, zorder=10)
     ax.set_title("Both trees, 3-D", fontsize=10)
     for k, (title, dims, labels) in enumerate(VIEWS):
-        _flat_panel(fig.add_subplot(1, 3, k + 2), lines, context, dims, labels, title)
-    pal = settings.palette
+        _flat_panel(fig.add_axes(PANEL_RECTS[k + 1]), fig, lines, models, start_nodes, pal.start_tree, dims, labels,
+                    title)
     n_start, n_goal = (np.asarray(t[0]).shape[0] for t in trees)
-    handles = [Line2D([], [], color=pal.start_tree, lw=1.5, label=f"start tree ({n_start} nodes)"),
-               Line2D([], [], color=pal.goal_tree, lw=1.5, label=f"goal tree ({n_goal} nodes)"),
-               Line2D([], [], color=pal.solution, lw=2.0, label="solution path (raw)")]
-    handles += [Line2D([], [], color=rgba(crease_colour(p), 0.6), lw=1.0, label=p.name) for p in models.static]
+    handles: list[Line2D | Patch] = [
+        Line2D([], [], color=pal.start_tree, lw=2.2, marker="o", ms=4, label=f"start tree ({n_start} nodes)"),
+               Line2D([], [], color=pal.goal_tree, lw=1.0, label=f"goal tree ({n_goal} nodes)"),
+               Line2D([], [], color=pal.solution, lw=1.5, label="solution path (raw)")]
+    handles += [Patch(facecolor=rgba(p.rgba, 0.25), edgecolor=rgba(crease_colour(p), 0.8), label=p.name)
+                for p in models.static]
     fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 5), fontsize=8, frameon=False)
-    fig.subplots_adjust(left=0.01, right=0.98, bottom=0.14, top=0.93, wspace=0.25)
     return fig

@@ -20,15 +20,20 @@ from ..assembly.decompose import with_pieces
 from ..assembly.record import Assembly, Placement
 from ..errors import InputError, ModelError
 from ..outputs import check_folder, shown, write_bytes_atomic
-from .readme import readme_text
-from .scene import SCENE_FILE, compile_files, model_file, model_files, scene_cameras
-from .spec import MESHDIR
-from .thumbnail import THUMBNAIL_FILE, render_thumbnail
+from .readme import changelog_text, license_text, readme_text
+from .scene import MJX_SCENE_FILE, SCENE_FILE, compile_files, model_file, model_files, scene_cameras
+from .spec import MESHDIR, MJX_PREFIX
+from .thumbnail import THUMBNAIL_FILE, render_thumbnail, thumbnail_file
 
 README_FILE = "README.md"
-FIXED_FILES = (SCENE_FILE, README_FILE, THUMBNAIL_FILE)
-"""The files an export writes at the top of every folder, besides ``{assembly.name}.xml``;
-the meshes go to ``assets/*.stl``."""
+LICENSE_FILE = "LICENSE"
+CHANGELOG_FILE = "CHANGELOG.md"
+FIXED_FILES = (SCENE_FILE, MJX_SCENE_FILE, README_FILE, LICENSE_FILE, CHANGELOG_FILE)
+"""The files an export writes at the top of every folder, besides ``{assembly.name}.xml``,
+``mjx_{assembly.name}.xml`` and the thumbnail ``{assembly.name}.png``; the meshes go to
+``assets/*.stl``."""
+LEGACY_FILES = (THUMBNAIL_FILE,)
+"""Files earlier exports wrote, which a new export may replace."""
 MESH_SUFFIX = ".stl"
 _SHOWN = 5
 """How many foreign entries a refusal names."""
@@ -51,11 +56,14 @@ def _included_model(out_dir: Path) -> str | None:
 
 def foreign_entries(out_dir: Path, model: str | None = None) -> list[str]:
     """Entries of ``out_dir`` an export would not write (sorted, relative, folders with a
-    trailing ``/``): anything but the files of :data:`FIXED_FILES`, the model file (``model``,
-    and the one the folder's ``scene.xml`` includes, a previous export's) and an ``assets``
-    folder of ``.stl`` files. Empty for a previous model folder or an empty one."""
+    trailing ``/``): anything but the files of :data:`FIXED_FILES` and :data:`LEGACY_FILES`,
+    the model files and thumbnail of ``model`` (``NAME.xml``) and of the model the folder's
+    ``scene.xml`` includes (a previous export's), and an ``assets`` folder of ``.stl``
+    files. Empty for a previous model folder or an empty one."""
     out_dir = Path(out_dir)
-    top = set(FIXED_FILES) | {m for m in (model, _included_model(out_dir)) if m}
+    names = {m[:-len(".xml")] for m in (model, _included_model(out_dir)) if m}
+    top = set(FIXED_FILES) | set(LEGACY_FILES)
+    top |= {f for n in names for f in (f"{n}.xml", f"{MJX_PREFIX}{n}.xml", thumbnail_file(n))}
     found: list[str] = []
     for entry in sorted(out_dir.iterdir()):
         if entry.name == MESHDIR and entry.is_dir() and not entry.is_symlink():
@@ -115,8 +123,10 @@ def _swap_into_place(staged: Path, out_dir: Path, model: str) -> None:
 
 def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Placement],
                  thumbnail: bool = True) -> list[Path]:
-    """Write ``{assembly.name}.xml``, ``scene.xml``, ``assets/*.stl``, ``README.md`` and
-    (optionally) ``thumbnail.png`` into ``out_dir``; returns the written files (sorted).
+    """Write ``{assembly.name}.xml``, ``scene.xml``, their MJX variants
+    ``mjx_{assembly.name}.xml`` and ``mjx_scene.xml``, ``assets/*.stl``, ``README.md``,
+    ``LICENSE``, ``CHANGELOG.md`` and (optionally) the thumbnail ``{assembly.name}.png``
+    into ``out_dir``; returns the written files (sorted).
 
     ``keyframes`` are placements of the moving part by name, e.g. ``{"start":
     assembly.start, "goal": assembly.goal}``. Parts without convex pieces are decomposed
@@ -124,7 +134,7 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     part's decomposition error. The thumbnail shows the ``start`` keyframe from the
     scene's first camera.
 
-    The folder is staged next to ``out_dir`` and the staged ``scene.xml`` is loaded with
+    The folder is staged next to ``out_dir`` and both staged scenes are loaded with
     :func:`mujoco.MjModel.from_xml_path` before it replaces ``out_dir``. Raises
     :class:`ModelError` if the model does not load, and :class:`InputError` (before any
     work) if ``out_dir`` cannot be written or holds anything but a previous export
@@ -137,19 +147,24 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     files = model_files(assembly, keyframes)
     model = compile_files(files)
     contents = dict(files.files)
-    contents[README_FILE] = readme_text(model, assembly, keyframes).encode("utf-8")
+    mjx_model = compile_files(files, MJX_SCENE_FILE)
+    contents[README_FILE] = readme_text(model, mjx_model, assembly, keyframes).encode("utf-8")
+    contents[LICENSE_FILE] = license_text().encode("utf-8")
+    contents[CHANGELOG_FILE] = changelog_text().encode("utf-8")
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     staged = _sibling(out_dir, "new")
     staged.mkdir()  # default permissions (umask), unlike tempfile.mkdtemp
     try:
         names = [_write(staged, rel, data).relative_to(staged) for rel, data in contents.items()]
-        try:
-            mujoco.MjModel.from_xml_path(str(staged / SCENE_FILE))
-        except ValueError as exc:
-            raise ModelError(f"the written model does not load ({exc}); this is a bug in the exporter") from exc
+        for scene in (SCENE_FILE, MJX_SCENE_FILE):
+            try:
+                mujoco.MjModel.from_xml_path(str(staged / scene))
+            except ValueError as exc:
+                raise ModelError(f"the written {scene} does not load ({exc}); this is a bug in the exporter") from exc
         if thumbnail:
             camera = scene_cameras(assembly)[0].name
-            names.append(render_thumbnail(model, staged / THUMBNAIL_FILE, camera).relative_to(staged))
+            target = staged / thumbnail_file(assembly.name)
+            names.append(render_thumbnail(model, target, camera).relative_to(staged))
         _swap_into_place(staged, out_dir, model_name)
     except BaseException:
         shutil.rmtree(staged, ignore_errors=True)
@@ -157,4 +172,5 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     return sorted(out_dir / name for name in names)
 
 
-__all__ = ["FIXED_FILES", "README_FILE", "check_export_folder", "export_model", "foreign_entries"]
+__all__ = ["CHANGELOG_FILE", "FIXED_FILES", "LICENSE_FILE", "README_FILE", "check_export_folder", "export_model",
+           "foreign_entries"]

@@ -12,9 +12,78 @@ import numpy as np
 from ..assembly.decompose import SAMPLES, decomposition_errors, part_pieces
 from ..assembly.record import Assembly, MovingPart, Placement, StaticPart
 from ..units import mm_to_m
-from .scene import SCENE_FILE, model_file, scene_cameras
-from .spec import COLLISION_GROUP, MESHDIR, VISUAL_GROUP, free_joint_name
-from .thumbnail import THUMBNAIL_FILE, THUMBNAIL_KEY
+from .contact import drop_test
+from .scene import MJX_OPTION, MJX_SCENE_FILE, SCENE_FILE, model_file, scene_cameras
+from .spec import (
+    COLLISION_GROUP,
+    CONTACT_SOLREF,
+    MESHDIR,
+    MJX_TOLERANCE,
+    VISUAL_GROUP,
+    class_names,
+    free_joint_name,
+    model_pieces,
+)
+from .thumbnail import THUMBNAIL_KEY, thumbnail_file
+
+MUJOCO_NEEDED = "3.2"
+"""The oldest MuJoCo the folder is written for (the project's own lower bound; the tests
+load it with the installed one)."""
+
+LICENSE = """MIT License
+
+Copyright (c) the treemission authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy
+of this software and associated documentation files (the "Software"), to deal
+in the Software without restriction, including without limitation the rights
+to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
+copies of the Software, and to permit persons to whom the Software is
+furnished to do so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in all
+copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+SOFTWARE.
+"""
+
+CHANGELOG = """# Changelog
+
+Changes to the layout of the model folders `treemission export` writes, newest first.
+The models themselves follow from their assembly; regenerate a folder to update it.
+
+## Folder format 2
+
+- Default classes nested under one class named after the model (`NAME` >
+  `NAME_visual`, `NAME_collision`), so they clash with no other model's classes.
+- Mesh files named `assets/MESH.stl`, with no compiler `meshdir`: the model loads when
+  included from any folder and when attached through MjSpec.
+- No `<size nkey>` element (it warned on every MjSpec attach).
+- MJX variant: `mjx_NAME.xml` and `mjx_scene.xml` (merged collision pieces, explicit
+  contact pairs, fewer solver iterations).
+- Stiffer contacts in the collision class (solref), with a measured drop in the README.
+- `LICENSE` and this changelog; the thumbnail is named after the model (`NAME.png`).
+
+## Folder format 1
+
+- `NAME.xml`, `scene.xml`, `assets/`, `README.md`, `thumbnail.png`.
+"""
+
+
+def license_text() -> str:
+    """The folder's LICENSE: MIT, as the treemission project."""
+    return LICENSE
+
+
+def changelog_text() -> str:
+    """The folder's CHANGELOG.md: the folder format's changes."""
+    return CHANGELOG
 
 
 def _g(value: float, digits: int = 6) -> str:
@@ -72,8 +141,24 @@ def _keyframe_lines(assembly: Assembly, keyframes: Mapping[str, Placement]) -> l
     return lines or ["None."]
 
 
-def readme_text(model: mujoco.MjModel, assembly: Assembly, keyframes: Mapping[str, Placement]) -> str:
-    """README.md for the folder holding ``{assembly.name}.xml``, ``scene.xml`` and ``assets/``.
+def _pair_count(model: mujoco.MjModel, body: str) -> int:
+    """Candidate geom pairs between ``body`` and every other body: the explicit pairs
+    when the model has them, else the colliding geoms (contype/conaffinity) of the body
+    times those of other bodies that pass the bit test (static bodies welded together
+    never pair with each other, so only the moving body's pairs are left)."""
+    if model.npair:
+        return int(model.npair)
+    bid = model.body(body).id
+    mine = [g for g in range(model.ngeom) if model.geom_bodyid[g] == bid]
+    others = [g for g in range(model.ngeom) if model.geom_bodyid[g] != bid]
+    ct, ca = model.geom_contype, model.geom_conaffinity
+    return sum(1 for a in mine for b in others if (ct[a] & ca[b]) or (ct[b] & ca[a]))
+
+
+def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Assembly,
+                keyframes: Mapping[str, Placement]) -> str:
+    """README.md for the folder holding ``{assembly.name}.xml``, ``scene.xml``, their MJX
+    variants and ``assets/``; ``model`` and ``mjx_model`` are the two scenes compiled.
 
     Prose comes from the assembly: its description, its note ``"model"`` (what the bodies
     and pieces are, under "Bodies and geoms") and the notes named as keyframes (why a
@@ -113,9 +198,15 @@ def readme_text(model: mujoco.MjModel, assembly: Assembly, keyframes: Mapping[st
     note = assembly.note("model")
     model_note = f"\n{note.strip()}\n" if note else ""
     lo, hi = assembly.volume.lower, assembly.volume.upper
+    top, visual_class, collision_class = class_names(assembly)
+    name, thumb = assembly.name, thumbnail_file(assembly.name)
+    mjx_rows = [f"| `{part.name}` | {len(part_pieces(part).pieces)} | {len(model_pieces(part, True).pieces)} |"
+                for part in parts]
+    mjx_error = max((0.0 if d.exact else d.error_mm) for d in (model_pieces(p, True) for p in parts))
+    drop = drop_test(assembly)
     return f"""# {assembly.name}: MuJoCo model
 
-![{assembly.name}, start]({THUMBNAIL_FILE})
+![{assembly.name}, start]({thumb})
 
 {description}
 
@@ -130,8 +221,12 @@ Generated by `uv run treemission export` (`treemission.mjcf.export_model`, built
 - `{model_file(assembly)}`: the assembly (compiler, default classes, assets, worldbody, keyframes).
 - `{SCENE_FILE}`: includes `{model_file(assembly)}`; adds {"the floor, " if assembly.floor else ""}lights \
 and the cameras {", ".join(f"`{c.name}`" for c in cameras)}.
-- `{MESHDIR}/`: {model.nmesh} binary STL meshes, in metres.
-- `{THUMBNAIL_FILE}`: offscreen render of the `{THUMBNAIL_KEY}` keyframe from `{cameras[0].name}`.
+- `mjx_{name}.xml`, `{MJX_SCENE_FILE}`: the variant for MJX and MuJoCo Warp (below).
+- `{MESHDIR}/`: binary STL meshes of both variants, in metres.
+- `{thumb}`: offscreen render of the `{THUMBNAIL_KEY}` keyframe from `{cameras[0].name}`.
+- `LICENSE`, `CHANGELOG.md`.
+
+MuJoCo {MUJOCO_NEEDED} or newer (as treemission; tested with {mujoco.__version__}).
 
 ## Loading
 
@@ -145,6 +240,22 @@ data = mujoco.MjData(model)
 
 or look at it with `python -m mujoco.viewer --mjcf={SCENE_FILE}` (collision geoms are group
 {COLLISION_GROUP}: press {COLLISION_GROUP} to show them).
+
+## Using it in another scene
+
+`{model_file(assembly)}` holds no floor, light or global option, so it can be added to any scene:
+
+- `<include file="path/to/{model_file(assembly)}"/>` from any folder: mesh files are named
+  `{MESHDIR}/...` relative to the model file and there is no compiler `meshdir`
+  (MuJoCo resolves an included file's paths from its own folder but ignores its meshdir).
+- `spec.attach(mujoco.MjSpec.from_file("{model_file(assembly)}"), prefix="a_", frame=...)`
+  through MjSpec, as many copies as wanted, each with its own prefix.
+
+Its default classes are `{top}` and, nested under it, `{visual_class}` and `{collision_class}`,
+so they clash with no other model's `visual` or `collision` class. The free joint's
+keyframes are in world coordinates (a free joint's qpos is the body's world pose): a copy
+attached under a moved frame, or included into a scene that moves it, needs its keyframes
+moved with it.
 
 ## Units and frames
 
@@ -162,11 +273,13 @@ as a unit quaternion (w, x, y, z).
 |---|---|---|---|
 {chr(10).join(rows)}
 
-- Class `visual` (group {VISUAL_GROUP}): no contacts, no mass; one geom `<part>_visual` per body, the
+- Class `{visual_class}` (group {VISUAL_GROUP}): no contacts, no mass; one geom `<part>_visual` per body, the
   part's visual mesh.
-- Class `collision` (group {COLLISION_GROUP}, hidden by default, margin 0): every geom is convex, since
+- Class `{collision_class}` (group {COLLISION_GROUP}, hidden by default, margin 0): every geom is convex, since
   MuJoCo collides a mesh as its convex hull; each is one convex piece of the part's collision
   mesh (the mesh the planner checks with FCL), a box geom where the piece is a box.
+  {_pair_count(model, moving.name)} candidate geom pairs (the moving part's collision geoms against every other
+  body's and the floor; the static bodies are welded together and never pair).
 {model_note}
 Moving part `{moving.name}`: mass {_g(body.mass[0])} kg, centre of mass {_vec(mass.com)} mm in its frame,
 principal moments {_vec(mass.inertia)} kg m^2 about axes at quaternion {_vec(mass.frame)}.
@@ -180,9 +293,45 @@ The static bodies carry no mass.
 
 Decomposition error: {overall}
 
+## Contacts
+
+The collision class sets solref {_vec(CONTACT_SOLREF)} (time constant s, damping ratio), stiffer than
+MuJoCo's default (0.02, 1) and twice the default 2 ms timestep. Measured: the moving part,
+dropped alone onto a floor plane at {_g(drop.speed, 3)} m/s in its start orientation, sinks
+{_g(drop.sink_mm, 3)} mm into it (with MuJoCo's default solref: {_g(drop.default_sink_mm, 3)} mm; with these
+settings and a {_g(drop.fine_timestep * 1e3, 3)} ms timestep: {_g(drop.fine_sink_mm, 3)} mm). That is for simulating
+with the model. A clearance
+check needs no contact settings at all: treemission's verification replays poses
+kinematically and reads MuJoCo's signed distances and penetration depths, which solref,
+solimp and the timestep do not change; margin and gap are 0 so every contact MuJoCo
+reports is a real overlap of the convex pieces.
+
+## MJX variant
+
+`{MJX_SCENE_FILE}` includes `mjx_{name}.xml`, for MJX and MuJoCo Warp, which pay for every
+candidate geom pair: the same bodies, keyframes and visual geoms, but each part's
+collision pieces merged where the merged hull stays within {_g(MJX_TOLERANCE)} mm of the part
+(`treemission.assembly.decompose.merge_pieces`; largest overshoot {_g(mjx_error, 3)} mm, so it is
+for simulation, not for proofs), no contype/conaffinity bits and explicit `<pair>`s from each
+collision geom of `{moving.name}` to each of every static part and the floor
+({int(mjx_model.npair)} pairs), and `<option {MJX_OPTION}/>`.
+
+| part | pieces | MJX pieces |
+|---|---|---|
+{chr(10).join(mjx_rows)}
+
+```python
+import mujoco
+from mujoco import mjx
+
+model = mujoco.MjModel.from_xml_path("{MJX_SCENE_FILE}")
+mx = mjx.put_model(model)
+```
+
 ## Keyframes
 
-The free joint's qpos per keyframe (placements of the moving part's frame, world):
+The free joint's qpos per keyframe (placements of the moving part's frame, in world
+coordinates: the free joint's qpos is the body's world pose):
 
 {chr(10).join(_keyframe_lines(assembly, keyframes))}
 
@@ -196,4 +345,4 @@ MIT, as the treemission project.
 """
 
 
-__all__ = ["readme_text"]
+__all__ = ["MUJOCO_NEEDED", "changelog_text", "license_text", "readme_text"]

@@ -1,6 +1,8 @@
 """``scene.xml``: an assembly's model plus floor, lights and cameras, Menagerie style.
 
-The scene is small text around an ``<include file="{assembly.name}.xml"/>``; its numbers
+The scene is small text around an ``<include file="{assembly.name}.xml"/>``
+(``mjx_scene.xml`` the same around ``mjx_{assembly.name}.xml``, with the floor's contact
+pairs and solver settings for MJX); its numbers
 follow from the assembly: the floor plane ``floor`` at the floor's height (none without
 a floor), the cameras (:func:`scene_cameras`), and the view statistics and lights from
 the working volume. :func:`build_model` compiles the scene in memory from exactly the
@@ -20,9 +22,13 @@ import numpy as np
 from ..assembly.record import Assembly, Camera, Placement
 from ..errors import InputError
 from ..units import mm_to_m
-from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MESHDIR, build_spec
+from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_PREFIX, build_spec, model_pieces, spec_xml
 
 SCENE_FILE = "scene.xml"
+MJX_SCENE_FILE = f"{MJX_PREFIX}{SCENE_FILE}"
+MJX_OPTION = 'iterations="4" ls_iterations="8"'
+"""The MJX scene's solver settings (fewer iterations than MuJoCo's defaults of 100 and
+50, as Menagerie's MJX scenes have)."""
 DEFAULT_CAMERA = "overview"
 """Name of the camera a scene gets when its assembly names none."""
 _VIEW_DIRECTION = (0.6, -0.8, 0.55)
@@ -34,11 +40,12 @@ _LIGHTS = (
 )
 
 
-def model_file(assembly: Assembly) -> str:
-    """The model file's name, ``{assembly.name}.xml``."""
-    if f"{assembly.name}.xml" == SCENE_FILE:
-        raise InputError(f"an assembly may not be named {assembly.name!r}: its model file would be the scene file")
-    return f"{assembly.name}.xml"
+def model_file(assembly: Assembly, mjx: bool = False) -> str:
+    """The model file's name, ``{assembly.name}.xml`` (``mjx_{assembly.name}.xml``)."""
+    if f"{assembly.name}.xml" in (SCENE_FILE, MJX_SCENE_FILE) or assembly.name.startswith(MJX_PREFIX):
+        raise InputError(f"an assembly may not be named {assembly.name!r}: its model files would clash with the "
+                         f"scene files")
+    return f"{MJX_PREFIX if mjx else ''}{assembly.name}.xml"
 
 
 def default_keyframes(assembly: Assembly) -> dict[str, Placement]:
@@ -107,8 +114,18 @@ def _camera_xml(camera: Camera) -> str:
             f'fovy="{_fmt([camera.fovy])}"/>')
 
 
-def scene_xml(assembly: Assembly) -> str:
-    """Text of ``scene.xml``: includes ``{assembly.name}.xml``, adds floor, lights and cameras."""
+def _floor_pairs(assembly: Assembly) -> str:
+    """The MJX scene's contact pairs between the floor and the moving part's pieces."""
+    if assembly.floor is None:
+        return ""
+    pairs = "\n".join(f'    <pair name="{FLOOR_GEOM}-{p.name}" geom1="{FLOOR_GEOM}" geom2="{p.name}"/>'
+                      for p in model_pieces(assembly.moving, True).pieces)
+    return f"\n  <contact>\n{pairs}\n  </contact>\n"
+
+
+def scene_xml(assembly: Assembly, mjx: bool = False) -> str:
+    """Text of ``scene.xml`` (``mjx_scene.xml``): includes the model file, adds floor,
+    lights and cameras (and for MJX the floor's contact pairs and solver settings)."""
     centre, extent = _view(assembly)
     lights = "\n".join(
         f'    <light pos="{_fmt(centre - np.asarray(d) * 3.0 * extent)}" dir="{_fmt(d)}" {extra}/>'
@@ -116,13 +133,16 @@ def scene_xml(assembly: Assembly) -> str:
     floor = ""
     if assembly.floor is not None:
         z = float(mm_to_m(assembly.floor.height))
+        bits = ' contype="0" conaffinity="0"' if mjx else ""
         floor = (f'    <geom name="{FLOOR_GEOM}" pos="0 0 {_fmt([z])}" size="0 0 0.05" type="plane" '
-                 f'material="{FLOOR_MATERIAL}"/>\n')
+                 f'material="{FLOOR_MATERIAL}"{bits}/>\n')
     cameras = "\n".join(f"    {_camera_xml(cam)}" for cam in scene_cameras(assembly))
     repeat = _fmt([max(1, round(2.0 / extent))] * 2)
-    return f"""<mujoco model="{assembly.name} scene">
-  <include file="{model_file(assembly)}"/>
-
+    option = f"\n  <option {MJX_OPTION}/>\n" if mjx else ""
+    contact = _floor_pairs(assembly) if mjx else ""
+    return f"""<mujoco model="{MJX_PREFIX if mjx else ''}{assembly.name} scene">
+  <include file="{model_file(assembly, mjx)}"/>
+{option}
   <statistic center="{_fmt(centre)}" extent="{_fmt([extent])}"/>
 
   <visual>
@@ -144,45 +164,48 @@ reflectance="0"/>
 {lights}
 {floor}{cameras}
   </worldbody>
-</mujoco>
+{contact}</mujoco>
 """
 
 
 @dataclass(frozen=True)
 class ModelFiles:
-    """Everything the model folder holds except README and thumbnail: relative path ->
-    bytes (``{assembly.name}.xml``, ``scene.xml``, ``assets/*.stl``)."""
+    """Everything the model folder holds except README, thumbnail, LICENSE and CHANGELOG:
+    relative path -> bytes (``{assembly.name}.xml``, ``scene.xml``, their MJX variants
+    ``mjx_{assembly.name}.xml`` and ``mjx_scene.xml``, ``assets/*.stl``)."""
 
     files: dict[str, bytes]
 
 
-def model_files(assembly: Assembly, keyframes: Mapping[str, Placement]) -> ModelFiles:
-    """Build the spec and render the model XML, the scene XML and the mesh files."""
-    spec = build_spec(assembly, keyframes)
-    files = {
-        model_file(assembly): spec.to_xml().encode("utf-8"),
-        SCENE_FILE: scene_xml(assembly).encode("utf-8"),
-    }
-    for name, data in sorted(spec.assets.items()):
-        files[f"{MESHDIR}/{name}"] = bytes(data)
-    return ModelFiles(files)
+def model_files(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = True) -> ModelFiles:
+    """Build the specs and render the model XMLs, the scene XMLs and the mesh files
+    (without ``mjx``, only the model and scene MuJoCo itself uses)."""
+    files: dict[str, bytes] = {}
+    for variant in (False, True) if mjx else (False,):
+        spec = build_spec(assembly, keyframes, mjx=variant)
+        files[model_file(assembly, variant)] = spec_xml(spec).encode("utf-8")
+        files[MJX_SCENE_FILE if variant else SCENE_FILE] = scene_xml(assembly, variant).encode("utf-8")
+        files.update((path, bytes(data)) for path, data in spec.assets.items())
+    return ModelFiles(dict(sorted(files.items())))
 
 
-def compile_files(files: ModelFiles) -> mujoco.MjModel:
-    """Compile ``scene.xml`` from in-memory files, as loading the folder would."""
-    assets = {path: data for path, data in files.files.items() if path != SCENE_FILE}
-    return mujoco.MjModel.from_xml_string(files.files[SCENE_FILE].decode("utf-8"), assets)
+def compile_files(files: ModelFiles, scene: str = SCENE_FILE) -> mujoco.MjModel:
+    """Compile ``scene`` (``scene.xml`` or ``mjx_scene.xml``) from in-memory files, as
+    loading the folder would."""
+    assets = {path: data for path, data in files.files.items() if path != scene}
+    return mujoco.MjModel.from_xml_string(files.files[scene].decode("utf-8"), assets)
 
 
 def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None) -> mujoco.MjModel:
     """The scene model (``scene.xml``) compiled in memory; equal to loading the folder.
     ``keyframes`` default: :func:`default_keyframes`."""
     keys = default_keyframes(assembly) if keyframes is None else keyframes
-    return compile_files(model_files(assembly, keys))
+    return compile_files(model_files(assembly, keys, mjx=False))
 
 
 __all__ = [
     "DEFAULT_CAMERA",
+    "MJX_SCENE_FILE",
     "SCENE_FILE",
     "ModelFiles",
     "build_model",

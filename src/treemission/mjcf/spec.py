@@ -1,8 +1,15 @@
-"""An assembly as a :class:`mujoco.MjSpec` (what ``{assembly.name}.xml`` holds).
+r"""An assembly as a :class:`mujoco.MjSpec` (what ``{assembly.name}.xml`` holds).
 
-Layout follows the MuJoCo Menagerie: compiler (meshdir ``assets``), default classes
-``visual`` and ``collision``, assets, worldbody, keyframes. SI units: every length is
-converted from the assembly's mm with :mod:`treemission.units`.
+Layout follows the MuJoCo Menagerie: compiler, default classes, assets, worldbody,
+keyframes. SI units: every length is converted from the assembly's mm with
+:mod:`treemission.units`.
+
+Composable: the default classes are nested under one class named as the model
+(``{name}`` > ``{name}_visual``, ``{name}_collision``), so they clash with no other
+model's ``visual`` or ``collision``; mesh files are named ``assets/{mesh}.stl`` with no
+``meshdir`` (MuJoCo resolves an included file's paths from that file's folder, but drops
+its meshdir), so ``{name}.xml`` loads when ``<include>``\ d from any folder and when
+attached through MjSpec; no ``<size nkey>`` is written (it warns on every attach).
 
 Bodies (names other modules rely on):
 
@@ -13,10 +20,16 @@ Bodies (names other modules rely on):
   placed at the assembly's start (so qpos0 is the start).
 
 Every body frame is its part's frame. Each part has one visual geom
-``{part.name}_visual`` (class ``visual``, group 2, no contacts, no mass; the part's
+``{part.name}_visual`` (class ``{name}_visual``, group 2, no contacts, no mass; the part's
 visual mesh, or its collision mesh) and one collision geom per convex piece of its
-decomposition (class ``collision``, group 3), named as the piece: a box geom for an
-axis-aligned box piece, a mesh geom otherwise. Parts that bring no pieces are
+decomposition (class ``{name}_collision``, group 3), named as the piece: a box geom for an
+axis-aligned box piece, a mesh geom otherwise.
+
+The MJX variant (``mjx=True``, ``mjx_{name}.xml``) has the same bodies, keyframes and
+visual geoms; its collision geoms are each part's pieces merged within
+:data:`MJX_TOLERANCE` (:func:`treemission.assembly.decompose.merge_pieces`), they collide
+through no contype/conaffinity bits, and an explicit ``<pair>`` joins each collision geom
+of the moving part to each of every static part (the scene adds the floor's pairs). Parts that bring no pieces are
 decomposed here (:func:`treemission.assembly.decompose.part_pieces`). The floor is not
 part of this file: the scene adds it (:mod:`.scene`).
 
@@ -36,16 +49,34 @@ import mujoco
 import numpy as np
 import trimesh
 
-from ..assembly.decompose import part_pieces
-from ..assembly.record import Assembly, ConvexPiece, MovingPart, Placement, StaticPart
+from ..assembly.decompose import merge_pieces, part_pieces, simplify_pieces
+from ..assembly.record import Assembly, ConvexPiece, Decomposition, MovingPart, Placement, StaticPart
 from ..errors import InputError
 from ..limits import OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
 from ..units import mm_to_m
 from .meshes import stl_bytes
 
 MESHDIR = "assets"
+"""The folder of the mesh files, named in each mesh's file path (no compiler meshdir)."""
 VISUAL_CLASS = "visual"
+"""Suffix of the visual class: ``f"{assembly.name}_{VISUAL_CLASS}"``."""
 COLLISION_CLASS = "collision"
+"""Suffix of the collision class: ``f"{assembly.name}_{COLLISION_CLASS}"``."""
+MJX_PREFIX = "mjx_"
+"""The MJX variant's model file is ``f"{MJX_PREFIX}{assembly.name}.xml"``."""
+MJX_TOLERANCE = 2.0
+"""mm a merged collision piece of the MJX variant may reach outside its part's collision
+mesh (:func:`treemission.assembly.decompose.merge_pieces`)."""
+MJX_FACE_ANGLE = 2.0 * np.pi / 16.0
+"""rad between the face normals the MJX variant's pieces keep
+(:func:`treemission.assembly.decompose.simplify_pieces`): a 64-gon prism becomes the
+16-gon prism around it, within MJX's 20 vertices per face."""
+MJX_FACE_VERTICES = 20
+"""The most vertices a planar face of an MJX piece may have unsimplified (MJX warns above)."""
+CONTACT_SOLREF = (0.004, 1.0)
+"""Collision class solref (time constant s, damping ratio): stiffer than MuJoCo's
+default (0.02, 1), twice the default 2 ms timestep, so a part dropped onto another sinks
+far less into it (the README gives a measured drop)."""
 VISUAL_GROUP = 2
 COLLISION_GROUP = 3
 VISUAL_SUFFIX = "_visual"
@@ -79,15 +110,29 @@ class _Classes:
     collision: mujoco.MjsDefault
 
 
-def _defaults(spec: mujoco.MjSpec) -> _Classes:
-    """Classes ``visual`` (no contacts, no mass, group 2) and ``collision`` (group 3)."""
-    visual = spec.add_default(VISUAL_CLASS, spec.default)
+def class_names(assembly: Assembly) -> tuple[str, str, str]:
+    """The model class and its two children: ``(name, name_visual, name_collision)``."""
+    name = assembly.name
+    return name, f"{name}_{VISUAL_CLASS}", f"{name}_{COLLISION_CLASS}"
+
+
+def _defaults(spec: mujoco.MjSpec, assembly: Assembly, mjx: bool) -> _Classes:
+    """The model class, and under it the visual class (no contacts, no mass, group 2)
+    and the collision class (group 3, margin 0, stiff contacts (solref); no contype/conaffinity
+    bits in the MJX variant, whose contacts are explicit pairs)."""
+    top_name, visual_name, collision_name = class_names(assembly)
+    top = spec.add_default(top_name, spec.default)
+    visual = spec.add_default(visual_name, top)
     visual.geom.contype = 0
     visual.geom.conaffinity = 0
     visual.geom.group = VISUAL_GROUP
     visual.geom.density = 0.0
-    collision = spec.add_default(COLLISION_CLASS, spec.default)
+    collision = spec.add_default(collision_name, top)
     collision.geom.group = COLLISION_GROUP
+    collision.geom.solref = CONTACT_SOLREF
+    if mjx:
+        collision.geom.contype = 0
+        collision.geom.conaffinity = 0
     collision.geom.margin = 0.0
     collision.geom.gap = 0.0
     collision.geom.density = 0.0
@@ -112,7 +157,7 @@ def _mesh_geom(spec: mujoco.MjSpec, body: mujoco.MjsBody, cls: mujoco.MjsDefault
     """
     ref = _reference_point(mesh_mm)
     local = trimesh.Trimesh(vertices=mesh_mm.vertices - ref, faces=mesh_mm.faces, process=False)
-    file = f"{name}.stl"
+    file = f"{MESHDIR}/{name}.stl"
     mesh = spec.add_mesh(name=name, file=file)
     if not mesh_mm.is_watertight:
         mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
@@ -152,13 +197,25 @@ def placement_qpos(placement: Placement) -> np.ndarray:
     return np.concatenate([pos, quat])
 
 
-def _add_static(spec: mujoco.MjSpec, part: StaticPart, classes: _Classes) -> None:
+def model_pieces(part: StaticPart | MovingPart, mjx: bool = False) -> Decomposition:
+    """The collision pieces a model gives ``part``: its own pieces (or CoACD's); for the
+    MJX variant merged within :data:`MJX_TOLERANCE`, and those with a face of more than
+    :data:`MJX_FACE_VERTICES` vertices simplified to face normals :data:`MJX_FACE_ANGLE`
+    apart (the error adds up both)."""
+    pieces = part_pieces(part)
+    if not mjx:
+        return pieces
+    merged = merge_pieces(part.collision, pieces, MJX_TOLERANCE, f"{MJX_PREFIX}{part.name}")
+    return simplify_pieces(merged, MJX_FACE_ANGLE, MJX_FACE_VERTICES)
+
+
+def _add_static(spec: mujoco.MjSpec, part: StaticPart, classes: _Classes, mjx: bool) -> None:
     pos, quat = _placement_pos_quat(part.placement)
     body = spec.worldbody.add_body(name=part.name, pos=pos, quat=quat)
-    _part_geoms(spec, body, part, part_pieces(part).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
 
 
-def _add_moving(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes) -> None:
+def _add_moving(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes, mjx: bool) -> None:
     """The moving body with its free joint and explicit inertia, placed at the start."""
     part = assembly.moving
     pos, quat = _placement_pos_quat(assembly.start)
@@ -169,16 +226,25 @@ def _add_moving(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes) -> N
     body.iquat = np.asarray(part.mass.frame, dtype=np.float64) / np.linalg.norm(part.mass.frame)
     body.inertia = np.asarray(part.mass.inertia, dtype=np.float64)
     body.add_freejoint(name=free_joint_name(assembly))
-    _part_geoms(spec, body, part, part_pieces(part).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
 
 
-def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement]) -> None:
+def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly) -> None:
+    """One explicit contact pair per (moving piece, static piece) of the MJX variant."""
+    moving = [p.name for p in model_pieces(assembly.moving, True).pieces]
+    for static in assembly.static:
+        for other in model_pieces(static, True).pieces:
+            for mine in moving:
+                spec.add_pair(name=f"{mine}-{other.name}", geomname1=mine, geomname2=other.name)
+
+
+def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool) -> None:
     """Every name the model will hold is a valid, unique MJCF/file name."""
     parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
     bodies = [assembly.name, *(p.name for p in parts)]
     geoms: list[str] = []
     for part in parts:
-        geoms += [f"{part.name}{VISUAL_SUFFIX}", *(piece.name for piece in part_pieces(part).pieces)]
+        geoms += [f"{part.name}{VISUAL_SUFFIX}", *(piece.name for piece in model_pieces(part, mjx).pieces)]
     for name in (*bodies, *geoms, *keyframes):
         if not NAME.fullmatch(name):
             raise InputError(f"{name!r} cannot name a part, piece or keyframe of a MuJoCo model: use letters, digits, "
@@ -200,28 +266,40 @@ def _add_keyframes(spec: mujoco.MjSpec, keyframes: Iterable[tuple[str, Placement
         spec.add_key(name=name, qpos=placement_qpos(placement))
 
 
-def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement]) -> mujoco.MjSpec:
-    """The assembly's model (``{assembly.name}.xml``) as an MjSpec, mesh bytes in
-    ``spec.assets``, with one keyframe per entry of ``keyframes`` (placements of the
-    moving part, in order). Raises :class:`InputError` for names MuJoCo or a file system
-    cannot take."""
-    _check_names(assembly, keyframes)
+def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = False) -> mujoco.MjSpec:
+    """The assembly's model (``{assembly.name}.xml``, or with ``mjx`` the MJX variant
+    ``mjx_{assembly.name}.xml``) as an MjSpec, mesh bytes in ``spec.assets`` keyed by
+    their file paths (``assets/{mesh}.stl``), with one keyframe per entry of
+    ``keyframes`` (placements of the moving part, in order). Raises :class:`InputError`
+    for names MuJoCo or a file system cannot take."""
+    _check_names(assembly, keyframes, mjx)
     spec = mujoco.MjSpec()
-    spec.modelname = assembly.name
+    spec.modelname = f"{MJX_PREFIX}{assembly.name}" if mjx else assembly.name
     spec.compiler.degree = False
-    spec.compiler.meshdir = MESHDIR
     spec.compiler.autolimits = True
     spec.visual.global_.offwidth = OFFSCREEN_WIDTH
     spec.visual.global_.offheight = OFFSCREEN_HEIGHT
-    classes = _defaults(spec)
+    classes = _defaults(spec, assembly, mjx)
     parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
     for part in parts:
         spec.add_material(name=part.name, rgba=part.rgba, specular=0.5, shininess=0.6)
     for static in assembly.static:
-        _add_static(spec, static, classes)
-    _add_moving(spec, assembly, classes)
+        _add_static(spec, static, classes, mjx)
+    _add_moving(spec, assembly, classes, mjx)
+    if mjx:
+        _add_pairs(spec, assembly)
     _add_keyframes(spec, keyframes.items())
     return spec
+
+
+_SIZE_NKEY = re.compile(r"  <size nkey=\"\d+\"/>\n\n")
+
+
+def spec_xml(spec: mujoco.MjSpec) -> str:
+    """``spec.to_xml()`` without the ``<size nkey>`` element MjSpec writes for keyframes
+    (MuJoCo counts the keyframes itself; the element warns when the model is attached)."""
+    text: str = spec.to_xml()
+    return _SIZE_NKEY.sub("", text, count=1)
 
 
 __all__ = [
@@ -230,9 +308,14 @@ __all__ = [
     "FLOOR_GEOM",
     "FLOOR_MATERIAL",
     "MESHDIR",
+    "MJX_PREFIX",
+    "MJX_TOLERANCE",
     "VISUAL_CLASS",
     "VISUAL_GROUP",
     "build_spec",
+    "class_names",
     "free_joint_name",
+    "model_pieces",
     "placement_qpos",
+    "spec_xml",
 ]

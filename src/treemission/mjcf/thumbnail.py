@@ -11,10 +11,17 @@ from ..errors import ModelError, RenderBackendError
 from ..outputs import atomic_file
 
 THUMBNAIL_FILE = "thumbnail.png"
+"""What exports before the thumbnail was named after the model called it (an export
+replaces it)."""
 THUMBNAIL_SIZE = (640, 480)
 """Width and height in pixels."""
 THUMBNAIL_KEY = "start"
 """The keyframe the thumbnail shows, when the model has it (else qpos0, which is the start too)."""
+
+
+def thumbnail_file(model_name: str) -> str:
+    """The thumbnail's file name, named after the model as Menagerie's: ``{model_name}.png``."""
+    return f"{model_name}.png"
 
 
 def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str, keyframe: str = THUMBNAIL_KEY) -> Path:
@@ -47,4 +54,4 @@ def render_thumbnail(model: mujoco.MjModel, target: Path, camera: str, keyframe:
     return Path(target)
 
 
-__all__ = ["THUMBNAIL_FILE", "THUMBNAIL_KEY", "THUMBNAIL_SIZE", "render_thumbnail"]
+__all__ = ["THUMBNAIL_FILE", "THUMBNAIL_KEY", "THUMBNAIL_SIZE", "render_thumbnail", "thumbnail_file"]

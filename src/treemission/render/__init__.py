@@ -6,7 +6,8 @@ imports mujoco) is imported.
 
 from __future__ import annotations
 
+from .closeup import Tightest
 from .settings import RenderResult, RenderSettings
-from .video import render_video, still_path
+from .video import closeup_path, render_video, still_path
 
-__all__ = ["RenderResult", "RenderSettings", "render_video", "still_path"]
+__all__ = ["RenderResult", "RenderSettings", "Tightest", "closeup_path", "render_video", "still_path"]

@@ -23,17 +23,22 @@ Frame = NDArray[np.uint8]
 
 
 @contextmanager
-def mp4_writer(target: Path, fps: int, crf: int) -> Iterator[Callable[[Frame], None]]:
+def mp4_writer(target: Path, fps: int, crf: int, keyint: int = 250,
+               preset: str = "medium") -> Iterator[Callable[[Frame], None]]:
     """Context giving a function that appends one frame; on a clean exit the video is
     renamed to ``target``, on an exception the temporary file is removed.
 
-    H.264 (libx264), yuv420p, constant rate factor ``crf``; frame sizes must be even.
+    H.264 (libx264), yuv420p, constant rate factor ``crf``, libx264 ``preset``; frame
+    sizes must be even. ``keyint``: most frames between keyframes (pass at least the
+    video's length for a single one: a keyframe inside a held picture re-codes it and
+    shows as a jump in its noise). Browsers play it (``+faststart``: the index first).
     """
     with atomic_file(Path(target), suffix=".mp4") as tmp:  # an MP4 whatever the name says
         writer = imageio.get_writer(
             tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", quality=None,
             pixelformat="yuv420p", macro_block_size=2, ffmpeg_log_level="error",
-            output_params=["-crf", str(crf), "-movflags", "+faststart"],
+            output_params=["-crf", str(crf), "-preset", preset, "-g", str(max(int(keyint), 1)),
+                           "-movflags", "+faststart"],
         )
         try:
             yield writer.append_data

@@ -107,3 +107,29 @@ def add_polyline(
         mujoco.mjv_connector(geom, line, float(width_px), a, b)
         scene.ngeom += 1
     return len(ends)
+
+
+def add_gap_marks(scene: mujoco.MjvScene, a_m: ArrayLike, b_m: ArrayLike, radius_m: float,
+                  rgba: ArrayLike = (1.0, 0.9, 0.1, 1.0), width_px: float = 3.0) -> int:
+    """Mark the nearest points ``a_m`` and ``b_m`` (3,) metres of a gap with two spheres
+    of ``radius_m`` and a line between them; returns the number of geoms added (as many
+    as the scene has room for, up to 3). Call after ``update_scene``."""
+    colour = np.asarray(rgba, dtype=np.float32)
+    a, b = np.asarray(a_m, dtype=np.float64), np.asarray(b_m, dtype=np.float64)
+    added = 0
+    for centre in (a, b):
+        if scene.ngeom >= scene.maxgeom:
+            return added
+        geom = scene.geoms[scene.ngeom]
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_SPHERE, np.full(3, radius_m), centre,
+                            np.eye(3).ravel(), colour)
+        scene.ngeom += 1
+        added += 1
+    if scene.ngeom < scene.maxgeom and np.any(a != b):
+        geom = scene.geoms[scene.ngeom]
+        line = mujoco.mjtGeom.mjGEOM_LINE
+        mujoco.mjv_initGeom(geom, line, np.zeros(3), np.zeros(3), np.eye(3).ravel(), colour)
+        mujoco.mjv_connector(geom, line, float(width_px), a, b)
+        scene.ngeom += 1
+        added += 1
+    return added

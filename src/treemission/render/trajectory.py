@@ -48,17 +48,35 @@ def constant_speed_states(space: MotionSpace, states: Array, step_mm: float, rea
     q = np.atleast_2d(np.asarray(states, dtype=np.float64))
     if q.shape[0] < 2:
         return q[:1].copy()
-    lengths = segment_lengths(space, q, reach_mm)
-    total = float(lengths.sum())
+    total = sweep_length(space, q, reach_mm)
     if total <= 0.0:
         return q[:1].copy()
     count = math.ceil(total / step_mm)
-    travel = np.linspace(0.0, total, count + 1)
+    return states_at_sweep(space, q, np.linspace(0.0, total, count + 1), reach_mm)
+
+
+def sweep_length(space: MotionSpace, states: Array, reach_mm: float) -> float:
+    """Point travel (mm) of the whole waypoint path (k, dim): the sum of
+    :func:`treemission.space.segment_lengths` with weight ``reach_mm``; 0 for one state."""
+    q = np.atleast_2d(np.asarray(states, dtype=np.float64))
+    return float(segment_lengths(space, q, reach_mm).sum()) if q.shape[0] > 1 else 0.0
+
+
+def states_at_sweep(space: MotionSpace, states: Array, sweep_mm: Array, reach_mm: float) -> Array:
+    """States (m, dim) at the point travels ``sweep_mm`` (m,) from the start of the
+    waypoint path ``states`` (k, dim), measured as in :func:`sweep_length` and clipped to
+    the path; the path's last state for the travel at its end."""
+    q = np.atleast_2d(np.asarray(states, dtype=np.float64))
+    travel = np.asarray(sweep_mm, dtype=np.float64).reshape(-1)
+    if q.shape[0] < 2:
+        return np.repeat(q[:1], travel.shape[0], axis=0)
+    lengths = segment_lengths(space, q, reach_mm)
     ends = np.concatenate([[0.0], np.cumsum(lengths)])
+    travel = np.clip(travel, 0.0, ends[-1])
     seg = np.clip(np.searchsorted(ends, travel, side="right") - 1, 0, len(lengths) - 1)
     frac = np.clip((travel - ends[seg]) / np.where(lengths[seg] > 0, lengths[seg], 1.0), 0, 1)
-    frac[-1] = 1.0
-    out = np.empty((count + 1, q.shape[1]))
+    frac[travel >= ends[-1]] = 1.0
+    out = np.empty((travel.shape[0], q.shape[1]))
     for i in np.unique(seg):
         mask = seg == i
         out[mask] = space.interpolate(q[i], q[i + 1], frac[mask])

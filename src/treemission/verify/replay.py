@@ -56,7 +56,8 @@ PER_FRAME_NOTE = (
     "smallest signed distance (negative: penetration depth) between a collision geom of the moving body "
     "and any other collision geom, searched up to clearance_cutoff_mm: where clearance_capped is true "
     "nothing is nearer than the cutoff, the clearance is at least the cutoff and is recorded as the "
-    "cutoff, and nearest_pair is null; otherwise nearest_pair indexes nearest_pairs (moving geom, other geom)"
+    "cutoff, and nearest_pair is null; otherwise nearest_pair indexes nearest_pairs (moving geom, other geom) "
+    "and nearest_pair_parts (the parts those geoms belong to: moving part, static part or floor)"
 )
 
 
@@ -124,7 +125,9 @@ class VerificationReport:
     Per frame (arrays of length ``frames``): ``clearance_profile`` (mm, negative where the
     part penetrates; the cutoff where :attr:`clearance_capped`), ``travel`` (mm) and
     ``turn`` (rad), the cumulative arc length, and ``nearest`` (index into
-    ``nearest_pairs``, the (moving geom, other geom) names; -1 where capped).
+    ``nearest_pairs``, the (moving geom, other geom) names; -1 where capped);
+    ``nearest_parts[k]`` names the parts of ``nearest_pairs[k]`` (the bodies the two geoms
+    belong to; a geom of the world body, such as the floor, by its own name).
     ``decomposition_error`` (mm): how far MuJoCo's collision pieces may lie from the
     planning meshes (0 when exact). Poses are in ``pose_layout`` of ``space``.
     """
@@ -149,6 +152,7 @@ class VerificationReport:
     nearest: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64), repr=False,
                                        compare=False)
     nearest_pairs: tuple[tuple[str, str], ...] = field(default=(), repr=False, compare=False)
+    nearest_parts: tuple[tuple[str, str], ...] = field(default=(), repr=False, compare=False)
 
     @property
     def clearance_capped(self) -> NDArray[np.bool_]:
@@ -156,6 +160,13 @@ class VerificationReport:
         least ``settings.clearance_cutoff`` and is recorded as the cutoff)."""
         capped: NDArray[np.bool_] = self.nearest < 0
         return capped
+
+    @property
+    def min_clearance_parts(self) -> tuple[str, str] | None:
+        """The parts (moving, other) of :attr:`min_clearance_geoms`; None where capped."""
+        if not self.nearest.size or self.nearest[self.min_clearance_frame] < 0 or not self.nearest_parts:
+            return None
+        return self.nearest_parts[int(self.nearest[self.min_clearance_frame])]
 
     @property
     def within_decomposition_error(self) -> bool:
@@ -287,10 +298,12 @@ class VerificationReport:
             "min_clearance_capped": min_capped,
             "min_clearance_frame": self.min_clearance_frame,
             "min_clearance_geoms": None if self.min_clearance_geoms is None else list(self.min_clearance_geoms),
+            "min_clearance_parts": None if self.min_clearance_parts is None else list(self.min_clearance_parts),
             "capped_frames": int(np.count_nonzero(capped)),
             "elapsed_s": self.elapsed,
             "frames_per_second": self.frames_per_second,
             "nearest_pairs": [list(p) for p in self.nearest_pairs],
+            "nearest_pair_parts": [list(p) for p in self.nearest_parts],
             "per_frame": {
                 "note": PER_FRAME_NOTE,
                 "travel_mm": [round(float(v), 6) for v in self.travel],
@@ -491,6 +504,7 @@ def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[
     table: dict[tuple[int, int], int] = {}
     nearest = np.array([-1 if p is None else table.setdefault(p, len(table)) for p in closest], dtype=np.int64)
     names = tuple((model.geom(a).name, model.geom(b).name) for a, b in table)
+    parts = tuple((geom_part(model, a), geom_part(model, b)) for a, b in table)
     k = int(np.argmin(profile))
     for array in (profile, travel, turn, nearest):
         array.setflags(write=False)
@@ -500,8 +514,17 @@ def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[
         min_clearance_geoms=None if nearest[k] < 0 else names[nearest[k]], settings=settings, elapsed=elapsed,
         clearance_profile=profile, decomposition_error=error, space=space.name,
         pose_layout=tuple(space.pose_layout), moving_body=moving.name, travel=travel, turn=turn,
-        nearest=nearest, nearest_pairs=names)
+        nearest=nearest, nearest_pairs=names, nearest_parts=parts)
+
+
+def geom_part(model: mujoco.MjModel, geom: int) -> str:
+    """The part geom ``geom`` belongs to: its body's name (every part is one body), or the
+    geom's own name for a geom of the world body (the floor)."""
+    body = int(model.geom_bodyid[geom])
+    name: str = model.geom(geom).name if body == 0 else model.body(body).name
+    return name
 
 
 __all__ = ["REPORT_FORMAT", "Penetration", "ReplaySettings", "VerificationReport", "check_budget",
-           "decomposition_text", "path_identity", "replay_frames", "verify_path", "verify_states", "write_report"]
+           "decomposition_text", "geom_part", "path_identity", "replay_frames", "verify_path", "verify_states",
+           "write_report"]

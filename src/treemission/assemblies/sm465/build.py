@@ -41,7 +41,7 @@ from ...units import m_to_mm
 from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
 from .geometry.spec import CaseSpec
 from .inertia import shaft_inertia
-from .prisms import shaft_collision_prisms
+from .prisms import case_collision_pieces, shaft_collision_prisms
 
 START_LIFT = 10.0
 """mm the default start lifts the mainshaft above its assembled pose in +z."""
@@ -69,6 +69,18 @@ DERIVED_START_REASON = (
     "radii; the shift parts that plane by {shift:g} mm, and a lift of half the play leaves {lift:g} mm both "
     "to the meshing gears and to the top of the bearing hole"
 )
+
+MODEL_NOTE = (
+    "The case's collision pieces are its planning mesh cut exactly into convex pieces: boxes for the base "
+    "plate and the side walls around their PTO windows, and each end wall cut into vertical strips at the "
+    "y of the bearing-hole polygons' vertices, three prisms per strip (below, between and above the holes) "
+    "and a box on each side. The shafts' pieces are the planning mesh's prisms, one per part. In the "
+    "assembled pose (the `start` keyframe before its lift) the cylinder model's meshing gears touch the "
+    "countershaft at distance 0: their tip radii add up to the 115 mm between the axes, and at x = 6 mm the "
+    "mainshaft's 2nd gear and the countershaft's 3rd counter gear have flush end faces (one plane, "
+    "overlapping radii), so MuJoCo reports contacts there; the `start` keyframe is clear of both."
+)
+"""What the model's README says about its bodies and pieces (the assembly's ``model`` note)."""
 
 GOAL_CLEARANCE = 22.5
 """mm between the top of the case (walls, or lid) and the lower end face of the upright
@@ -149,7 +161,8 @@ def _prisms(shaft_name: str, tr: Transmission) -> Decomposition:
 
 
 def _case_part(tr: Transmission) -> StaticPart:
-    pieces = tuple(ConvexPiece(f"case_{p.name}", p.mesh, p.is_box) for p in tr.case_pieces)
+    pieces = tuple(ConvexPiece(f"case_{p.name}", p.mesh, p.is_box)
+                   for p in case_collision_pieces(tr.spec.case, tr.spec.tessellation))
     regions = tuple(Region(PLATE_LABELS[key], lo, hi) for key, (lo, hi) in plate_boxes(tr.spec.case).items())
     return StaticPart("case", tr.case, visual=tr.case, pieces=Decomposition(pieces, exact=True), regions=regions,
                       rgba=_RGBA["case"])
@@ -215,7 +228,7 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
         volume=volume,
         floor=Floor(s.case.bottom),
         cameras=CAMERAS,
-        notes=(("start", reason),),
+        notes=(("start", reason), ("model", MODEL_NOTE)),
         description="SM-465 four-speed manual transmission: take the mainshaft out past the countershaft",
         step_size=step,
     )
