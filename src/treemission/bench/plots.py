@@ -203,7 +203,7 @@ def plot_success_vs_budget(rows: Sequence[BenchRow], budget: float, target: Path
     ax.set_xlabel("planning time t (ms, log scale)")
     ax.set_ylabel("fraction of runs solved within t")
     ax.grid(which="major", alpha=0.3)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="lower right", fontsize=8)
     ax.set_title(f"{title}: runs solved within t{_pooled(rows)}")
     return _save(fig, target)
 

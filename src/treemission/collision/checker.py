@@ -35,7 +35,7 @@ from ..errors import InputError
 from ..space import MotionSpace, sweep_bound
 from .containment import NestingTest, Solid
 from .cylinders import CylinderStack, enclosing_stack
-from .separation import MAY, SURE, PieceSet
+from .separation import MAY, SURE, PieceSet, hull_of
 from .world import FLOOR, obstacle_meshes, placed
 
 Array = np.ndarray
@@ -134,7 +134,7 @@ class _Probe:
         tests = {name: NestingTest(solid, ob) for name, ob in solids.items()}
         self.nesting = {name: t for name, t in tests.items() if t.possible}
         self.margin = margin
-        self.hull = np.asarray(mesh.convex_hull.vertices, dtype=np.float64)
+        self.hull = hull_of(np.asarray(mesh.vertices))[0]
         """Vertices (k, 3) of the mesh's convex hull, part frame: its lowest point."""
 
     def lowest(self, rotation: Array, z: float) -> float:

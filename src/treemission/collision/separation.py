@@ -33,21 +33,40 @@ SLACK = 1e-6
 """mm by which every test errs towards "may touch"."""
 
 
-def face_planes(mesh: trimesh.Trimesh) -> Array:
-    """The distinct face planes (m, 4) of a closed convex mesh: unit outward normal
-    (nx, ny, nz) and offset d, the piece lying where n . x <= d."""
-    hull = mesh.convex_hull
-    normals = np.asarray(hull.face_normals, dtype=np.float64)
-    offsets = np.einsum("ij,ij->i", normals, np.asarray(hull.triangles_center, dtype=np.float64))
-    planes = np.column_stack([normals, offsets])
-    # Coplanar triangles give one plane; keep the largest offset of near-equal ones.
-    key = np.round(planes / np.array([1e-9, 1e-9, 1e-9, 1e-6]))
+def hull_of(points: Array) -> tuple[Array, Array]:
+    """The convex hull of points (n, 3): the distinct points (k, 3) and the hull's
+    distinct face planes (m, 4), unit outward normal (nx, ny, nz) and offset d, the hull
+    lying where n . x <= d (every offset the largest over the points, so no point lies
+    outside any plane, even where qhull had to joggle the input). Raises ValueError
+    for points that span no solid."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts = np.unique(np.asarray(points, dtype=np.float64), axis=0)
+    hull = None
+    for options in ("Qt", "Qt Qs", "QJ"):  # a flat first simplex: search all points; then joggle
+        try:
+            hull = ConvexHull(pts, qhull_options=options)
+            break
+        except QhullError:
+            continue
+    if hull is None:
+        raise ValueError(f"no convex hull of these {len(pts)} points: they span less than a solid")
+    # Every input point stands for the hull: the kernels' supports and spheres need
+    # every extreme point, and offsets taken over all of them keep each point inside.
+    vertices = pts
+    normals = np.asarray(hull.equations[:, :3], dtype=np.float64)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    # Coplanar facets give one plane.
+    key = np.round(np.column_stack([normals, -hull.equations[:, 3]]) / np.array([1e-9, 1e-9, 1e-9, 1e-6]))
     _, first = np.unique(key, axis=0, return_index=True)
-    unique: Array = planes[np.sort(first)]
-    # Offsets from the hull's own vertices, so the piece lies inside every plane.
-    verts = np.asarray(hull.vertices, dtype=np.float64)
-    unique[:, 3] = (verts @ unique[:, :3].T).max(axis=0)
-    return unique
+    normals = normals[np.sort(first)]
+    planes: Array = np.column_stack([normals, (vertices @ normals.T).max(axis=0)])
+    return vertices, planes
+
+
+def face_planes(mesh: trimesh.Trimesh) -> Array:
+    """The distinct face planes (m, 4) of a convex mesh's hull (see :func:`hull_of`)."""
+    return hull_of(np.asarray(mesh.vertices))[1]
 
 
 class PieceSet:
@@ -65,8 +84,7 @@ class PieceSet:
         plane_start, vertex_start = [0], [0]
         for index, name in enumerate(self.names):
             for mesh in pieces[name]:
-                v = np.asarray(mesh.convex_hull.vertices, dtype=np.float64)
-                pl = face_planes(mesh)
+                v, pl = hull_of(np.asarray(mesh.vertices))
                 planes.append(pl)
                 verts.append(v)
                 plane_start.append(plane_start[-1] + len(pl))
@@ -347,4 +365,4 @@ def _classify_many(positions: Array, axes: Array, z0: Array, z1: Array, rad: Arr
     return count
 
 
-__all__ = ["APART", "MAY", "SLACK", "SURE", "PieceSet", "face_planes"]
+__all__ = ["APART", "MAY", "SLACK", "SURE", "PieceSet", "face_planes", "hull_of"]
