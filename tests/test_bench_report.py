@@ -215,11 +215,11 @@ def test_table_without_verification_says_so() -> None:
 
 
 def sweep_rows() -> list[BenchRow]:
-    """bearing_radius 22..30 (given out of order), 4 seeds: treemission solves all up to
+    """bearing_radius 22..30 (in the order given, which the report keeps), 4 seeds: treemission solves all up to
     24, half at 26, none from 28; the peer solves all at every value but 30, where one
     run is solved; a third planner solves nothing at 24 but everything again at 26."""
     out = []
-    for value in ("30", "22", "26", "24", "28"):
+    for value in ("22", "24", "26", "28", "30"):
         v = float(value)
         for seed in range(1, 5):
             kw = {"sweep_name": "bearing_radius", "sweep_value": value}
@@ -255,6 +255,15 @@ def test_sweep_summary_and_table() -> None:
     assert "at bearing_radius 22; first value with an unsolved run: 24 (0/4 solved)" in odd
     assert "every run is solved again at 26, 28, 30" in odd
     assert "stops being solvable at 24" in odd and "some runs are solved again at 26, 28, 30" in odd
+
+
+def test_a_descending_sweep_reads_from_its_first_value() -> None:
+    """A sweep given from easy to hard (bearing radius 40 down to 22) keeps that order."""
+    rows = [r for r in sweep_rows() if r.planner == "treemission"][::-1]
+    s = summarize(rows, budget=30.0)
+    assert s["sweep"]["values"] == ["30", "28", "26", "24", "22"]
+    [ours] = [ln for ln in sweep_table(s).splitlines() if ln.startswith("treemission:")]
+    assert "no run solved" in ours or "first value with an unsolved run: 30" in ours
 
 
 def test_sweep_sentences_at_the_extremes() -> None:

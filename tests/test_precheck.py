@@ -151,3 +151,20 @@ def test_planned_paths_are_identical_with_and_without_the_precheck(sm465, sm465_
         a = plan_removal(sm465, sm465_space, seed, source, PlanSettings(), checker=fast.fresh()).path
         b = plan_removal(sm465, sm465_space, seed, source, PlanSettings(), checker=plain.fresh()).path
         assert np.array_equal(a.smoothed, b.smoothed) and np.array_equal(a.raw, b.raw)
+
+
+@pytest.mark.parametrize("radius", ["34", "22"])
+def test_every_bearing_variant_gets_the_precheck(radius: str):
+    """Variants whose strip pieces are slivers (34 mm) still get their hulls."""
+    from treemission.assemblies import builtin
+    from treemission.space import space_for
+
+    assembly = builtin("sm465", {"bearing_radius": radius})
+    checker = AssemblyChecker(assembly, space_for(assembly))
+    assert checker._pieces is not None and checker._pieces.piece_count > 100
+    # Every piece's vertices lie inside its own planes.
+    p = checker._pieces
+    for j in range(p.piece_count):
+        planes = p.planes[p.plane_start[j]:p.plane_start[j + 1]]
+        verts = p.vertices[p.vertex_start[j]:p.vertex_start[j + 1]]
+        assert np.all(verts @ planes[:, :3].T <= planes[:, 3] + 1e-9)

@@ -116,13 +116,10 @@ def planner_order(rows: Sequence[BenchRow]) -> list[str]:
 
 
 def sweep_values(rows: Sequence[BenchRow]) -> list[str]:
-    """The sweep values of ``rows``: in numeric order when all are numbers, else in order
-    of first appearance; ``[""]`` when there is no sweep."""
-    values = list(dict.fromkeys(r.sweep_value for r in rows))
-    try:
-        return sorted(values, key=float)
-    except ValueError:
-        return values
+    """The sweep values of ``rows`` in the order they were run (the order the sweep
+    gave them, usually from easy to hard, which is how "stops being solvable" reads);
+    ``[""]`` when there is no sweep."""
+    return list(dict.fromkeys(r.sweep_value for r in rows))
 
 
 def _sweep_name(rows: Sequence[BenchRow]) -> str:
