@@ -263,7 +263,8 @@ def test_a_descending_sweep_reads_from_its_first_value() -> None:
     s = summarize(rows, budget=30.0)
     assert s["sweep"]["values"] == ["30", "28", "26", "24", "22"]
     [ours] = [ln for ln in sweep_table(s).splitlines() if ln.startswith("treemission:")]
-    assert "no run solved" in ours or "first value with an unsolved run: 30" in ours
+    assert "not every run solved within 30 s even at bearing_radius 30 (0/4)" in ours
+    assert "every run is solved again at 24, 22" in ours and "some runs are solved again at 26, 24, 22" in ours
 
 
 def test_sweep_sentences_at_the_extremes() -> None:

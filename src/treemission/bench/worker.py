@@ -134,14 +134,13 @@ def _run_treemission(world: World, job: BenchJob) -> BenchRow:
         return BenchRow(label, job.seed, False, spent, pose_checks=c.poses, motion_checks=c.segments,
                         fcl_queries=c.fcl, error="budget" if spent >= job.budget else "iterations")
     s = outcome.path.stats
-    search = outcome.search
     smoothed = space.from_poses(outcome.path.smoothed)
     row = BenchRow(
         label, job.seed, True, s["plan_seconds"], s["smooth_seconds"],
         pose_checks=s["plan_collision_checks"], motion_checks=s["plan_motion_checks"],
         fcl_queries=s["plan_fcl_queries"], start_tree_nodes=s["start_tree_nodes"],
         goal_tree_nodes=s["goal_tree_nodes"],
-        **path_figures(space, search.path if search.path is not None else smoothed, smoothed))
+        **path_figures(space, space.from_poses(outcome.path.raw), smoothed))
     if job.verify:
         verdict, clearance, seconds = world.verify(space, smoothed, job.seed)
         row = replace(row, verdict=verdict, min_clearance_mm=clearance, verify_seconds=seconds)

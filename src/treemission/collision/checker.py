@@ -35,7 +35,7 @@ from ..errors import InputError
 from ..space import MotionSpace, sweep_bound
 from .containment import NestingTest, Solid
 from .cylinders import CylinderStack, enclosing_stack
-from .separation import MAY, SURE, PieceSet, hull_of
+from .separation import MAY, SURE, PieceSet, hull_vertices
 from .world import FLOOR, obstacle_meshes, placed
 
 Array = np.ndarray
@@ -134,7 +134,7 @@ class _Probe:
         tests = {name: NestingTest(solid, ob) for name, ob in solids.items()}
         self.nesting = {name: t for name, t in tests.items() if t.possible}
         self.margin = margin
-        self.hull = hull_of(np.asarray(mesh.vertices))[0]
+        self.hull = hull_vertices(np.asarray(mesh.vertices))
         """Vertices (k, 3) of the mesh's convex hull, part frame: its lowest point."""
 
     def lowest(self, rotation: Array, z: float) -> float:
@@ -337,7 +337,10 @@ class AssemblyChecker:
     def sample_count(self, a: Array, b: Array) -> int:
         """Coarse samples on the motion a -> b: no point of the part moves more than the
         resolution between two of them."""
-        sweep = sweep_bound(self.space, a, b)
+        return self._coarse_samples(sweep_bound(self.space, a, b))
+
+    def _coarse_samples(self, sweep: float) -> int:
+        """Coarse samples on a motion whose points move at most ``sweep`` mm."""
         return max(self.settings.min_samples, math.ceil(sweep / self.settings.resolution))
 
     def is_motion_valid(self, a: Array, b: Array) -> bool:
@@ -352,7 +355,7 @@ class AssemblyChecker:
         c.segments += 1
         space = self.space
         sweep = sweep_bound(space, a, b)
-        n = max(self.settings.min_samples, math.ceil(sweep / self.settings.resolution))
+        n = self._coarse_samples(sweep)
         states = space.interpolate(a, b, np.arange(n + 1) / n)
         c.poses += n + 1
         near = np.zeros(n + 1, dtype=bool)  # the coarse copy touches at this sample

@@ -33,40 +33,45 @@ SLACK = 1e-6
 """mm by which every test errs towards "may touch"."""
 
 
+def _qhull(points: Array) -> tuple[Array, object]:
+    """The distinct points (k, 3) and qhull's hull of them: a flat first simplex is
+    searched past ("Qs"), then the input joggled ("QJ"). Raises ValueError for points
+    that span no solid."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts = np.unique(np.asarray(points, dtype=np.float64), axis=0)
+    for options in ("Qt", "Qt Qs", "QJ"):
+        try:
+            return pts, ConvexHull(pts, qhull_options=options)
+        except QhullError:
+            continue
+    raise ValueError(f"no convex hull of these {len(pts)} points: they span less than a solid")
+
+
+def hull_vertices(points: Array) -> Array:
+    """The vertices (k, 3) of the convex hull of points (n, 3)."""
+    pts, hull = _qhull(points)
+    vertices: Array = pts[hull.vertices]  # type: ignore[attr-defined]
+    return vertices
+
+
 def hull_of(points: Array) -> tuple[Array, Array]:
     """The convex hull of points (n, 3): the distinct points (k, 3) and the hull's
     distinct face planes (m, 4), unit outward normal (nx, ny, nz) and offset d, the hull
     lying where n . x <= d (every offset the largest over the points, so no point lies
     outside any plane, even where qhull had to joggle the input). Raises ValueError
     for points that span no solid."""
-    from scipy.spatial import ConvexHull, QhullError
-
-    pts = np.unique(np.asarray(points, dtype=np.float64), axis=0)
-    hull = None
-    for options in ("Qt", "Qt Qs", "QJ"):  # a flat first simplex: search all points; then joggle
-        try:
-            hull = ConvexHull(pts, qhull_options=options)
-            break
-        except QhullError:
-            continue
-    if hull is None:
-        raise ValueError(f"no convex hull of these {len(pts)} points: they span less than a solid")
     # Every input point stands for the hull: the kernels' supports and spheres need
     # every extreme point, and offsets taken over all of them keep each point inside.
-    vertices = pts
-    normals = np.asarray(hull.equations[:, :3], dtype=np.float64)
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    vertices, hull = _qhull(points)
+    equations = np.asarray(hull.equations, dtype=np.float64)  # type: ignore[attr-defined]
+    normals = equations[:, :3] / np.linalg.norm(equations[:, :3], axis=1, keepdims=True)
     # Coplanar facets give one plane.
-    key = np.round(np.column_stack([normals, -hull.equations[:, 3]]) / np.array([1e-9, 1e-9, 1e-9, 1e-6]))
+    key = np.round(np.column_stack([normals, -equations[:, 3]]) / np.array([1e-9, 1e-9, 1e-9, 1e-6]))
     _, first = np.unique(key, axis=0, return_index=True)
     normals = normals[np.sort(first)]
     planes: Array = np.column_stack([normals, (vertices @ normals.T).max(axis=0)])
     return vertices, planes
-
-
-def face_planes(mesh: trimesh.Trimesh) -> Array:
-    """The distinct face planes (m, 4) of a convex mesh's hull (see :func:`hull_of`)."""
-    return hull_of(np.asarray(mesh.vertices))[1]
 
 
 class PieceSet:
@@ -365,4 +370,4 @@ def _classify_many(positions: Array, axes: Array, z0: Array, z1: Array, rad: Arr
     return count
 
 
-__all__ = ["APART", "MAY", "SLACK", "SURE", "PieceSet", "face_planes", "hull_of"]
+__all__ = ["APART", "MAY", "SLACK", "SURE", "PieceSet", "hull_of", "hull_vertices"]
