@@ -66,8 +66,8 @@ SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
 # Two poses above the open top with a short free motion between them: a plan between
 # them takes milliseconds, so examples that use them reach the writing stage quickly.
-EASY_START = ["0", "0", "500", "0", "0"]
-EASY_GOAL = ["0", "0", "540", "0.2", "0"]
+EASY_START = ["0", "0", "512.5", "0", "0"]
+EASY_GOAL = ["0", "0", "552.5", "0.2", "0"]
 
 CALL_LIMIT_S = 60.0
 """In-process calls running longer than this fail as unbounded work."""
@@ -460,8 +460,8 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 JUNK: list[Any] = [
     None, True, False, 0, 1, -1, 0.5, -0.0, "12.5", "1", "", "x", "NaN", "nan", "Infinity", "-inf", "1e308",
     math.nan, math.inf, -math.inf, 1e308, -1e308, 1e12, -1e12, 10**400, 2**63, 2**64, -(2**63),
-    [], {}, [[]], [None], [1, 2, 3], [1, 2, 3, 4, 5, 6], [[1, 2, 3, 4, 5]], [[0, 0, 500, 0, 0]] * 2,
-    [0, 0, 500, 0, 0], {"a": 1}, [["0", "0", "500", "0", "0"]], [True, False, True, False, True],
+    [], {}, [[]], [None], [1, 2, 3], [1, 2, 3, 4, 5, 6], [[1, 2, 3, 4, 5]], [[0, 0, 512.5, 0, 0]] * 2,
+    [0, 0, 512.5, 0, 0], {"a": 1}, [["0", "0", "512.5", "0", "0"]], [True, False, True, False, True],
     "treemission.path/1", {"length": "mm", "angle": "rad"}, {"length": "m", "angle": "rad"},
     {"length": "mm", "angle": "deg"},
 ]
@@ -627,10 +627,10 @@ KNOWN_BAD_PATH_FILES = [
     _nested(100_000, "list"),                        # RecursionError in the JSON reader
     _sample_with(smoothed__3__0=1e308),              # OverflowError (item 11)
     _sample_with(smoothed__3__0=1e12),               # 14.6 TiB of replay states (item 11)
-    _sample_with(start__2=247.5),                    # start disagrees with smoothed[0] (item 3)
-    _sample_with(smoothed__3__2="300.5"),            # a numeric string as a pose number (item 13)
+    _sample_with(start__2=260.0),                    # start disagrees with smoothed[0] (item 3)
+    _sample_with(smoothed__3__2="313"),            # a numeric string as a pose number (item 13)
     _sample_with(smoothed__3__3=True),               # true as a pose number (item 13)
-    _sample_with(start=[[80.0, 0.0, 237.5, 1.5707963267948966, 0.0]]),  # start as a list of poses
+    _sample_with(start=[[80.0, 0.0, 250.0, 1.5707963267948966, 0.0]]),  # start as a list of poses
 ]
 
 
@@ -675,13 +675,13 @@ class Flag:
     bad: tuple[str, ...] = ()
 
 
-POSE_GOOD = ("80 0 237.5 1.5707963 0", "0 0 500 0 0", " ".join(EASY_GOAL), "2000 0 500 0 0", "-0 -0 500 -0 -0")
-POSE_BAD = ("80 0 227.5 1.5707963 0",   # gears in the countershaft
-            "0 92 200 0 0",             # in the side wall
-            "0 0 -300 0 0",             # below the floor
-            "0 250 40 1.5708 0",        # grazing the floor
-            "0 0 500 1e6 0",            # a huge but finite angle
-            "nan 0 0 0 0", "0 inf 0 0 0", "1 2", "a b c d e", "0 0 500 0", "0 0 500 0 0 0", "0 0 1e308 0 0")
+POSE_GOOD = ("80 0 250 1.5707963 0", "0 0 512.5 0 0", " ".join(EASY_GOAL), "2000 0 512.5 0 0", "-0 -0 512.5 -0 -0")
+POSE_BAD = ("80 0 240 1.5707963 0",   # gears in the countershaft
+            "0 92 212.5 0 0",             # in the side wall
+            "0 0 -287.5 0 0",             # below the floor
+            "0 250 52.5 1.5708 0",        # grazing the floor
+            "0 0 512.5 1e6 0",            # a huge but finite angle
+            "nan 0 0 0 0", "0 inf 0 0 0", "1 2", "a b c d e", "0 0 512.5 0", "0 0 512.5 0 0 0", "0 0 1e308 0 0")
 LONG_NAME = "n" * 300
 """A file name longer than any file system allows (255 bytes)."""
 NEAR_LIMIT = "m" * 245
@@ -800,14 +800,14 @@ KNOWN_ARGUMENTS: dict[str, list[list[str]]] = {
     "run": [
         ["run", *CHEAP_PLAN, *EASY_PAIR, *TINY_VIDEO, "--camera", "nosuch"],        # item 8
         ["run", *CHEAP_PLAN, *EASY_PAIR, *TINY_VIDEO, "--width", "4000"],           # item 8
-        ["run", *CHEAP_PLAN, "--no-viz", "--goal", "0", "250", "40", "1.5708", "0"],  # item 2: into the floor
+        ["run", *CHEAP_PLAN, "--no-viz", "--goal", "0", "250", "52.5", "1.5708", "0"],  # item 2: into the floor
     ],
     "plan": [
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "file.txt"],                 # item 7
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "/proc/x"],                  # item 7
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "in.json"],
         ["plan", *CHEAP_PLAN, "--seed", "1", "--resolution", "1000"],               # item 1
-        ["plan", *CHEAP_PLAN, "--goal", "0", "0", "-300", "0", "0"],                # item 2
+        ["plan", *CHEAP_PLAN, "--goal", "0", "0", "-287.5", "0", "0"],                # item 2
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", LONG_NAME],                  # a name too long
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", f"out/{LONG_NAME}/sub"],     # ... below a new folder
         ["plan", *CHEAP_PLAN, *EASY_PAIR, "--out-dir", "."],                        # a user's manifest.json
@@ -942,7 +942,7 @@ def test_an_unknown_command_names_the_commands(bases: None, capfd: pytest.Captur
 
 
 @pytest.mark.parametrize(("argv", "codes"), [
-    (["plan", "--goal", "1e12", "0", "500", "0", "0"], {2}),
+    (["plan", "--goal", "1e12", "0", "512.5", "0", "0"], {2}),
     (["plan", "--start", "1e308", "0", "0", "0", "0"], {2}),
     (["plan", "--resolution", "1e-6"], {0, 1, 2}),
     (["verify", "sample.json", "--resolution", "1e-9"], {2}),

@@ -64,14 +64,14 @@ def test_bad_arguments_exit_2_with_one_line(args: tuple[str, ...], tmp_path: Pat
 
 
 def test_start_in_collision_names_the_part(tmp_path: Path) -> None:
-    r = run("plan", "--start", "80", "0", "227.5", "1.5707963", "0", "--out-dir", str(tmp_path))
+    r = run("plan", "--start", "80", "0", "240", "1.5707963", "0", "--out-dir", str(tmp_path))
     assert r.returncode == 2
     assert r.stderr.strip().count("\n") == 0 and "countershaft" in r.stderr
     assert not (tmp_path / "path.json").exists()
 
 
 def test_goal_in_the_wall_names_the_wall(tmp_path: Path) -> None:
-    r = run("plan", "--goal", "0", "92", "200", "0", "0", "--out-dir", str(tmp_path))
+    r = run("plan", "--goal", "0", "92", "212.5", "0", "0", "--out-dir", str(tmp_path))
     assert r.returncode == 2 and "side wall +y" in r.stderr
 
 
@@ -192,10 +192,10 @@ def test_verification_names_the_path_it_verified(planned: Path, tmp_path: Path,
 def test_a_path_file_that_disagrees_with_itself_is_refused(planned: Path, tmp_path: Path,
                                                            capsys: pytest.CaptureFixture[str]) -> None:
     doc = json.loads(planned.read_text())
-    doc["start"] = [0.0, 0.0, 500.0, 0.0, 0.0]  # the goal: not where the waypoints start
+    doc["start"] = [0.0, 0.0, 512.5, 0.0, 0.0]  # the goal: not where the waypoints start
     bad = tmp_path / "p.json"
     bad.write_text(json.dumps(doc))
-    assert "'start' (0, 0, 500, 0, 0) is not the first waypoint of 'smoothed'" in _refused(capsys, "verify", str(bad))
+    assert "'start' (0, 0, 512.5, 0, 0) is not the first waypoint of 'smoothed'" in _refused(capsys, "verify", str(bad))
 
 
 @pytest.mark.parametrize(("command", "option", "name"), [
@@ -244,7 +244,7 @@ def test_a_bad_output_location_fails_before_the_work(planned: Path, tmp_path: Pa
     (("--width", "4000"), "--width: must be an even whole number from 2 to 1920, got 4000"),
     (("--height", "1082"), "--height: must be an even whole number from 2 to 1080"),
     (("--fps", "1000"), "--fps: must be a whole number from 1 to 240"),
-    (("--goal", "0", "0", "500", "0", "1e300"), "--goal has an angle beyond +-1000 rad"),  # no path file holds it
+    (("--goal", "0", "0", "512.5", "0", "1e300"), "--goal has an angle beyond +-1000 rad"),  # no path file holds it
 ])
 def test_every_setting_is_checked_before_planning(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                                   args: tuple[str, ...], message: str) -> None:
@@ -328,11 +328,11 @@ def test_plan_quiet_prints_the_final_summary(tmp_path: Path, capsys: pytest.Capt
 
 
 def test_start_equal_to_goal_smooths_to_one_motion(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    pose = ("0", "0", "500", "0", "0")
+    pose = ("0", "0", "512.5", "0", "0")
     assert _main(capsys, "plan", "--seed", "1", "--start", *pose, "--goal", *pose, "--out-dir", str(tmp_path))[0] == 0
     doc = json.loads((tmp_path / "path.json").read_text())
     assert doc["stats"]["smoothed_waypoints"] <= doc["stats"]["raw_waypoints"]
-    assert doc["smoothed"] == [[0.0, 0.0, 500.0, 0.0, 0.0]] * 2
+    assert doc["smoothed"] == [[0.0, 0.0, 512.5, 0.0, 0.0]] * 2
 
 
 def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

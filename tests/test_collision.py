@@ -29,7 +29,7 @@ def q(*p: float) -> np.ndarray:
     return to_axis_form(np.array(p))
 
 
-ASSEMBLED = (80.0, 0.0, 227.5, np.pi / 2, 0.0)
+ASSEMBLED = (80.0, 0.0, 240.0, np.pi / 2, 0.0)
 
 
 def lifted(dz: float) -> np.ndarray:
@@ -47,22 +47,22 @@ def test_contact_vanishes_between_8_and_8_5_mm_of_lift(checker: AssemblyChecker)
     there they only touch face to face, so the verdict is tested with the shaft shifted
     0.05 mm into the counter gear."""
     assert not checker.is_free(lifted(-0.5))  # the meshing gears overlap
-    assert not checker.is_free(q(79.95, 0.0, 227.5 + 7.9, np.pi / 2, 0.0))
-    assert checker.is_free(q(79.95, 0.0, 227.5 + 8.5, np.pi / 2, 0.0))
+    assert not checker.is_free(q(79.95, 0.0, 240.0 + 7.9, np.pi / 2, 0.0))
+    assert checker.is_free(q(79.95, 0.0, 240.0 + 8.5, np.pi / 2, 0.0))
     assert checker.is_free(lifted(8.5))
 
 
 def test_named_parts(checker: AssemblyChecker) -> None:
     assert checker.colliding_parts(lifted(-2.0)) == ["countershaft"]
     assert checker.colliding_parts(lifted(25.0)) == ["case (end wall +x)"]  # tail hits the bearing hole
-    assert "case (base plate)" in checker.colliding_parts(q(0, 0, 100, 0, 0))
-    assert checker.colliding_parts(q(0, 150, 200, 0, 0)) == ["case (side wall +y)"]
+    assert "case (base plate)" in checker.colliding_parts(q(0, 0, 112.5, 0, 0))
+    assert checker.colliding_parts(q(0, 150, 212.5, 0, 0)) == ["case (side wall +y)"]
 
 
 def test_default_start_and_goal_are_free(checker: AssemblyChecker) -> None:
     start, goal = SPACE.from_placement(SM465.start), SPACE.from_placement(SM465.goal)
-    assert np.allclose(SPACE.to_poses(start[None])[0], (80.0, 0.0, 237.5, np.pi / 2, 0.0))
-    assert np.allclose(SPACE.to_poses(goal[None])[0], (0.0, 0.0, 500.0, 0.0, 0.0))
+    assert np.allclose(SPACE.to_poses(start[None])[0], (80.0, 0.0, 250.0, np.pi / 2, 0.0))
+    assert np.allclose(SPACE.to_poses(goal[None])[0], (0.0, 0.0, 512.5, 0.0, 0.0))
     for state in (start, goal):
         assert checker.is_valid(state)
 
@@ -73,7 +73,7 @@ def test_fine_margin_rejects_close_but_free_poses(checker: AssemblyChecker) -> N
 
 
 def test_motion_check_rejects_a_motion_through_the_wall(checker: AssemblyChecker) -> None:
-    a, b = q(0, 0, 500, 0, 0), q(0, 300, 200, 0, 0)
+    a, b = q(0, 0, 512.5, 0, 0), q(0, 300, 212.5, 0, 0)
     assert checker.is_valid(a) and checker.is_valid(b)
     assert not checker.is_motion_valid(a, b)
 
@@ -83,7 +83,7 @@ def test_motion_check_catches_a_graze_between_its_samples() -> None:
     only its 1st gear (r 65) dips 0.1 mm below the wall top, over about 32 mm of the
     slide. Samples 36 mm apart straddle that stretch,
     yet the margin-grown check finds it."""
-    z = 312.5 + 65.0 - 0.1
+    z = 325.0 + 65.0 - 0.1
     a, b = q(134.0, 0.0, z, np.pi / 2, np.pi / 2), q(170.0, 0.0, z, np.pi / 2, np.pi / 2)
     coarse = Checker(CollisionSettings(resolution=36.0, fine_margin=1.0, min_samples=1))
     assert coarse.sample_count(a, b) == 1
@@ -100,7 +100,7 @@ def test_a_motion_from_a_colliding_state_is_refused(checker: AssemblyChecker) ->
     """A motion may start anywhere (smoothing cuts segments at arbitrary points), so
     the first state is certified too: here only the first state collides (its 2nd gear
     0.05 mm into the counter 3rd gear) and the shaft slides out along its axis."""
-    a, b = q(79.95, 0.0, 235.4, np.pi / 2, 0.0), q(85.0, 0.0, 235.4, np.pi / 2, 0.0)
+    a, b = q(79.95, 0.0, 247.9, np.pi / 2, 0.0), q(85.0, 0.0, 247.9, np.pi / 2, 0.0)
     assert not checker.is_free(a)
     assert checker.is_valid(b)
     assert not checker.is_motion_valid(a, b)
@@ -108,7 +108,7 @@ def test_a_motion_from_a_colliding_state_is_refused(checker: AssemblyChecker) ->
 
 
 def test_sample_count_bounds_point_displacement(checker: AssemblyChecker) -> None:
-    a, b = q(0, 0, 500, 0, 0), q(0, 0, 500, np.pi / 2, 0)  # pure rotation: the centre stays put
+    a, b = q(0, 0, 512.5, 0, 0), q(0, 0, 512.5, np.pi / 2, 0)  # pure rotation: the centre stays put
     n = checker.sample_count(a, b)
     assert n * checker.settings.resolution >= checker.reach * np.pi / 2
     assert checker.reach >= 165.0  # the end faces are 165 mm from the midpoint
@@ -116,7 +116,7 @@ def test_sample_count_bounds_point_displacement(checker: AssemblyChecker) -> Non
 
 def test_floor_on_samples() -> None:
     c = Checker(CollisionSettings(min_samples=7))
-    a = q(0, 0, 500, 0, 0)
+    a = q(0, 0, 512.5, 0, 0)
     assert c.sample_count(a, a) == 7
 
 
@@ -149,21 +149,21 @@ def test_resolution_is_bounded_by_the_geometry() -> None:
 
 def test_the_floor_is_an_obstacle(checker: AssemblyChecker) -> None:
     assert checker.obstacle_names == ("countershaft", "case", "floor")
-    beside = q(0.0, 400.0, 60.0, np.pi / 2, 0.0)  # lying beside the case, 7.5 mm above the floor
+    beside = q(0.0, 400.0, 72.5, np.pi / 2, 0.0)  # lying beside the case, 7.5 mm above the floor
     assert checker.is_free(beside) and checker.is_valid(beside)
-    assert checker.colliding_parts(q(0.0, 400.0, 40.0, np.pi / 2, 0.0)) == ["floor"]  # crosses the floor plane
+    assert checker.colliding_parts(q(0.0, 400.0, 52.5, np.pi / 2, 0.0)) == ["floor"]  # crosses the floor plane
 
 
 def test_a_shaft_buried_in_the_floor_collides(checker: AssemblyChecker) -> None:
     """Wholly inside the floor slab: no surfaces cross, so FCL alone calls it free."""
-    buried = q(0.0, 0.0, -300.0, 0.0, 0.0)
+    buried = q(0.0, 0.0, -287.5, 0.0, 0.0)
     shaft = checker._true.obj
     shaft.setTransform(fcl.Transform(np.eye(3), buried[:3]))
     floor = checker._obstacles["floor"]
     assert not fcl.collide(shaft, floor, fcl.CollisionRequest(), fcl.CollisionResult())
     assert not checker.is_free(buried) and not checker.is_valid(buried)
     assert checker.colliding_parts(buried) == ["floor"]
-    assert not checker.is_motion_valid(q(0.0, 0.0, 500.0, 0.0, 0.0), buried)
+    assert not checker.is_motion_valid(q(0.0, 0.0, 512.5, 0.0, 0.0), buried)
 
 
 def test_the_countershaft_inside_a_grown_shaft_collides() -> None:

@@ -37,10 +37,10 @@ from treemission.path import PathFile, load_path
 from treemission.space import MotionSpace, R3S2Space, SE3Space, SpaceSettings, space_for
 
 H = math.pi / 2
-START = (80.0, 0.0, 237.5, H, 0.0)
-GOAL = (0.0, 0.0, 500.0, 0.0, 0.0)
-RAW = np.array([START, (60.0, 0.0, 260.0, H, 0.0), (40.0, 10.0, 320.0, 1.2, 0.1),
-                (10.0, -5.0, 390.0, 0.8, 0.0), (5.0, 0.0, 450.0, 0.3, 0.0), GOAL])
+START = (80.0, 0.0, 250.0, H, 0.0)
+GOAL = (0.0, 0.0, 512.5, 0.0, 0.0)
+RAW = np.array([START, (60.0, 0.0, 272.5, H, 0.0), (40.0, 10.0, 332.5, 1.2, 0.1),
+                (10.0, -5.0, 402.5, 0.8, 0.0), (5.0, 0.0, 462.5, 0.3, 0.0), GOAL])
 SMOOTHED = RAW[[0, 2, 5]]
 SETTINGS = FigureSettings(dpi=45, panel_inches=3.0)
 MODULES = {m.FILENAME: m for m in (overview_fig, models_fig, path_fig, trees_fig, sequence_fig, clearance_fig,
@@ -126,7 +126,7 @@ def test_overview_shows_green_start_below_red_goal(drawn: list[Path]) -> None:
     rgb = _rgb(drawn[0])
     green, red = _mask(rgb, "green"), _mask(rgb, "red")
     assert green.mean() > 0.005 and red.mean() > 0.005
-    # The start lies in the case (z 237.5), the goal stands above it (z 500): the green
+    # The start lies in the case (z 250), the goal stands above it (z 512.5): the green
     # part's pixels sit lower in the picture than the red one's (rows grow downwards).
     rows = np.arange(rgb.shape[0])[:, None]
     assert (rows * green).sum() / green.sum() > (rows * red).sum() / red.sum() + 20
@@ -209,9 +209,9 @@ def test_the_part_is_placed_on_its_axis(sm465: Assembly, sm465_space: MotionSpac
     shown = display_models(sm465, FigureSettings(mesh="collision"))
     q = sm465_space.from_poses(np.array([GOAL]))[0]
     pts = part_at(shown, sm465_space, q).reshape(-1, 3)
-    # Upright at (0, 0, 500): the 330 mm shaft spans z 335..665 and stays within r 65
+    # Upright at (0, 0, 512.5): the 330 mm shaft spans z 347.5..677.5 and stays within r 65
     # (its planning mesh circumscribes the circles).
-    assert pts[:, 2].min() == pytest.approx(335.0) and pts[:, 2].max() == pytest.approx(665.0)
+    assert pts[:, 2].min() == pytest.approx(347.5) and pts[:, 2].max() == pytest.approx(677.5)
     assert np.hypot(pts[:, 0], pts[:, 1]).max() < 65.0 / math.cos(math.pi / 12) + 1e-9
 
 
@@ -238,11 +238,11 @@ def test_see_through_parts_keep_their_creases(sm465: Assembly) -> None:
     assert see_through, "the SM-465 has a see-through part (its case)"
     radius = 40.0  # the reference bearing hole
     edges = np.concatenate([p.edges for p in see_through]).reshape(-1, 3)
-    # Rims of the bearing holes: crease points at radius 40 around (y, z) = (0, 227.5).
-    rim = np.abs(np.hypot(edges[:, 1], edges[:, 2] - 227.5) - radius) < 1e-6
+    # Rims of the bearing holes: crease points at radius 40 around (y, z) = (0, 240).
+    rim = np.abs(np.hypot(edges[:, 1], edges[:, 2] - 240.0) - radius) < 1e-6
     assert rim.sum() >= 4 * 16
     # The PTO window's corners are creases too.
-    assert np.any(np.all(np.isclose(edges, [-119.0, -105.0, 35.0]), axis=1))
+    assert np.any(np.all(np.isclose(edges, [-119.0, -105.0, 47.5]), axis=1))
 
 
 def test_a_large_mesh_is_decimated_within_the_budget(sm465: Assembly) -> None:
@@ -326,7 +326,7 @@ def test_drawing_does_not_load_pyplot() -> None:
             "import treemission.figures as f; from treemission.path import PathFile; "
             "from treemission.assemblies import builtin; from treemission.space import space_for; "
             "a = builtin('sm465'); s = space_for(a); "
-            "p = np.array([[80, 0, 237.5, 1.5708, 0], [0, 0, 500, 0, 0]], float); "
+            "p = np.array([[80, 0, 250, 1.5708, 0], [0, 0, 512.5, 0, 0]], float); "
             "d = tempfile.mkdtemp(); "
             "f.draw_path(a, s, PathFile(0, tuple(p[0]), tuple(p[1]), p, p), Path(d), "
             "settings=f.FigureSettings(dpi=30, panel_inches=2, max_faces=500)); "

@@ -22,7 +22,7 @@ def test_meshes_are_watertight_volumes(tr: Transmission, name: str) -> None:
 
 
 def test_case_bounds_match_reference(tr: Transmission) -> None:
-    np.testing.assert_allclose(tr.case.bounds, [[-165, -105, -12.5], [165, 105, 312.5]], atol=1e-9)
+    np.testing.assert_allclose(tr.case.bounds, [[-165, -105, 0.0], [165, 105, 325.0]], atol=1e-9)
 
 
 def test_case_volume_is_plates_minus_holes_and_windows(tr: Transmission) -> None:
@@ -36,18 +36,18 @@ def test_case_volume_is_plates_minus_holes_and_windows(tr: Transmission) -> None
 
 def test_case_has_open_top_holes_and_windows(tr: Transmission) -> None:
     inside = tr.case.contains(np.array([
-        [150.0, 0.0, 300.0],  # end wall +x above the main bearing
-        [0.0, 90.0, 250.0],  # side wall +y above the PTO window
-        [0.0, 0.0, 0.0],  # base plate
+        [150.0, 0.0, 312.5],  # end wall +x above the main bearing
+        [0.0, 90.0, 262.5],  # side wall +y above the PTO window
+        [0.0, 0.0, 12.5],  # base plate
     ]))
     assert inside.all()
     outside = tr.case.contains(np.array([
-        [150.0, 0.0, 227.5],  # main bearing hole, +x wall
-        [-150.0, 0.0, 112.5],  # countershaft bearing hole, -x wall
-        [-70.0, 92.0, 100.0],  # PTO window, +y wall
-        [-70.0, -92.0, 100.0],  # PTO window, -y wall
-        [0.0, 0.0, 200.0],  # interior
-        [0.0, 0.0, 320.0],  # above the open top
+        [150.0, 0.0, 240.0],  # main bearing hole, +x wall
+        [-150.0, 0.0, 125.0],  # countershaft bearing hole, -x wall
+        [-70.0, 92.0, 112.5],  # PTO window, +y wall
+        [-70.0, -92.0, 112.5],  # PTO window, -y wall
+        [0.0, 0.0, 212.5],  # interior
+        [0.0, 0.0, 332.5],  # above the open top
     ]))
     assert not outside.any()
 
@@ -125,14 +125,16 @@ def test_hole_polygon_is_inscribed_and_shaft_polygon_circumscribed() -> None:
 
 
 def test_case_pieces_cover_the_case(tr: Transmission) -> None:
+    """A point is in the case exactly when it is in some piece (pieces overlap; the exact
+    volumes are compared in test_case_pieces)."""
     pieces = tr.case_pieces
     assert all(p.mesh.is_convex and p.mesh.is_volume for p in pieces)
-    assert sum(p.mesh.volume for p in pieces) == pytest.approx(tr.case.volume, rel=1e-9)
+    assert sum(p.mesh.volume for p in pieces) >= tr.case.volume * (1 - 1e-9)
     rng = np.random.default_rng(0)
-    pts = rng.uniform([-170, -110, -15], [170, 110, 315], size=(4000, 3))
+    pts = rng.uniform([-170, -110, -2.5], [170, 110, 327.5], size=(4000, 3))
     in_case = tr.case.contains(pts)
     counts = sum(trimesh.Trimesh(p.mesh.vertices, p.mesh.faces).contains(pts).astype(int) for p in pieces)
-    assert np.array_equal(counts, in_case.astype(int))
+    assert np.array_equal(counts > 0, in_case)
 
 
 def test_spec_is_parametric() -> None:
@@ -165,7 +167,7 @@ def test_no_lid_by_default(tr: Transmission) -> None:
 def test_lid_volume_is_the_plate_minus_its_opening(tr: Transmission, lidded: Transmission) -> None:
     case = lidded.case
     assert case.is_watertight and case.is_volume
-    np.testing.assert_allclose(case.bounds, [[-165, -105, -12.5], [165, 105, 337.5]], atol=1e-9)
+    np.testing.assert_allclose(case.bounds, [[-165, -105, 0.0], [165, 105, 350.0]], atol=1e-9)
     lid = 330 * 210 * 25 - 200 * 150 * 25
     assert case.volume == pytest.approx(tr.case.volume + lid, rel=1e-9)
 
@@ -174,18 +176,17 @@ def test_lid_pieces_cover_the_case(lidded: Transmission) -> None:
     pieces = lidded.case_pieces
     assert sorted(p.name for p in pieces if p.name.startswith("lid")) == ["lid_nx", "lid_ny", "lid_px", "lid_py"]
     assert all(p.mesh.is_convex and p.mesh.is_volume for p in pieces)
-    assert sum(p.mesh.volume for p in pieces) == pytest.approx(lidded.case.volume, rel=1e-9)
     rng = np.random.default_rng(2)
-    pts = rng.uniform([-170, -110, 280], [170, 110, 345], size=(3000, 3))
+    pts = rng.uniform([-170, -110, 292.5], [170, 110, 357.5], size=(3000, 3))
     counts = sum(trimesh.Trimesh(p.mesh.vertices, p.mesh.faces).contains(pts).astype(int) for p in pieces)
-    assert np.array_equal(counts, lidded.case.contains(pts).astype(int))
+    assert np.array_equal(counts > 0, lidded.case.contains(pts))
 
 
 def test_an_opening_wider_than_the_interior_leaves_the_walls_whole() -> None:
     wide = _variant(lid=True, lid_thickness=10.0, lid_opening=(300.0, 190.0)).case
-    assert wide.contains(np.array([[150.0, 0.0, 310.0], [0.0, 90.0, 310.0]])).all()  # wall tops under the opening
-    assert not wide.contains(np.array([[150.0, 0.0, 315.0], [0.0, 90.0, 315.0]])).any()  # the opening above them
-    assert wide.contains(np.array([[160.0, 0.0, 315.0], [0.0, 100.0, 315.0]])).all()  # the rim
+    assert wide.contains(np.array([[150.0, 0.0, 322.5], [0.0, 90.0, 322.5]])).all()  # wall tops under the opening
+    assert not wide.contains(np.array([[150.0, 0.0, 327.5], [0.0, 90.0, 327.5]])).any()  # the opening above them
+    assert wide.contains(np.array([[160.0, 0.0, 327.5], [0.0, 100.0, 327.5]])).all()  # the rim
 
 
 def test_an_opening_outside_the_lid_is_refused() -> None:
@@ -202,7 +203,7 @@ def test_bearing_holes_follow_the_radius(radius: float) -> None:
     n = TransmissionSpec().tessellation.hole_segments
     inradius = radius * np.cos(np.pi / n)
     ang = np.linspace(0, 2 * np.pi, 200, endpoint=False)
-    for zc in (227.5, 112.5):
+    for zc in (240.0, 125.0):
         def ring(r: float, zc: float = zc) -> np.ndarray:
             return np.column_stack([np.full_like(ang, 152.5), r * np.cos(ang), zc + r * np.sin(ang)])
         assert not case.contains(ring(inradius - 0.01)).any()

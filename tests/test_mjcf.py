@@ -52,8 +52,8 @@ from treemission.space import MotionSpace
 from treemission.units import STEEL_DENSITY, mm_to_m
 
 COMMITTED = Path(__file__).parents[1] / "models" / "sm465"
-LIFTED = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
-GOAL = (0.0, 0.0, 500.0, 0.0, 0.0)
+LIFTED = (80.0, 0.0, 250.0, math.pi / 2, 0.0)
+GOAL = (0.0, 0.0, 512.5, 0.0, 0.0)
 
 
 @pytest.fixture(scope="module")
@@ -212,7 +212,7 @@ def test_scene_loads_from_any_directory_without_output(tmp_path: Path, monkeypat
     out, err = capfd.readouterr()
     assert (out, err) == ("", "")
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
-    assert loaded.ngeom == 1 + 200 + 7 + 12  # floor, case, countershaft, mainshaft
+    assert loaded.ngeom == 1 + 84 + 7 + 12  # floor, case, countershaft, mainshaft
 
 
 def test_in_memory_model_equals_the_folder(model: mujoco.MjModel) -> None:
@@ -254,18 +254,18 @@ def test_static_bodies_sit_at_their_placements(model: mujoco.MjModel, sm465: Ass
 def test_geom_classes(model: mujoco.MjModel) -> None:
     visual = [g for g in range(model.ngeom) if model.geom_group[g] == VISUAL_GROUP]
     collision = [g for g in range(model.ngeom) if model.geom_group[g] == COLLISION_GROUP]
-    assert len(visual) == 3 and len(collision) == 199 + 6 + 11
+    assert len(visual) == 3 and len(collision) == 83 + 6 + 11
     assert all(model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0 for g in visual)
     assert all(model.geom_contype[g] and model.geom_conaffinity[g] for g in collision)
     assert all(model.geom_margin[g] == 0.0 and model.geom_gap[g] == 0.0 for g in collision)
     convex = {int(mujoco.mjtGeom.mjGEOM_BOX), int(mujoco.mjtGeom.mjGEOM_MESH)}
     assert all(model.geom_type[g] in convex for g in collision)
     assert model.mat_rgba[model.material("case").id][3] == pytest.approx(0.3)
-    for name in ("mainshaft_gear_1st", "countershaft_counter_3rd", "case_end_px_07_between", "case_base",
+    for name in ("mainshaft_gear_1st", "countershaft_counter_3rd", "case_end_px_main_07", "case_base",
                  "mainshaft_visual", "countershaft_visual", "case_visual"):
         model.geom(name)  # KeyError if missing
     assert model.geom("floor").type[0] == mujoco.mjtGeom.mjGEOM_PLANE
-    assert model.geom("floor").pos[2] == pytest.approx(-0.0125)
+    assert model.geom("floor").pos[2] == pytest.approx(0.0)
 
 
 def test_collision_meshes_are_convex(model: mujoco.MjModel) -> None:
@@ -304,11 +304,11 @@ def test_case_pieces_cover_the_case_exactly(model: mujoco.MjModel, transmission:
     mujoco.mj_kinematics(model, data)
     hulls = [ConvexHull(_world_points(model, data, g)) for g in _geom_ids(model, "case", COLLISION_GROUP)]
     case_volume = transmission.case.volume * 1e-9
-    assert sum(h.volume for h in hulls) == pytest.approx(case_volume, rel=1e-6)
+    assert sum(h.volume for h in hulls) >= case_volume * (1 - 1e-6)  # boxes overlap
     rng = np.random.default_rng(7)
     lo, hi = transmission.case.bounds * 1e-3
     uniform = rng.uniform(lo - 0.005, hi + 0.005, (5000, 3))
-    # Points crowded around the four bearing holes, where the fans meet the hole polygons.
+    # Points crowded around the four bearing holes, where the ring boxes meet the hole polygons.
     n = 5000
     ang, rad = rng.uniform(0, 2 * np.pi, n), rng.uniform(0.036, 0.044, n)
     hole_z = rng.choice(mm_to_m(transmission.spec.case.bearing_centres_z), n)
@@ -322,7 +322,7 @@ def test_case_pieces_cover_the_case_exactly(model: mujoco.MjModel, transmission:
     assert np.all((np.abs(winding) < 1e-6) | (np.abs(winding - 1) < 1e-6))
     in_case = winding > 0.5
     assert in_case.sum() > 2000 and (~in_case).sum() > 2000
-    assert np.all(inside_count[in_case] == 1)
+    assert np.all(inside_count[in_case] >= 1)
     assert np.all(inside_count[~in_case] == 0)
 
 
@@ -353,8 +353,8 @@ def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel, sm465
     mujoco.mj_forward(model, data)
     assert data.ncon == 0  # although the floor touches the base plate's bottom face
     spec = build_spec(sm465, keys)
-    spec.body("countershaft").pos = [0.0, 0.0, 0.0]  # sunk into the base plate
-    spec.body("mainshaft").pos = [0.0, 0.0, 0.5]
+    spec.body("countershaft").pos = [0.0, 0.0, 0.0125]  # sunk into the base plate
+    spec.body("mainshaft").pos = [0.0, 0.0, 0.5125]
     sunk = spec.compile()
     sunk_data = mujoco.MjData(sunk)
     mujoco.mj_forward(sunk, sunk_data)
@@ -367,14 +367,14 @@ def test_mainshaft_simulates_under_gravity(model: mujoco.MjModel, sm465_space: M
     if start == "goal":
         mujoco.mj_resetDataKeyframe(model, data, model.key("goal").id)
     else:  # tilted above the case, falls onto the walls and the countershaft
-        state = sm465_space.from_poses(np.array([(20.0, 10.0, 420.0, 1.2, 0.4)]))
+        state = sm465_space.from_poses(np.array([(20.0, 10.0, 432.5, 1.2, 0.4)]))
         data.qpos[:] = np.concatenate([state[0, :3] * 1e-3, sm465_space.quaternions(state)[0]])
     z0 = data.qpos[2]
     while data.time < 1.0:
         mujoco.mj_step(model, data)
     assert np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))
     assert data.qpos[2] < z0 - 0.05  # it fell
-    assert data.qpos[2] > 0.0  # and did not fall through the case
+    assert data.qpos[2] > 0.0125  # and did not fall through the case
     assert [w.number for w in data.warning] == [0] * len(data.warning)
 
 

@@ -113,12 +113,20 @@ def test_the_mjx_variant_has_few_pairs_and_no_automatic_contacts(sm465: Assembly
 
     mine = colliding(full, full.body(moving).id, True)
     full_pairs = len(mine) * len(colliding(full, full.body(moving).id, False))
-    assert full.npair == 0 and full_pairs == 11 * (199 + 6 + 1)
+    assert full.npair == 0 and full_pairs == 11 * (83 + 6 + 1)
     assert not colliding(mjx, -1, False)  # no geom collides through contype/conaffinity
     pieces = [g for g in range(mjx.ngeom) if mjx.geom_group[g] == 3]
     ours = sum(1 for g in pieces if mjx.geom_bodyid[g] == mjx.body(moving).id)
     assert mjx.npair == ours * (len(pieces) - ours + 1)  # every static piece and the floor
-    assert mjx.npair * 5 < full_pairs
+    assert mjx.npair < full_pairs
+    # MJX compiles one collision function per (geom types, mesh ids) of a pair: every box
+    # against one mesh shares one, distinct meshes each need their own.
+    def keys(model: mujoco.MjModel, pairs: list[tuple[int, int]]) -> set[tuple[tuple[int, int], ...]]:
+        return {tuple(sorted((int(model.geom_type[g]), int(model.geom_dataid[g])) for g in pair)) for pair in pairs}
+    others = colliding(full, full.body(moving).id, False)
+    full_keys = keys(full, [(g, h) for g in mine for h in others])
+    mjx_keys = keys(mjx, [(int(mjx.pair_geom1[p]), int(mjx.pair_geom2[p])) for p in range(mjx.npair)])
+    assert len(mjx_keys) < len(full_keys) <= 11 * (1 + 6 + 1)  # boxes, countershaft meshes, floor
     for p in range(mjx.npair):
         bodies = {int(mjx.geom_bodyid[mjx.pair_geom1[p]]), int(mjx.geom_bodyid[mjx.pair_geom2[p]])}
         assert mjx.body(moving).id in bodies and len(bodies) == 2

@@ -21,7 +21,7 @@ SPACE = R3S2Space(SpaceSettings(lower=(-300.0, -300.0, 0.0), upper=(300.0, 300.0
 
 
 def _sample() -> PathFile:
-    raw = np.array([[80, 0, 237.5, np.pi / 2, 0], [60, 0, 300, 1.0, 0.1], [0, 0, 500, 0, 0]], dtype=float)
+    raw = np.array([[80, 0, 250, np.pi / 2, 0], [60, 0, 312.5, 1.0, 0.1], [0, 0, 512.5, 0, 0]], dtype=float)
     return PathFile(seed=3, start=tuple(raw[0]), goal=tuple(raw[-1]), raw=raw, smoothed=raw[[0, 2]],
                     stats={"iterations": 10})
 
@@ -115,7 +115,7 @@ def test_the_same_axis_in_other_angles_is_the_same_pose(tmp_path: Path) -> None:
 @pytest.mark.parametrize("value", ["12.5", True, False, None, [1.0], {"x": 1}])
 def test_pose_numbers_must_be_json_numbers(tmp_path: Path, value: object) -> None:
     doc = _sample().to_json()
-    doc["smoothed"][1] = [value, 0, 300, 1.0, 0.1]
+    doc["smoothed"][1] = [value, 0, 312.5, 1.0, 0.1]
     with pytest.raises(PathFileError, match=r"'smoothed'\[1\] holds .* not a JSON number"):
         load_path(_write(tmp_path, doc))
 

@@ -40,8 +40,8 @@ from treemission.space import MotionSpace, densify, segment_lengths, space_for
 from treemission.verify import verify_states
 from treemission.verify.body import MovingBody
 
-START = (80.0, 0.0, 237.5, math.pi / 2, 0.0)
-WAYPOINTS = np.array([START, (40.0, 0.0, 300.0, 1.2, 0.0), (0.0, 0.0, 400.0, 0.3, 0.5)])
+START = (80.0, 0.0, 250.0, math.pi / 2, 0.0)
+WAYPOINTS = np.array([START, (40.0, 0.0, 312.5, 1.2, 0.0), (0.0, 0.0, 412.5, 0.3, 0.5)])
 SMALL = RenderSettings(width=320, height=240, fps=10, speed=400.0, hold_seconds=0.3)
 
 
@@ -182,7 +182,7 @@ def _green_pixels(image: np.ndarray) -> int:
 
 def test_path_line_is_drawn_into_the_scene(model: mujoco.MjModel) -> None:
     # In front of the case, in the overview camera's view; the repeated point is skipped.
-    points = np.array([(-150, -150, 20), (150, -150, 20), (150, -150, 20), (150, -150, 250)])
+    points = np.array([(-150, -150, 32.5), (150, -150, 32.5), (150, -150, 32.5), (150, -150, 262.5)])
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     with mujoco.Renderer(model, 240, 320) as renderer:
@@ -338,7 +338,7 @@ def test_decimation_keeps_the_ends_and_stays_on_the_line() -> None:
 def test_a_polyline_longer_than_the_scene_still_draws(model: mujoco.MjModel) -> None:
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    points = np.stack([np.linspace(-150, 150, 30_000), np.full(30_000, -150.0), np.full(30_000, 20.0)], axis=1)
+    points = np.stack([np.linspace(-150, 150, 30_000), np.full(30_000, -150.0), np.full(30_000, 32.5)], axis=1)
     with mujoco.Renderer(model, 120, 160) as renderer:
         renderer.update_scene(data, "overview")
         room = renderer.scene.maxgeom - renderer.scene.ngeom
@@ -525,7 +525,7 @@ def test_the_tightest_moment_is_found_along_the_whole_path(model: mujoco.MjModel
 def test_the_closeup_looks_across_the_gap_from_a_free_line_of_sight(model: mujoco.MjModel) -> None:
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
-    a, b = np.array([0.0, 0.0, 0.5]), np.array([0.0, 0.0, 0.502])
+    a, b = np.array([0.0, 0.0, 0.5125]), np.array([0.0, 0.0, 0.5145])
     groups = np.array([1, 1, 1, 0, 0, 0], dtype=np.uint8)
     view, lookat, distance = closeup_view(model, data, a, b, np.array([1.0, 0.0, 0.0]), 45.0, 16 / 9, 0.024, groups)
     _, _, forward = view.axes

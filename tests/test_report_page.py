@@ -31,7 +31,7 @@ from treemission.space import R3S2Space, SpaceSettings
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 H = math.pi / 2
-POSES = np.array([(80.0, 0.0, 237.5, H, 0.0), (40.0, 10.0, 320.0, 1.2, 0.1), (0.0, 0.0, 500.0, 0.0, 0.0)])
+POSES = np.array([(80.0, 0.0, 250.0, H, 0.0), (40.0, 10.0, 332.5, 1.2, 0.1), (0.0, 0.0, 512.5, 0.0, 0.0)])
 SPACE = R3S2Space(SpaceSettings((-500.0,) * 3, (500.0,) * 3, 20.0, 0.15, 166.0), reach=170.0)
 
 

@@ -10,20 +10,22 @@ import pytest
 import trimesh
 
 from treemission.assemblies import builtin
+from treemission.assemblies.sm465.geometry import TransmissionSpec
 from treemission.assembly.record import Assembly
 from treemission.collision import AssemblyChecker
 from treemission.errors import InputError
 from treemission.space import MotionSpace, space_for
 
 RADII = (40.0, 30.0, 26.0, 22.0)
+HOLE_SIDES = TransmissionSpec().tessellation.hole_segments
 DERIVED = {  # the start pose (x, y, z, theta, phi) each radius gets
-    40.0: (80.0, 0.0, 237.5, math.pi / 2, 0.0),
-    30.0: (80.0, 0.0, 237.5, math.pi / 2, 0.0),  # 12 mm of play: still the 10 mm lift
-    26.0: (82.0, 0.0, 231.5, math.pi / 2, 0.0),  # 8 mm of play: +2 mm in x, lifted 4
-    22.0: (82.0, 0.0, 229.5, math.pi / 2, 0.0),  # 4 mm of play: +2 mm in x, lifted 2
+    40.0: (80.0, 0.0, 250.0, math.pi / 2, 0.0),
+    30.0: (80.0, 0.0, 250.0, math.pi / 2, 0.0),  # 12 mm of play: still the 10 mm lift
+    26.0: (82.0, 0.0, 244.0, math.pi / 2, 0.0),  # 8 mm of play: +2 mm in x, lifted 4
+    22.0: (82.0, 0.0, 242.0, math.pi / 2, 0.0),  # 4 mm of play: +2 mm in x, lifted 2
 }
 LID = {"lid": "true"}  # the defaults: 25 mm thick, a 240 x 150 mm opening
-MAIN_BEARING_Z, COUNTER_BEARING_Z = 227.5, 112.5
+MAIN_BEARING_Z, COUNTER_BEARING_Z = 240.0, 125.0
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +57,7 @@ def test_derived_start_and_goal_are_valid(variants: dict, radius: float) -> None
         placement = assembly.start if which == "start" else assembly.goal
         assert checker.is_valid(space.from_placement(placement)), which
     np.testing.assert_allclose(_pose(space, assembly, "start"), DERIVED[radius], atol=1e-9)
-    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 500.0, 0.0, 0.0), atol=1e-9)
+    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 512.5, 0.0, 0.0), atol=1e-9)
 
 
 def test_the_start_note_explains_the_derived_start(variants: dict) -> None:
@@ -75,9 +77,9 @@ def test_the_bearing_holes_have_the_radius_asked_for(variants: dict, radius: flo
             on_face = verts[np.isclose(verts[:, 0], face)]
             dist = np.hypot(on_face[:, 1], on_face[:, 2] - zc)
             near = dist[dist < radius + 5.0]
-            assert len(near) == 64 and np.allclose(near, radius, atol=1e-9)
+            assert len(near) == HOLE_SIDES and np.allclose(near, radius, atol=1e-9)
     ang = np.linspace(0.0, 2 * np.pi, 256, endpoint=False)
-    inradius = radius * math.cos(math.pi / 64)
+    inradius = radius * math.cos(math.pi / HOLE_SIDES)
     for x in (152.5, -152.5):
         for zc in (MAIN_BEARING_Z, COUNTER_BEARING_Z):
             def ring(r: float, x: float = x, zc: float = zc) -> np.ndarray:
@@ -93,7 +95,7 @@ def test_the_bearing_holes_have_the_radius_asked_for(variants: dict, radius: flo
     ({"bearing_radius": "inf"}, "sm465 setting bearing_radius must be finite"),
     ({"bearing_radius": "18"}, "bearing_radius must be above the 18 mm shaft core and at most 55 mm, got 18"),
     ({"bearing_radius": "60"}, "bearing_radius must be above the 18 mm shaft core and at most 55 mm, got 60"),
-    ({"bearing_radius": "20"}, "derived start (mainshaft at 82, 0, 228.5 mm) keeps less than 1 mm of clearance"),
+    ({"bearing_radius": "20"}, "derived start (mainshaft at 82, 0, 241 mm) keeps less than 1 mm of clearance"),
     ({"lid": "yes please"}, "sm465 setting lid must be true or false, got 'yes please'"),
     ({"lid_opening_x": "180"}, "sm465 setting lid_opening_x needs lid=true"),
     ({"lid": "true", "lid_thickness": "0.5"}, "lid_thickness must be from 1 to 100 mm, got 0.5"),
@@ -109,12 +111,12 @@ def test_bad_settings_are_refused_in_one_line(values: dict[str, str], message: s
 
 
 def test_the_default_assembly_is_unchanged(sm465: Assembly, sm465_space: MotionSpace) -> None:
-    np.testing.assert_allclose(_pose(sm465_space, sm465, "start"), (80.0, 0.0, 237.5, math.pi / 2, 0.0), atol=1e-9)
-    np.testing.assert_allclose(_pose(sm465_space, sm465, "goal"), (0.0, 0.0, 500.0, 0.0, 0.0), atol=1e-9)
-    assert sm465.volume.lower == (-250.0, -200.0, 50.0) and sm465.volume.upper == (250.0, 200.0, 560.0)
+    np.testing.assert_allclose(_pose(sm465_space, sm465, "start"), (80.0, 0.0, 250.0, math.pi / 2, 0.0), atol=1e-9)
+    np.testing.assert_allclose(_pose(sm465_space, sm465, "goal"), (0.0, 0.0, 512.5, 0.0, 0.0), atol=1e-9)
+    assert sm465.volume.lower == (-250.0, -200.0, 62.5) and sm465.volume.upper == (250.0, 200.0, 572.5)
     assert "lifted 10 mm" in sm465.note("start") and "22 mm of play" in sm465.note("start")
     assert "lid" not in {r.label for p in sm465.static for r in p.regions}
-    assert _case(sm465).bounds[1][2] == pytest.approx(312.5)
+    assert _case(sm465).bounds[1][2] == pytest.approx(325.0)
 
 
 # --- lid ---------------------------------------------------------------------------------
@@ -122,10 +124,10 @@ def test_the_default_assembly_is_unchanged(sm465: Assembly, sm465_space: MotionS
 def test_the_lid_is_in_the_case_mesh_with_its_opening(variants: dict) -> None:
     case = _case(variants["lid"][0])
     assert case.is_watertight and case.is_volume
-    assert case.bounds[1][2] == pytest.approx(337.5)
-    in_lid = np.array([[150.0, 0.0, 325.0], [-140.0, 50.0, 325.0], [0.0, 90.0, 325.0], [0.0, -90.0, 320.0],
-                       [0.0, 78.0, 336.0]])
-    in_opening = np.array([[0.0, 0.0, 325.0], [115.0, 70.0, 325.0], [-115.0, -70.0, 314.0], [0.0, 0.0, 345.0]])
+    assert case.bounds[1][2] == pytest.approx(350.0)
+    in_lid = np.array([[150.0, 0.0, 337.5], [-140.0, 50.0, 337.5], [0.0, 90.0, 337.5], [0.0, -90.0, 332.5],
+                       [0.0, 78.0, 348.5]])
+    in_opening = np.array([[0.0, 0.0, 337.5], [115.0, 70.0, 337.5], [-115.0, -70.0, 326.5], [0.0, 0.0, 357.5]])
     assert case.contains(in_lid).all()
     assert not case.contains(in_opening).any()
 
@@ -138,22 +140,21 @@ def test_the_lid_pieces_cover_the_case_exactly(variants: dict) -> None:
     lid = [p for p in pieces if p.name.startswith("case_lid_")]
     assert len(lid) == 4 and all(p.is_box for p in lid)
     assert all(p.mesh.is_convex and p.mesh.is_volume for p in pieces)
-    assert sum(p.mesh.volume for p in pieces) == pytest.approx(part.collision.volume, rel=1e-9)
     rng = np.random.default_rng(1)
-    pts = rng.uniform([-170, -110, 290], [170, 110, 345], size=(3000, 3))  # the lid and the walls' tops
-    counts = sum(p.mesh.contains(pts).astype(int) for p in pieces)
-    assert np.array_equal(counts, part.collision.contains(pts).astype(int))
+    pts = rng.uniform([-170, -110, 302.5], [170, 110, 357.5], size=(3000, 3))  # the lid and the walls' tops
+    counts = sum(p.mesh.contains(pts).astype(int) for p in pieces)  # pieces overlap: in one or more
+    assert np.array_equal(counts > 0, part.collision.contains(pts))
     assert "lid" in {r.label for r in part.regions}
 
 
 def test_the_goal_is_above_the_lid_and_a_lid_contact_is_named(variants: dict) -> None:
     assembly, space, checker = variants["lid"]
-    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 525.0, 0.0, 0.0), atol=1e-9)
+    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 537.5, 0.0, 0.0), atol=1e-9)
     assert checker.is_valid(space.from_placement(assembly.goal))
     assert checker.is_valid(space.from_placement(assembly.start))
-    assert assembly.volume.upper[2] == pytest.approx(585.0)
+    assert assembly.volume.upper[2] == pytest.approx(597.5)
     # upright, its lower end face 2.5 mm into the lid and its core over the lid's +y strip
-    q = space.from_poses(np.array([[0.0, 90.0, 480.0, 0.0, 0.0]]))[0]
+    q = space.from_poses(np.array([[0.0, 90.0, 492.5, 0.0, 0.0]]))[0]
     assert checker.colliding_parts(q) == ["case (lid)"]
 
 
@@ -161,11 +162,11 @@ def test_lid_settings_shape_the_lid(variants: dict) -> None:
     assembly = builtin("sm465", {"lid": "true", "lid_thickness": "10", "lid_opening_x": "300",
                                  "lid_opening_y": "160"})
     case = _case(assembly)
-    assert case.bounds[1][2] == pytest.approx(322.5)
-    assert not case.contains(np.array([[145.0, 0.0, 318.0]])).any()  # inside the 300 mm opening
-    assert case.contains(np.array([[155.0, 0.0, 318.0], [0.0, 85.0, 318.0]])).all()
+    assert case.bounds[1][2] == pytest.approx(335.0)
+    assert not case.contains(np.array([[145.0, 0.0, 330.5]])).any()  # inside the 300 mm opening
+    assert case.contains(np.array([[155.0, 0.0, 330.5], [0.0, 85.0, 330.5]])).all()
     space = space_for(assembly)
-    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 510.0, 0.0, 0.0), atol=1e-9)
+    np.testing.assert_allclose(_pose(space, assembly, "goal"), (0.0, 0.0, 522.5, 0.0, 0.0), atol=1e-9)
 
 
 def test_small_play_makes_the_planner_step_fit_the_bearing_pocket() -> None:

@@ -38,14 +38,17 @@ from treemission.verify import (
 
 ROOT = Path(__file__).parents[1]
 COMMITTED_SCENE = ROOT / "models" / "sm465" / "scene.xml"
-ASSEMBLED = np.array([80.0, 0.0, 227.5, math.pi / 2, 0.0])
+ASSEMBLED = np.array([80.0, 0.0, 240.0, math.pi / 2, 0.0])
 UP = np.array([0.0, 0.0, 1.0, 0.0, 0.0])
 LIFTED = ASSEMBLED + 10.0 * UP
-# Above the open top: upright, then drifting and tilting, never lower than z = 560 mm.
-ABOVE = np.array([(0.0, 0.0, 500.0, 0.0, 0.0), (0.0, 0.0, 600.0, 0.0, 0.0),
-                  (120.0, 60.0, 620.0, 0.4, 0.8), (-80.0, -40.0, 580.0, 0.3, -2.0)])
+# Above the open top: upright, then drifting and tilting, never lower than z = 572.5 mm.
+ABOVE = np.array([(0.0, 0.0, 512.5, 0.0, 0.0), (0.0, 0.0, 612.5, 0.0, 0.0),
+                  (120.0, 60.0, 632.5, 0.4, 0.8), (-80.0, -40.0, 592.5, 0.3, -2.0)])
 # Around the lifted start: 2 mm of radial play at the 2nd gear / 3rd counter gear plane.
 WIGGLE = LIFTED + np.array([(0.0, 0, 0, 0, 0), (2.0, 0, 0, 0, 0), (-2.0, 1.0, 0.5, 0, 0), (0.0, 0, 0, 0, 0)])
+ABOVE_MAIN_HOLE = {"case_end_px_main_02", "case_end_px_main_03", "case_end_px_main_04", "case_end_px_high"}
+"""The +x end wall's boxes a tail raised 25 mm can reach: the ring boxes on the three upper
+sides of the 16-gon (normals 67.5, 90 and 112.5 deg) and the box above the ring's square."""
 
 
 def _path(poses: np.ndarray) -> PathFile:
@@ -114,7 +117,7 @@ def test_wiggle_at_the_lifted_start_passes_with_its_known_clearance(model: mujoc
                                                                    sm465_space: MotionSpace) -> None:
     report = verify_path(_path(WIGGLE), sm465_space, model)
     assert report.ok
-    # 227.5 + 10 - 112.5 = 125 mm between the axes, 53 + 70 = 123 mm of tip radii.
+    # 240 + 10 - 125 = 125 mm between the axes, 53 + 70 = 123 mm of tip radii.
     assert report.min_clearance == pytest.approx(2.0, abs=1e-3)
     assert report.min_clearance_geoms == ("mainshaft_gear_2nd", "countershaft_counter_3rd")
     assert "min clearance 2.00 mm; collision pieces exact" in report.summary_line()
@@ -142,7 +145,7 @@ def test_tail_pushed_into_the_bearing_wall_fails(model: mujoco.MjModel, sm465_sp
     report = verify_path(_path(raised), sm465_space, model)
     assert not report.ok
     first = report.first
-    assert first is not None and first.other_geom.startswith("case_end_px_") and first.other_geom.endswith("_above")
+    assert first is not None and first.other_geom in ABOVE_MAIN_HOLE
     assert report.first.moving_geom == "mainshaft_core"
 
 
@@ -162,15 +165,14 @@ def test_contact_probes_on_the_committed_scene(committed: mujoco.MjModel, sm465_
     lowered = _penetrating_geoms(committed, sm465_space, ASSEMBLED - 2.0 * UP)
     assert lowered and all(name.startswith("countershaft_") for name in lowered)
     raised = _penetrating_geoms(committed, sm465_space, ASSEMBLED + 25.0 * UP)
-    # the +x end wall's pieces above the mainshaft's hole
-    assert raised and all(n.startswith("case_end_px_") and n.endswith("_above") for n in raised)
+    assert raised and raised <= ABOVE_MAIN_HOLE
 
 
 def test_clearance_matches_a_brute_force_search(model: mujoco.MjModel, sm465_space: MotionSpace) -> None:
     rng = np.random.default_rng(11)
     near = LIFTED + np.column_stack([rng.uniform(-6, 6, 40), rng.uniform(-6, 6, 40), rng.uniform(-8, 20, 40),
                                      rng.uniform(-0.05, 0.05, 40), rng.uniform(-0.05, 0.05, 40)])
-    rising = np.column_stack([rng.uniform(-30, 30, 20), rng.uniform(-10, 10, 20), rng.uniform(350, 560, 20),
+    rising = np.column_stack([rng.uniform(-30, 30, 20), rng.uniform(-10, 10, 20), rng.uniform(362.5, 572.5, 20),
                               rng.uniform(0.0, 0.3, 20), rng.uniform(-np.pi, np.pi, 20)])
     poses = np.vstack([near, rising])
     states = sm465_space.from_poses(poses)

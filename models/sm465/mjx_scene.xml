@@ -3,7 +3,7 @@
 
   <option iterations="4" ls_iterations="8"/>
 
-  <statistic center="0 0 0.305" extent="0.4093"/>
+  <statistic center="0 0 0.3175" extent="0.4093"/>
 
   <visual>
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
@@ -20,11 +20,11 @@
   </asset>
 
   <worldbody>
-    <light pos="0.2456 -0.4052 1.5329" dir="-0.2 0.33 -1" directional="true"/>
-    <light pos="-0.6139 0.6139 1.1645" dir="0.5 -0.5 -0.7" diffuse="0.3 0.3 0.3" castshadow="false"/>
-    <geom name="floor" pos="0 0 -0.0125" size="0 0 0.05" type="plane" material="groundplane" contype="0" conaffinity="0"/>
-    <camera name="overview" pos="0.62 -0.8 0.55" xyaxes="0.7809 0.6247 0 -0.1537 0.1921 0.9693" fovy="45"/>
-    <camera name="side" pos="0 -1.1 0.32" xyaxes="1 0 0 0 0.0182 0.9998" fovy="45"/>
+    <light pos="0.2456 -0.4052 1.5454" dir="-0.2 0.33 -1" directional="true"/>
+    <light pos="-0.6139 0.6139 1.177" dir="0.5 -0.5 -0.7" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="floor" pos="0 0 0" size="0 0 0.05" type="plane" material="groundplane" contype="0" conaffinity="0"/>
+    <camera name="overview" pos="0.62 -0.8 0.5625" xyaxes="0.7809 0.6247 0 -0.1537 0.1921 0.9693" fovy="45"/>
+    <camera name="side" pos="0 -1.1 0.3325" xyaxes="1 0 0 0 0.0182 0.9998" fovy="45"/>
   </worldbody>
 
   <contact>

@@ -28,33 +28,6 @@
     <mesh name="mjx_countershaft_04" content_type="model/stl" file="assets/mjx_countershaft_04.stl"/>
     <mesh name="mjx_countershaft_05" content_type="model/stl" file="assets/mjx_countershaft_05.stl"/>
     <mesh name="case_visual" content_type="model/stl" file="assets/case_visual.stl"/>
-    <mesh name="mjx_case_02" content_type="model/stl" file="assets/mjx_case_02.stl"/>
-    <mesh name="mjx_case_03" content_type="model/stl" file="assets/mjx_case_03.stl"/>
-    <mesh name="mjx_case_04" content_type="model/stl" file="assets/mjx_case_04.stl"/>
-    <mesh name="mjx_case_05" content_type="model/stl" file="assets/mjx_case_05.stl"/>
-    <mesh name="mjx_case_06" content_type="model/stl" file="assets/mjx_case_06.stl"/>
-    <mesh name="mjx_case_07" content_type="model/stl" file="assets/mjx_case_07.stl"/>
-    <mesh name="mjx_case_08" content_type="model/stl" file="assets/mjx_case_08.stl"/>
-    <mesh name="mjx_case_09" content_type="model/stl" file="assets/mjx_case_09.stl"/>
-    <mesh name="mjx_case_10" content_type="model/stl" file="assets/mjx_case_10.stl"/>
-    <mesh name="mjx_case_11" content_type="model/stl" file="assets/mjx_case_11.stl"/>
-    <mesh name="mjx_case_12" content_type="model/stl" file="assets/mjx_case_12.stl"/>
-    <mesh name="mjx_case_13" content_type="model/stl" file="assets/mjx_case_13.stl"/>
-    <mesh name="mjx_case_14" content_type="model/stl" file="assets/mjx_case_14.stl"/>
-    <mesh name="mjx_case_15" content_type="model/stl" file="assets/mjx_case_15.stl"/>
-    <mesh name="mjx_case_16" content_type="model/stl" file="assets/mjx_case_16.stl"/>
-    <mesh name="mjx_case_17" content_type="model/stl" file="assets/mjx_case_17.stl"/>
-    <mesh name="mjx_case_18" content_type="model/stl" file="assets/mjx_case_18.stl"/>
-    <mesh name="mjx_case_19" content_type="model/stl" file="assets/mjx_case_19.stl"/>
-    <mesh name="mjx_case_20" content_type="model/stl" file="assets/mjx_case_20.stl"/>
-    <mesh name="mjx_case_21" content_type="model/stl" file="assets/mjx_case_21.stl"/>
-    <mesh name="mjx_case_22" content_type="model/stl" file="assets/mjx_case_22.stl"/>
-    <mesh name="mjx_case_23" content_type="model/stl" file="assets/mjx_case_23.stl"/>
-    <mesh name="mjx_case_24" content_type="model/stl" file="assets/mjx_case_24.stl"/>
-    <mesh name="mjx_case_25" content_type="model/stl" file="assets/mjx_case_25.stl"/>
-    <mesh name="mjx_case_26" content_type="model/stl" file="assets/mjx_case_26.stl"/>
-    <mesh name="mjx_case_27" content_type="model/stl" file="assets/mjx_case_27.stl"/>
-    <mesh name="mjx_case_28" content_type="model/stl" file="assets/mjx_case_28.stl"/>
     <mesh name="mainshaft_visual" content_type="model/stl" file="assets/mainshaft_visual.stl"/>
     <mesh name="mjx_mainshaft_00" content_type="model/stl" file="assets/mjx_mainshaft_00.stl"/>
     <mesh name="mjx_mainshaft_01" content_type="model/stl" file="assets/mjx_mainshaft_01.stl"/>
@@ -68,7 +41,7 @@
   </asset>
 
   <worldbody>
-    <body name="countershaft" pos="0 0 0.1125" quat="0 -0.707107 0 0.707107">
+    <body name="countershaft" pos="0 0 0.125" quat="0 -0.707107 0 0.707107">
       <geom name="countershaft_visual" class="sm465_visual" type="mesh" material="countershaft" mesh="countershaft_visual"/>
       <geom name="mjx_countershaft_00" class="sm465_collision" type="mesh" mesh="mjx_countershaft_00"/>
       <geom name="mjx_countershaft_01" class="sm465_collision" pos="0.0004 -0.0005 -0.1145" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_01"/>
@@ -78,46 +51,92 @@
       <geom name="mjx_countershaft_05" class="sm465_collision" pos="-0.0005 -0.0004 0.1225" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_05"/>
     </body>
     <body name="case">
-      <geom name="case_visual" class="sm465_visual" pos="0 0 0.15" quat="1 0 0 0" type="mesh" material="case" mesh="case_visual"/>
-      <geom name="mjx_case_00" class="sm465_collision" size="0.14 0.105 0.0125" type="box"/>
-      <geom name="mjx_case_01" class="sm465_collision" size="0.0125 0.0390688 0.1625" pos="0.1525 -0.0659312 0.15" type="box"/>
-      <geom name="mjx_case_02" class="sm465_collision" pos="0.1525 0.0686 0.15" type="mesh" mesh="mjx_case_02"/>
-      <geom name="mjx_case_03" class="sm465_collision" pos="0.1525 -0.0202 0.0352" quat="1 0 0 0" type="mesh" mesh="mjx_case_03"/>
-      <geom name="mjx_case_04" class="sm465_collision" pos="0.1525 -0.0202 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_04"/>
-      <geom name="mjx_case_05" class="sm465_collision" pos="0.1525 -0.0202 0.2848" quat="1 0 0 0" type="mesh" mesh="mjx_case_05"/>
-      <geom name="mjx_case_06" class="sm465_collision" pos="0.1525 -0.0019 0.0312" quat="1 0 0 0" type="mesh" mesh="mjx_case_06"/>
-      <geom name="mjx_case_07" class="sm465_collision" pos="0.1525 -0.0019 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_07"/>
-      <geom name="mjx_case_08" class="sm465_collision" pos="0.1525 -0.0019 0.2888" quat="1 0 0 0" type="mesh" mesh="mjx_case_08"/>
-      <geom name="mjx_case_09" class="sm465_collision" pos="0.1525 0.0209 0.0381" quat="1 0 0 0" type="mesh" mesh="mjx_case_09"/>
-      <geom name="mjx_case_10" class="sm465_collision" pos="0.1525 0.0209 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_10"/>
-      <geom name="mjx_case_11" class="sm465_collision" pos="0.1525 0.0209 0.2819" quat="1 0 0 0" type="mesh" mesh="mjx_case_11"/>
-      <geom name="mjx_case_12" class="sm465_collision" pos="0.1525 0.0358 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_12"/>
-      <geom name="mjx_case_13" class="sm465_collision" pos="0.1525 0.0358 0.2729" quat="1 0 0 0" type="mesh" mesh="mjx_case_13"/>
-      <geom name="mjx_case_14" class="sm465_collision" pos="-0.1525 -0.0659 0.15" type="mesh" mesh="mjx_case_14"/>
-      <geom name="mjx_case_15" class="sm465_collision" pos="-0.1525 0.0706 0.15" type="mesh" mesh="mjx_case_15"/>
-      <geom name="mjx_case_16" class="sm465_collision" pos="-0.1525 -0.0328 0.2749" quat="1 0 0 0" type="mesh" mesh="mjx_case_16"/>
-      <geom name="mjx_case_17" class="sm465_collision" pos="-0.1525 -0.0202 0.0352" quat="1 0 0 0" type="mesh" mesh="mjx_case_17"/>
-      <geom name="mjx_case_18" class="sm465_collision" pos="-0.1525 -0.0202 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_18"/>
-      <geom name="mjx_case_19" class="sm465_collision" pos="-0.1525 -0.0202 0.2848" quat="1 0 0 0" type="mesh" mesh="mjx_case_19"/>
-      <geom name="mjx_case_20" class="sm465_collision" pos="-0.1525 -0.0019 0.0312" quat="1 0 0 0" type="mesh" mesh="mjx_case_20"/>
-      <geom name="mjx_case_21" class="sm465_collision" pos="-0.1525 -0.0019 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_21"/>
-      <geom name="mjx_case_22" class="sm465_collision" pos="-0.1525 -0.0019 0.2888" quat="1 0 0 0" type="mesh" mesh="mjx_case_22"/>
-      <geom name="mjx_case_23" class="sm465_collision" pos="-0.1525 0.0209 0.0381" quat="1 0 0 0" type="mesh" mesh="mjx_case_23"/>
-      <geom name="mjx_case_24" class="sm465_collision" pos="-0.1525 0.0209 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_24"/>
-      <geom name="mjx_case_25" class="sm465_collision" pos="-0.1525 0.0209 0.2819" quat="1 0 0 0" type="mesh" mesh="mjx_case_25"/>
-      <geom name="mjx_case_26" class="sm465_collision" pos="-0.1525 0.0341 0.0414" quat="1 0 0 0" type="mesh" mesh="mjx_case_26"/>
-      <geom name="mjx_case_27" class="sm465_collision" pos="-0.1525 0.0349 0.17" quat="1 0 0 0" type="mesh" mesh="mjx_case_27"/>
-      <geom name="mjx_case_28" class="sm465_collision" pos="-0.1525 0.0355 0.2749" quat="1 0 0 0" type="mesh" mesh="mjx_case_28"/>
-      <geom name="mjx_case_29" class="sm465_collision" size="0.0105 0.0125 0.15" pos="-0.1295 -0.0925 0.1625" type="box"/>
-      <geom name="mjx_case_30" class="sm465_collision" size="0.0805 0.0125 0.15" pos="0.0595 -0.0925 0.1625" type="box"/>
-      <geom name="mjx_case_31" class="sm465_collision" size="0.049 0.0125 0.01125" pos="-0.07 -0.0925 0.02375" type="box"/>
-      <geom name="mjx_case_32" class="sm465_collision" size="0.049 0.0125 0.07125" pos="-0.07 -0.0925 0.24125" type="box"/>
-      <geom name="mjx_case_33" class="sm465_collision" size="0.0105 0.0125 0.15" pos="-0.1295 0.0925 0.1625" type="box"/>
-      <geom name="mjx_case_34" class="sm465_collision" size="0.0805 0.0125 0.15" pos="0.0595 0.0925 0.1625" type="box"/>
-      <geom name="mjx_case_35" class="sm465_collision" size="0.049 0.0125 0.01125" pos="-0.07 0.0925 0.02375" type="box"/>
-      <geom name="mjx_case_36" class="sm465_collision" size="0.049 0.0125 0.07125" pos="-0.07 0.0925 0.24125" type="box"/>
+      <geom name="case_visual" class="sm465_visual" pos="0 0 0.1625" quat="1 0 0 0" type="mesh" material="case" mesh="case_visual"/>
+      <geom name="case_base" class="sm465_collision" size="0.14 0.105 0.0125" pos="0 0 0.0125" type="box"/>
+      <geom name="case_end_px_counter_00" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.039645 0.142195" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_px_counter_01" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 0.0338704 0.15887" quat="0.270598 0.653281 -0.270598 -0.653281" type="box"/>
+      <geom name="case_end_px_counter_02" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.0171948 0.164645" quat="-0.13795 -0.69352 0.13795 0.69352" type="box"/>
+      <geom name="case_end_px_counter_03" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="0.1525 0 0.164616" type="box"/>
+      <geom name="case_end_px_counter_04" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.0171948 0.164645" quat="0.69352 0.13795 0.69352 0.13795" type="box"/>
+      <geom name="case_end_px_counter_05" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 -0.0338704 0.15887" quat="-0.270598 0.653281 0.270598 -0.653281" type="box"/>
+      <geom name="case_end_px_counter_06" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.039645 0.142195" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_px_counter_07" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="0.1525 -0.0396157 0.125" type="box"/>
+      <geom name="case_end_px_counter_08" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.039645 0.107805" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_px_counter_09" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 -0.0338704 0.0911296" quat="-0.270598 -0.653281 0.270598 0.653281" type="box"/>
+      <geom name="case_end_px_counter_10" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.0171948 0.085355" quat="-0.13795 -0.69352 0.13795 0.69352" type="box"/>
+      <geom name="case_end_px_counter_11" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="0.1525 0 0.0853843" type="box"/>
+      <geom name="case_end_px_counter_12" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.0171948 0.085355" quat="-0.13795 0.69352 0.13795 -0.69352" type="box"/>
+      <geom name="case_end_px_counter_13" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 0.0338704 0.0911296" quat="0.653281 0.270598 -0.653281 -0.270598" type="box"/>
+      <geom name="case_end_px_counter_14" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.039645 0.107805" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_px_counter_15" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="0.1525 0.0396157 0.125" type="box"/>
+      <geom name="case_end_px_main_00" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.039645 0.257195" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_px_main_01" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 0.0338704 0.27387" quat="-0.270598 -0.653281 0.270598 0.653281" type="box"/>
+      <geom name="case_end_px_main_02" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.0171948 0.279645" quat="-0.13795 -0.69352 0.13795 0.69352" type="box"/>
+      <geom name="case_end_px_main_03" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="0.1525 0 0.279616" type="box"/>
+      <geom name="case_end_px_main_04" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.0171948 0.279645" quat="0.69352 0.13795 -0.69352 -0.13795" type="box"/>
+      <geom name="case_end_px_main_05" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 -0.0338704 0.27387" quat="0.653281 0.270598 0.653281 0.270598" type="box"/>
+      <geom name="case_end_px_main_06" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.039645 0.257195" quat="-0.392847 0.587938 0.392847 -0.587938" type="box"/>
+      <geom name="case_end_px_main_07" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="0.1525 -0.0396157 0.24" type="box"/>
+      <geom name="case_end_px_main_08" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.039645 0.222805" quat="0.392847 0.587938 -0.392847 -0.587938" type="box"/>
+      <geom name="case_end_px_main_09" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 -0.0338704 0.20613" quat="0.270598 0.653281 -0.270598 -0.653281" type="box"/>
+      <geom name="case_end_px_main_10" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 -0.0171948 0.200355" quat="0.69352 -0.13795 -0.69352 0.13795" type="box"/>
+      <geom name="case_end_px_main_11" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="0.1525 0 0.200384" type="box"/>
+      <geom name="case_end_px_main_12" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.0171948 0.200355" quat="-0.13795 0.69352 0.13795 -0.69352" type="box"/>
+      <geom name="case_end_px_main_13" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="0.1525 0.0338704 0.20613" quat="0.653281 0.270598 -0.653281 -0.270598" type="box"/>
+      <geom name="case_end_px_main_14" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.039645 0.222805" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_px_main_15" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="0.1525 0.0396157 0.24" type="box"/>
+      <geom name="case_end_px_ny" class="sm465_collision" size="0.0125 0.0325 0.1625" pos="0.1525 -0.0725 0.1625" type="box"/>
+      <geom name="case_end_px_py" class="sm465_collision" size="0.0125 0.0325 0.1625" pos="0.1525 0.0725 0.1625" type="box"/>
+      <geom name="case_end_px_low" class="sm465_collision" size="0.0125 0.04 0.0425" pos="0.1525 0 0.0425" type="box"/>
+      <geom name="case_end_px_mid" class="sm465_collision" size="0.0125 0.04 0.0175" pos="0.1525 0 0.1825" type="box"/>
+      <geom name="case_end_px_high" class="sm465_collision" size="0.0125 0.04 0.0225" pos="0.1525 0 0.3025" type="box"/>
+      <geom name="case_end_nx_counter_00" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.039645 0.142195" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_nx_counter_01" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 0.0338704 0.15887" quat="0.270598 0.653281 -0.270598 -0.653281" type="box"/>
+      <geom name="case_end_nx_counter_02" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.0171948 0.164645" quat="0.69352 -0.13795 -0.69352 0.13795" type="box"/>
+      <geom name="case_end_nx_counter_03" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="-0.1525 0 0.164616" type="box"/>
+      <geom name="case_end_nx_counter_04" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.0171948 0.164645" quat="0.69352 0.13795 0.69352 0.13795" type="box"/>
+      <geom name="case_end_nx_counter_05" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 -0.0338704 0.15887" quat="0.653281 0.270598 0.653281 0.270598" type="box"/>
+      <geom name="case_end_nx_counter_06" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.039645 0.142195" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_nx_counter_07" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="-0.1525 -0.0396157 0.125" type="box"/>
+      <geom name="case_end_nx_counter_08" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.039645 0.107805" quat="0.392847 0.587938 -0.392847 -0.587938" type="box"/>
+      <geom name="case_end_nx_counter_09" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 -0.0338704 0.0911296" quat="0.653281 -0.270598 -0.653281 0.270598" type="box"/>
+      <geom name="case_end_nx_counter_10" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.0171948 0.085355" quat="0.69352 -0.13795 -0.69352 0.13795" type="box"/>
+      <geom name="case_end_nx_counter_11" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="-0.1525 0 0.0853843" type="box"/>
+      <geom name="case_end_nx_counter_12" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.0171948 0.085355" quat="0.69352 0.13795 0.69352 0.13795" type="box"/>
+      <geom name="case_end_nx_counter_13" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 0.0338704 0.0911296" quat="0.653281 0.270598 0.653281 0.270598" type="box"/>
+      <geom name="case_end_nx_counter_14" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.039645 0.107805" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_nx_counter_15" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="-0.1525 0.0396157 0.125" type="box"/>
+      <geom name="case_end_nx_main_00" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.039645 0.257195" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_nx_main_01" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 0.0338704 0.27387" quat="0.270598 0.653281 -0.270598 -0.653281" type="box"/>
+      <geom name="case_end_nx_main_02" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.0171948 0.279645" quat="0.13795 0.69352 -0.13795 -0.69352" type="box"/>
+      <geom name="case_end_nx_main_03" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="-0.1525 0 0.279616" type="box"/>
+      <geom name="case_end_nx_main_04" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.0171948 0.279645" quat="0.69352 0.13795 -0.69352 -0.13795" type="box"/>
+      <geom name="case_end_nx_main_05" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 -0.0338704 0.27387" quat="0.653281 0.270598 0.653281 0.270598" type="box"/>
+      <geom name="case_end_nx_main_06" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.039645 0.257195" quat="-0.392847 0.587938 0.392847 -0.587938" type="box"/>
+      <geom name="case_end_nx_main_07" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="-0.1525 -0.0396157 0.24" type="box"/>
+      <geom name="case_end_nx_main_08" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.039645 0.222805" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>
+      <geom name="case_end_nx_main_09" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 -0.0338704 0.20613" quat="0.270598 0.653281 -0.270598 -0.653281" type="box"/>
+      <geom name="case_end_nx_main_10" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 -0.0171948 0.200355" quat="0.69352 -0.13795 -0.69352 0.13795" type="box"/>
+      <geom name="case_end_nx_main_11" class="sm465_collision" size="0.0125 0.00795649 0.000384294" pos="-0.1525 0 0.200384" type="box"/>
+      <geom name="case_end_nx_main_12" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.0171948 0.200355" quat="-0.13795 0.69352 0.13795 -0.69352" type="box"/>
+      <geom name="case_end_nx_main_13" class="sm465_collision" size="0.00866857 0.00938533 0.0125" pos="-0.1525 0.0338704 0.20613" quat="0.653281 0.270598 0.653281 0.270598" type="box"/>
+      <geom name="case_end_nx_main_14" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="-0.1525 0.039645 0.222805" quat="0.587938 0.392847 0.587938 0.392847" type="box"/>
+      <geom name="case_end_nx_main_15" class="sm465_collision" size="0.0125 0.000384294 0.00795649" pos="-0.1525 0.0396157 0.24" type="box"/>
+      <geom name="case_end_nx_ny" class="sm465_collision" size="0.0125 0.0325 0.1625" pos="-0.1525 -0.0725 0.1625" type="box"/>
+      <geom name="case_end_nx_py" class="sm465_collision" size="0.0125 0.0325 0.1625" pos="-0.1525 0.0725 0.1625" type="box"/>
+      <geom name="case_end_nx_low" class="sm465_collision" size="0.0125 0.04 0.0425" pos="-0.1525 0 0.0425" type="box"/>
+      <geom name="case_end_nx_mid" class="sm465_collision" size="0.0125 0.04 0.0175" pos="-0.1525 0 0.1825" type="box"/>
+      <geom name="case_end_nx_high" class="sm465_collision" size="0.0125 0.04 0.0225" pos="-0.1525 0 0.3025" type="box"/>
+      <geom name="case_side_ny_front" class="sm465_collision" size="0.0105 0.0125 0.15" pos="-0.1295 -0.0925 0.175" type="box"/>
+      <geom name="case_side_ny_rear" class="sm465_collision" size="0.0805 0.0125 0.15" pos="0.0595 -0.0925 0.175" type="box"/>
+      <geom name="case_side_ny_sill" class="sm465_collision" size="0.049 0.0125 0.01125" pos="-0.07 -0.0925 0.03625" type="box"/>
+      <geom name="case_side_ny_lintel" class="sm465_collision" size="0.049 0.0125 0.07125" pos="-0.07 -0.0925 0.25375" type="box"/>
+      <geom name="case_side_py_front" class="sm465_collision" size="0.0105 0.0125 0.15" pos="-0.1295 0.0925 0.175" type="box"/>
+      <geom name="case_side_py_rear" class="sm465_collision" size="0.0805 0.0125 0.15" pos="0.0595 0.0925 0.175" type="box"/>
+      <geom name="case_side_py_sill" class="sm465_collision" size="0.049 0.0125 0.01125" pos="-0.07 0.0925 0.03625" type="box"/>
+      <geom name="case_side_py_lintel" class="sm465_collision" size="0.049 0.0125 0.07125" pos="-0.07 0.0925 0.25375" type="box"/>
     </body>
-    <body name="mainshaft" pos="0.08 0 0.2375" quat="0.707107 0 0.707107 0">
+    <body name="mainshaft" pos="0.08 0 0.25" quat="0.707107 0 0.707107 0">
       <inertial pos="0 0 -0.0334139" mass="14.0241" diaginertia="0.0713564 0.0713564 0.0193406"/>
       <joint name="mainshaft_free" type="free"/>
       <geom name="mainshaft_visual" class="sm465_visual" type="mesh" material="mainshaft" mesh="mainshaft_visual"/>
@@ -188,343 +207,757 @@
     <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_05"/>
     <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_05"/>
     <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_05"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_00"/>
-    <pair geom1="mjx_case_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_00"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_01"/>
-    <pair geom1="mjx_case_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_01"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_02"/>
-    <pair geom1="mjx_case_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_02"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_03"/>
-    <pair geom1="mjx_case_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_03"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_04"/>
-    <pair geom1="mjx_case_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_04"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_05"/>
-    <pair geom1="mjx_case_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_05"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_06"/>
-    <pair geom1="mjx_case_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_06"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_07"/>
-    <pair geom1="mjx_case_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_07"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_08"/>
-    <pair geom1="mjx_case_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_08"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_09"/>
-    <pair geom1="mjx_case_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_09"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_10"/>
-    <pair geom1="mjx_case_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_10"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_11"/>
-    <pair geom1="mjx_case_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_11"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_12"/>
-    <pair geom1="mjx_case_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_12"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_13"/>
-    <pair geom1="mjx_case_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_13"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_14"/>
-    <pair geom1="mjx_case_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_14"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_15"/>
-    <pair geom1="mjx_case_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_15"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_16"/>
-    <pair geom1="mjx_case_16" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_16"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_17"/>
-    <pair geom1="mjx_case_17" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_17"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_18"/>
-    <pair geom1="mjx_case_18" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_18"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_19"/>
-    <pair geom1="mjx_case_19" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_19"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_20"/>
-    <pair geom1="mjx_case_20" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_20"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_21"/>
-    <pair geom1="mjx_case_21" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_21"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_22"/>
-    <pair geom1="mjx_case_22" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_22"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_23"/>
-    <pair geom1="mjx_case_23" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_23"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_24"/>
-    <pair geom1="mjx_case_24" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_24"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_25"/>
-    <pair geom1="mjx_case_25" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_25"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_26"/>
-    <pair geom1="mjx_case_26" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_26"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_27"/>
-    <pair geom1="mjx_case_27" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_27"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_28"/>
-    <pair geom1="mjx_case_28" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_28"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_29"/>
-    <pair geom1="mjx_case_29" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_29"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_30"/>
-    <pair geom1="mjx_case_30" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_30"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_31"/>
-    <pair geom1="mjx_case_31" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_31"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_32"/>
-    <pair geom1="mjx_case_32" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_32"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_33"/>
-    <pair geom1="mjx_case_33" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_33"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_34"/>
-    <pair geom1="mjx_case_34" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_34"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_35"/>
-    <pair geom1="mjx_case_35" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_35"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_case_36"/>
-    <pair geom1="mjx_case_36" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_case_36"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_base"/>
+    <pair geom1="case_base" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_base"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_00"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_01"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_02"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_03"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_04"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_05"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_06"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_07"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_08"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_09"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_10"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_11"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_12"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_13"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_14"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_15"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_00"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_01"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_02"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_03"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_04"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_05"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_06"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_07"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_08"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_09"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_10"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_11"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_12"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_13"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_14"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_15"/>
+    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_15"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_ny"/>
+    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_ny"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_py"/>
+    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_py"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_low"/>
+    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_low"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_mid"/>
+    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_mid"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_high"/>
+    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_high"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_00"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_01"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_02"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_03"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_04"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_05"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_06"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_07"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_08"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_09"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_10"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_11"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_12"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_13"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_14"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_15"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_00"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_01"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_02"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_03"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_04"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_05"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_06"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_07"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_08"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_09"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_10"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_11"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_12"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_13"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_14"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_15"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_ny"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_py"/>
+    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_py"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_low"/>
+    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_low"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_mid"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_high"/>
+    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_high"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_front"/>
+    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_front"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_rear"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_sill"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_lintel"/>
+    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_lintel"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_front"/>
+    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_front"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_rear"/>
+    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_rear"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_sill"/>
+    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_sill"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_lintel"/>
+    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_lintel"/>
   </contact>
 
   <keyframe>
     <key name="start"/>
-    <key name="goal" qpos="0 0 0.5 1 0 0 0"/>
+    <key name="goal" qpos="0 0 0.5125 1 0 0 0"/>
   </keyframe>
 </mujoco>

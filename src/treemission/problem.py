@@ -76,7 +76,7 @@ def goal_state(assembly: Assembly, space: MotionSpace, checker: AssemblyChecker,
 
 
 def pose_text(space: MotionSpace, state: Array) -> str:
-    """A state as the numbers of its path-file pose, e.g. ``80, 0, 237.5, 1.5708, 0``."""
+    """A state as the numbers of its path-file pose, e.g. ``80, 0, 250, 1.5708, 0``."""
     return ", ".join(f"{v:g}" for v in space.to_poses(np.asarray(state)[None, :])[0])
 
 

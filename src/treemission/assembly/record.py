@@ -51,7 +51,8 @@ class Placement:
 @dataclass(frozen=True)
 class ConvexPiece:
     """One convex piece of a part for engines that collide meshes as convex hulls: a name,
-    its closed convex mesh (mm, the part's frame) and whether it is an axis-aligned box."""
+    its closed convex mesh (mm, the part's frame) and whether it is a box (in any
+    orientation; models give it a box geom)."""
 
     name: str
     mesh: trimesh.Trimesh

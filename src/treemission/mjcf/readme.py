@@ -58,6 +58,15 @@ CHANGELOG = """# Changelog
 Changes to the layout of the model folders `treemission export` writes, newest first.
 The models themselves follow from their assembly; regenerate a folder to update it.
 
+## Folder format 3
+
+- A box collision piece in any orientation is a box geom (turned by a `quat`); a part
+  made only of boxes keeps them in the MJX variant, where MJX compiles one collision
+  function for every box against a given mesh (distinct meshes each need their own).
+- The built-in SM-465 stands on the floor z = 0 (it stood on z = -12.5 mm: every z
+  moved up 12.5 mm), and its case collides as 83 exact boxes (273, then 199 convex
+  pieces before): bearing holes are 16-gons, not 64-gons.
+
 ## Folder format 2
 
 - Default classes nested under one class named after the model (`NAME` >

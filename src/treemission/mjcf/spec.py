@@ -22,8 +22,8 @@ Bodies (names other modules rely on):
 Every body frame is its part's frame. Each part has one visual geom
 ``{part.name}_visual`` (class ``{name}_visual``, group 2, no contacts, no mass; the part's
 visual mesh, or its collision mesh) and one collision geom per convex piece of its
-decomposition (class ``{name}_collision``, group 3), named as the piece: a box geom for an
-axis-aligned box piece, a mesh geom otherwise.
+decomposition (class ``{name}_collision``, group 3), named as the piece: a box geom for a
+box piece (turned by a ``quat`` when not axis-aligned), a mesh geom otherwise.
 
 The MJX variant (``mjx=True``, ``mjx_{name}.xml``) has the same bodies, keyframes and
 visual geoms; its collision geoms are each part's pieces merged within
@@ -167,13 +167,40 @@ def _mesh_geom(spec: mujoco.MjSpec, body: mujoco.MjsBody, cls: mujoco.MjsDefault
 
 
 def _piece_geom(spec: mujoco.MjSpec, body: mujoco.MjsBody, cls: mujoco.MjsDefault, piece: ConvexPiece) -> None:
-    """One collision geom for a convex piece: a box geom for a box, else a mesh geom."""
-    if piece.is_box:
-        lo, hi = (mm_to_m(b) for b in piece.mesh.bounds)
-        body.add_geom(cls, name=piece.name, type=mujoco.mjtGeom.mjGEOM_BOX, pos=(lo + hi) / 2.0,
-                      size=(hi - lo) / 2.0)
-    else:
+    """One collision geom for a convex piece: a box geom for a box (turned with a
+    ``quat`` unless axis-aligned), else a mesh geom."""
+    if not piece.is_box:
         _mesh_geom(spec, body, cls, piece.name, piece.mesh)
+        return
+    pos, size, quat = box_frame(piece.mesh)
+    if np.allclose(quat, (1.0, 0.0, 0.0, 0.0), rtol=0.0, atol=1e-12):
+        body.add_geom(cls, name=piece.name, type=mujoco.mjtGeom.mjGEOM_BOX, pos=mm_to_m(pos), size=mm_to_m(size))
+    else:
+        body.add_geom(cls, name=piece.name, type=mujoco.mjtGeom.mjGEOM_BOX, pos=mm_to_m(pos), size=mm_to_m(size),
+                      quat=quat)
+
+
+def box_frame(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A box mesh (mm) as its centre (3,), half sizes (3,) (mm) and unit quaternion (4,)
+    (w, x, y, z) of its axes. An axis-aligned box gets the identity. Raises
+    :class:`InputError` when the mesh does not fill the box found."""
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    volume = abs(float(mesh.volume))
+    if abs(float(np.prod(hi - lo)) - volume) <= 1e-9 * volume:
+        return (lo + hi) / 2.0, (hi - lo) / 2.0, np.array([1.0, 0.0, 0.0, 0.0])
+    to_origin, extents = trimesh.bounds.oriented_bounds(mesh)
+    extents = np.asarray(extents, dtype=np.float64)
+    if abs(float(np.prod(extents)) - volume) > 1e-9 * volume:
+        raise InputError(f"a collision piece marked as a box is not one ({volume:g} mm^3 in a "
+                         f"{float(np.prod(extents)):g} mm^3 box)")
+    frame = np.linalg.inv(to_origin)
+    rotation = frame[:3, :3] / np.linalg.norm(frame[:3, :3], axis=0)
+    if np.linalg.det(rotation) < 0:
+        rotation[:, 2] *= -1.0
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(rotation).ravel())
+    return frame[:3, 3].copy(), extents / 2.0, quat
 
 
 def _part_geoms(spec: mujoco.MjSpec, body: mujoco.MjsBody, part: StaticPart | MovingPart,
@@ -201,9 +228,11 @@ def model_pieces(part: StaticPart | MovingPart, mjx: bool = False) -> Decomposit
     """The collision pieces a model gives ``part``: its own pieces (or CoACD's); for the
     MJX variant merged within :data:`MJX_TOLERANCE`, and those with a face of more than
     :data:`MJX_FACE_VERTICES` vertices simplified to face normals :data:`MJX_FACE_ANGLE`
-    apart (the error adds up both)."""
+    apart (the error adds up both). A part made of boxes keeps them in the MJX variant:
+    MJX compiles one collision function per pair of distinct meshes, but one for every
+    box against a given mesh."""
     pieces = part_pieces(part)
-    if not mjx:
+    if not mjx or all(p.is_box for p in pieces.pieces):
         return pieces
     merged = merge_pieces(part.collision, pieces, MJX_TOLERANCE, f"{MJX_PREFIX}{part.name}")
     return simplify_pieces(merged, MJX_FACE_ANGLE, MJX_FACE_VERTICES)

@@ -107,7 +107,7 @@ class Penetration:
                 "other_geom": self.other_geom, "pose": list(self.pose)}
 
     def describe(self) -> str:
-        """E.g. 'frame 812: part_gear into block_wall by 0.420 mm (pose 80, 0, 237.5, 1.571, 0)'."""
+        """E.g. 'frame 812: part_gear into block_wall by 0.420 mm (pose 80, 0, 250, 1.571, 0)'."""
         return (f"frame {self.frame}: {self.moving_geom} into {self.other_geom} by {self.depth:.3f} mm "
                 f"(pose {', '.join(f'{v:.4g}' for v in self.pose)})")
 

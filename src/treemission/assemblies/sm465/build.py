@@ -41,7 +41,7 @@ from ...units import m_to_mm
 from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
 from .geometry.spec import CaseSpec
 from .inertia import shaft_inertia
-from .prisms import case_collision_pieces, shaft_collision_prisms
+from .prisms import shaft_collision_prisms
 
 START_LIFT = 10.0
 """mm the default start lifts the mainshaft above its assembled pose in +z."""
@@ -71,10 +71,11 @@ DERIVED_START_REASON = (
 )
 
 MODEL_NOTE = (
-    "The case's collision pieces are its planning mesh cut exactly into convex pieces: boxes for the base "
-    "plate and the side walls around their PTO windows, and each end wall cut into vertical strips at the "
-    "y of the bearing-hole polygons' vertices, three prisms per strip (below, between and above the holes) "
-    "and a box on each side. The shafts' pieces are the planning mesh's prisms, one per part. In the "
+    "The case's collision pieces are boxes whose union is exactly its planning mesh: axis-aligned boxes for "
+    "the base plate, the side walls around their PTO windows and the end walls around their bearing holes, "
+    "and around each hole (a {n}-gon inscribed in the {r:g} mm circle, at most {sag:.2f} mm inside it) a ring "
+    "of {n} turned boxes, each lying on one side of the hole; boxes overlap, none leaves the case. The shafts' "
+    "pieces are the planning mesh's prisms, one per part. In the "
     "assembled pose (the `start` keyframe before its lift) the cylinder model's meshing gears touch the "
     "countershaft at distance 0: their tip radii add up to the 115 mm between the axes, and at x = 6 mm the "
     "mainshaft's 2nd gear and the countershaft's 3rd counter gear have flush end faces (one plane, "
@@ -86,7 +87,7 @@ GOAL_CLEARANCE = 22.5
 """mm between the top of the case (walls, or lid) and the lower end face of the upright
 goal pose."""
 
-VOLUME = Box((-250.0, -200.0, 50.0), (250.0, 200.0, 560.0))
+VOLUME = Box((-250.0, -200.0, 62.5), (250.0, 200.0, 572.5))
 """Working volume of the mainshaft's axis midpoint (mm) for the open case; a lid raises
 its top by the lid's thickness, so the goal keeps the same room above it."""
 
@@ -111,8 +112,8 @@ _RGBA = {
 }
 
 CAMERAS = (
-    Camera("overview", position=(620.0, -800.0, 550.0), target=(-20.0, 0.0, 290.0)),
-    Camera("side", position=(0.0, -1100.0, 320.0), target=(0.0, 0.0, 300.0)),
+    Camera("overview", position=(620.0, -800.0, 562.5), target=(-20.0, 0.0, 302.5)),
+    Camera("side", position=(0.0, -1100.0, 332.5), target=(0.0, 0.0, 312.5)),
 )
 
 
@@ -162,7 +163,7 @@ def _prisms(shaft_name: str, tr: Transmission) -> Decomposition:
 
 def _case_part(tr: Transmission) -> StaticPart:
     pieces = tuple(ConvexPiece(f"case_{p.name}", p.mesh, p.is_box)
-                   for p in case_collision_pieces(tr.spec.case, tr.spec.tessellation))
+                   for p in tr.case_pieces)
     regions = tuple(Region(PLATE_LABELS[key], lo, hi) for key, (lo, hi) in plate_boxes(tr.spec.case).items())
     return StaticPart("case", tr.case, visual=tr.case, pieces=Decomposition(pieces, exact=True), regions=regions,
                       rgba=_RGBA["case"])
@@ -183,7 +184,7 @@ def derived_start(spec: TransmissionSpec) -> tuple[Pose, str]:
     """The start pose (x, y, z, theta, phi) for ``spec``'s bearing play, and why.
 
     With at least ``FULL_LIFT_PLAY`` of play: the assembled pose lifted ``START_LIFT``,
-    (80, 0, 237.5, pi/2, 0) for the reference case. With less, a 10 mm lift would hit
+    (80, 0, 250, pi/2, 0) for the reference case. With less, a 10 mm lift would hit
     the top of the bearing hole: the shaft moves ``START_SHIFT`` in +x, off the end-face
     plane its 2nd gear shares with the 3rd counter gear, and lifts by half the play, so
     that it keeps the same clearance to the meshing gears below and to the top of the
@@ -201,8 +202,13 @@ def derived_start(spec: TransmissionSpec) -> tuple[Pose, str]:
 
 def goal_pose(spec: TransmissionSpec) -> Pose:
     """Removed: upright above the middle of the case, its lower end face
-    ``GOAL_CLEARANCE`` above the case's top (walls or lid): (0, 0, 500, 0, 0) open."""
+    ``GOAL_CLEARANCE`` above the case's top (walls or lid): (0, 0, 512.5, 0, 0) open."""
     return (0.0, 0.0, spec.case.lid_top + spec.mainshaft.half_length + GOAL_CLEARANCE, 0.0, 0.0)
+
+
+def _model_note(spec: TransmissionSpec) -> str:
+    n, r = spec.tessellation.hole_segments, spec.case.bearing_radius
+    return MODEL_NOTE.format(n=n, r=r, sag=r * (1.0 - math.cos(math.pi / n)))
 
 
 def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
@@ -228,7 +234,7 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
         volume=volume,
         floor=Floor(s.case.bottom),
         cameras=CAMERAS,
-        notes=(("start", reason), ("model", MODEL_NOTE)),
+        notes=(("start", reason), ("model", _model_note(s))),
         description="SM-465 four-speed manual transmission: take the mainshaft out past the countershaft",
         step_size=step,
     )

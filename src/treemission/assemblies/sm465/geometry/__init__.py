@@ -71,7 +71,7 @@ class Transmission:
 
     @cached_property
     def case_pieces(self) -> list[ConvexPiece]:
-        """Case as disjoint convex pieces (world frame)."""
+        """Case as boxes whose union is its solid (world frame), :func:`case_pieces`."""
         return case_pieces(self.spec.case, self.spec.tessellation)
 
     @cached_property

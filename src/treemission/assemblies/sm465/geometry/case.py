@@ -1,15 +1,17 @@
-"""The case: as one boolean-built mesh, and as disjoint convex pieces.
+"""The case: as one boolean-built mesh, and as boxes.
 
 :func:`case_mesh` builds the five plates and cuts the bearing holes (inscribed
 polygons) and the PTO windows with manifold3d, and adds the lid with its opening when
-the case has one; FCL collides against it. :func:`case_pieces` splits the same solid
-into convex pieces built from the same parameters (a fan of prisms around each
-inscribed hole polygon, plus boxes), for physics engines that collide meshes as convex
-hulls. The two describe one solid; the tests compare them. All lengths mm, world frame.
+the case has one; FCL collides against it. :func:`case_pieces` covers the same solid
+with boxes built from the same parameters (a ring of turned boxes around each inscribed
+hole polygon, plus axis-aligned boxes), for physics engines that collide meshes as
+convex hulls and boxes as primitives (MuJoCo, MJX). The two describe one solid; the
+tests compare them. All lengths mm, world frame.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -126,52 +128,89 @@ def case_mesh(c: CaseSpec, tess: Tessellation) -> trimesh.Trimesh:
 _ZXY = np.array([[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]])
 
 
-def _fan_pieces(poly: Array, square: tuple[float, float, float, float]) -> list[Array]:
-    """Split ``square`` minus the convex polygon ``poly`` (inside it) into convex parts.
+@dataclass(frozen=True)
+class RingBox:
+    """One box of a bearing hole's ring, in the end wall's (y, z) plane (mm): its inner
+    face lies on the line of a hole edge whose outward unit normal is ``normal``; it spans
+    ``inner`` .. ``outer`` from the hole's ``centre`` along the normal and ``across``
+    (lo, hi) along the edge (direction: the normal turned +90 deg)."""
 
-    ``square`` is (u0, v0, u1, v1). Piece k is the square cut by the two rays from the
-    polygon's centroid through vertices k and k+1, beyond edge k: convex as the
-    intersection of a wedge, the square and a half-plane. Returns (m, 2) outlines.
+    centre: tuple[float, float]
+    normal: tuple[float, float]
+    inner: float
+    outer: float
+    across: tuple[float, float]
+
+    @property
+    def tangent(self) -> Array:
+        """(2,) unit vector along the edge."""
+        return np.array([-self.normal[1], self.normal[0]])
+
+    def corners(self) -> Array:
+        """(4, 2) corners in (y, z)."""
+        c, u, t = np.asarray(self.centre), np.asarray(self.normal), self.tangent
+        return np.array([c + a * u + b * t for a in (self.inner, self.outer) for b in self.across])
+
+
+RING_SPLITS = 3
+"""How many times :func:`ring_boxes` may halve an edge's wedge to keep a box where it fits."""
+
+
+def ring_boxes(poly: Array, centre: Array, half: float,
+               fits: Callable[[RingBox], bool] = lambda box: True) -> list[RingBox]:
+    """Boxes whose union covers the square ``centre`` +- ``half`` (which holds the convex
+    polygon ``poly``, (n, 2) counter-clockwise around ``centre``) minus ``poly``, none
+    entering ``poly``: one per edge, or a few per edge where one would not ``fit``.
+
+    A box on edge k lies on the outer side of the edge's line, so it never enters the
+    polygon. It covers the part of the square minus the polygon in a wedge from
+    ``centre`` through two points of edge k: every point there is beyond edge k's line
+    (it is outside the polygon, and in that wedge the polygon's boundary is edge k), and
+    that part is convex (wedge, square and half-plane), so its extent along the edge's
+    normal and along the edge is reached at its corners: the two edge points, where the
+    wedge's rays leave the square, and the square's corners inside the wedge. The edges'
+    wedges fill the plane. When a box does not ``fit``, its wedge is halved, at most
+    ``RING_SPLITS`` times; raises :class:`InputError` past that.
     """
-    u0, v0, u1, v1 = square
-    centre = poly.mean(axis=0)
-    corners = np.array([[u0, v0], [u1, v0], [u1, v1], [u0, v1]])
-    corner_ang = np.arctan2(corners[:, 1] - centre[1], corners[:, 0] - centre[0])
     n = poly.shape[0]
-    vert_ang = np.arctan2(poly[:, 1] - centre[1], poly[:, 0] - centre[0])
-    pieces = []
+    square = np.array([[-half, -half], [half, -half], [half, half], [-half, half]])
+    rel = poly - centre
+    boxes: list[RingBox] = []
+
+    def cover(a: Array, b: Array, s0: float, s1: float, depth: int) -> None:
+        p0, p1 = a + s0 * (b - a), a + s1 * (b - a)
+        mid = (a + b) / 2.0
+        u = mid / np.linalg.norm(mid)
+        t = np.array([-u[1], u[0]])
+        inside = square[[_in_wedge(q, p0, p1) for q in square]]
+        pts = np.vstack([p0, p1, _ray_exit(p0, half), _ray_exit(p1, half), inside])
+        along, side = pts @ u, pts @ t
+        box = RingBox((float(centre[0]), float(centre[1])), (float(u[0]), float(u[1])), float(mid @ u),
+                      float(along.max()), (float(side.min()), float(side.max())))
+        if fits(box):
+            boxes.append(box)
+        elif depth < RING_SPLITS:
+            cover(a, b, s0, (s0 + s1) / 2.0, depth + 1)
+            cover(a, b, (s0 + s1) / 2.0, s1, depth + 1)
+        else:
+            raise InputError("the wall around a hole is too narrow for its convex pieces")
+
     for k in range(n):
-        a, b = poly[k], poly[(k + 1) % n]
-        pa, pb = _ray_to_box(centre, a, square), _ray_to_box(centre, b, square)
-        lo, span = vert_ang[k], (vert_ang[(k + 1) % n] - vert_ang[k]) % (2 * np.pi)
-        inside = ((corner_ang - lo) % (2 * np.pi)) < span
-        pieces.append(np.vstack([a, b, pb, pa, corners[inside]]))
-    return pieces
+        cover(rel[k], rel[(k + 1) % n], 0.0, 1.0, 0)
+    return boxes
 
 
-def _ray_to_box(centre: Array, through: Array, square: tuple[float, float, float, float]) -> Array:
-    """Where the ray from ``centre`` through ``through`` leaves the square."""
-    u0, v0, u1, v1 = square
-    d = through - centre
-    ts = []
-    for lo, hi, o, dd in ((u0, u1, centre[0], d[0]), (v0, v1, centre[1], d[1])):
-        if dd > 0:
-            ts.append((hi - o) / dd)
-        elif dd < 0:
-            ts.append((lo - o) / dd)
-    point: Array = centre + min(ts) * d
+def _in_wedge(q: Array, p0: Array, p1: Array) -> bool:
+    """True when ``q`` lies in the wedge from the origin through ``p0`` then ``p1``
+    (counter-clockwise, under 180 deg)."""
+    return bool(p0[0] * q[1] - p0[1] * q[0] > 0.0 and q[0] * p1[1] - q[1] * p1[0] > 0.0)
+
+
+def _ray_exit(direction: Array, half: float) -> Array:
+    """Where the ray from the origin along ``direction`` leaves the square +- ``half``."""
+    scale = half / float(np.abs(direction).max())
+    point: Array = direction * scale
     return point
-
-
-def _extrude_x(outline: Array, x0: float, x1: float) -> trimesh.Trimesh:
-    """Convex hull of a (y, z) outline swept from x0 to x1."""
-    m = outline.shape[0]
-    pts = np.vstack([
-        np.column_stack([np.full(m, x0), outline]),
-        np.column_stack([np.full(m, x1), outline]),
-    ])
-    hull: trimesh.Trimesh = trimesh.convex.convex_hull(pts)
-    return hull
 
 
 def _box_mesh(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
@@ -181,30 +220,84 @@ def _box_mesh(lo: tuple[float, float, float], hi: tuple[float, float, float]) ->
     return mesh
 
 
+def _ring_box_mesh(box: RingBox, x0: float, x1: float) -> trimesh.Trimesh:
+    """A ring box swept from x0 to x1: a box turned about x (8 vertices, 12 faces)."""
+    u = np.array([0.0, *box.normal])
+    t = np.array([0.0, *box.tangent])
+    lo, hi = box.across
+    centre = np.array([(x0 + x1) / 2.0, *box.centre]) + u * (box.inner + box.outer) / 2.0 + t * (lo + hi) / 2.0
+    frame = np.eye(4)
+    frame[:3, 0], frame[:3, 1], frame[:3, 2] = (1.0, 0.0, 0.0), u, t
+    frame[:3, 3] = centre
+    mesh: trimesh.Trimesh = trimesh.creation.box(extents=(x1 - x0, box.outer - box.inner, hi - lo), transform=frame)
+    return mesh
+
+
+def _inside_wall(box: RingBox, c: CaseSpec) -> bool:
+    """True when the box lies in the end wall's (y, z) rectangle."""
+    corners = box.corners()
+    return bool(np.all(np.abs(corners[:, 0]) <= c.half_y + 1e-9) and np.all(corners[:, 1] >= c.bottom - 1e-9)
+                and np.all(corners[:, 1] <= c.top + 1e-9))
+
+
+def _clear_of(box: RingBox, centre: Array, radius: float) -> bool:
+    """True when the box stays outside the disc (``centre``, ``radius``), hence outside
+    the hole polygon inscribed in it."""
+    c, u, t = np.asarray(box.centre), np.asarray(box.normal), box.tangent
+    d = centre - c
+    along = float(np.clip(d @ u, box.inner, box.outer))
+    across = float(np.clip(d @ t, *box.across))
+    return float(np.linalg.norm(d - along * u - across * t)) >= radius
+
+
 def case_pieces(c: CaseSpec, tess: Tessellation) -> list[ConvexPiece]:
-    """The case as disjoint convex pieces covering exactly the :func:`case_mesh` solid."""
+    """The case as boxes whose union is exactly the :func:`case_mesh` solid (world, mm).
+
+    ``base``; per end wall (``end_px``, ``end_nx``) a ring of ``hole_segments`` turned
+    boxes around each bearing hole (``{wall}_counter_{k}``, ``{wall}_main_{k}``, see
+    :func:`ring_boxes`, each in the square of side 2 x the bearing radius around its hole)
+    and five boxes for the rest (``{wall}_ny``, ``_py`` beside the squares, ``_low``,
+    ``_mid``, ``_high`` below, between and above them); ``side_ny_front``, ``_rear``,
+    ``_sill``, ``_lintel`` and the same for ``side_py``; with a lid ``lid_nx``, ``lid_px``,
+    ``lid_ny``, ``lid_py``. The ring boxes overlap each other and the wall boxes; none
+    leaves the solid. A convex piece can hold at most one side of a convex hole, so an
+    exact cover has at least ``hole_segments`` pieces per hole.
+
+    Raises :class:`InputError` when the holes' squares do not fit in the wall apart from
+    each other, or a ring box would leave the wall or enter the other hole."""
     plates = plate_boxes(c)
     pieces = [ConvexPiece("base", _box_mesh(*plates["base"]), True)]
-    # End walls: a square around each bearing hole, split into a fan; boxes around them.
     zc, zm = c.bearing_centres_z
-    half = (zm - zc) / 2.0  # the two squares meet halfway between the holes
-    squares = [(-half, zc - half, half, zc + half), (-half, zm - half, half, zm + half)]
-    if half < c.bearing_radius or zc - half < c.bottom or zm + half > c.top:
-        raise InputError("bearing holes too close to each other or to the wall edge")
-    polys = [_hole_polygon(c, tess, z) for z in (zc, zm)]
+    r = c.bearing_radius
+    if not (r < c.half_y and c.bottom < zc - r and zc + r <= zm - r and zm + r < c.top):
+        raise InputError(f"{r:g} mm bearing holes at z = {zc:g} and {zm:g} mm do not fit in the end wall "
+                         f"(y -{c.half_y:g}..{c.half_y:g}, z {c.bottom:g}..{c.top:g} mm) apart from each other")
+    centres = (np.array([0.0, zc]), np.array([0.0, zm]))
+    rings = {}
+    for hole, ctr, other in (("counter", centres[0], centres[1]), ("main", centres[1], centres[0])):
+        def fits(box: RingBox, other: Array = other) -> bool:
+            return _inside_wall(box, c) and _clear_of(box, other, r)
+        try:
+            rings[hole] = ring_boxes(_hole_polygon(c, tess, float(ctr[1])), ctr, r, fits)
+        except InputError as exc:
+            raise InputError(f"{r:g} mm bearing holes at z = {zc:g} and {zm:g} mm leave too little end wall "
+                             "around each other for the case's convex pieces") from exc
     walls = (("end_px", (c.inner_half_x, c.outer_half_x)), ("end_nx", (-c.outer_half_x, -c.inner_half_x)))
+    width = max(2, len(str(tess.hole_segments - 1)))
     for wall, (x0, x1) in walls:
-        for hole, poly, sq in zip(("counter", "main"), polys, squares, strict=True):
-            for k, outline in enumerate(_fan_pieces(poly, sq)):
-                pieces.append(ConvexPiece(f"{wall}_{hole}_{k:02d}", _extrude_x(outline, x0, x1), False))
+        for hole, boxes in rings.items():
+            pieces += [ConvexPiece(f"{wall}_{hole}_{k:0{width}d}", _ring_box_mesh(b, x0, x1), True)
+                       for k, b in enumerate(boxes)]
         oy = c.half_y
         frame = {
-            "ny": ((x0, -oy, c.bottom), (x1, -half, c.top)),
-            "py": ((x0, half, c.bottom), (x1, oy, c.top)),
-            "low": ((x0, -half, c.bottom), (x1, half, zc - half)),
-            "high": ((x0, -half, zm + half), (x1, half, c.top)),
+            "ny": ((x0, -oy, c.bottom), (x1, -r, c.top)),
+            "py": ((x0, r, c.bottom), (x1, oy, c.top)),
+            "low": ((x0, -r, c.bottom), (x1, r, zc - r)),
+            "mid": ((x0, -r, zc + r), (x1, r, zm - r)),
+            "high": ((x0, -r, zm + r), (x1, r, c.top)),
         }
-        pieces += [ConvexPiece(f"{wall}_{k}", _box_mesh(*b), True) for k, b in frame.items()]
+        pieces += [ConvexPiece(f"{wall}_{k}", _box_mesh(*b), True) for k, b in frame.items()
+                   if b[1][2] > b[0][2]]
     # Side walls: four boxes around the PTO window.
     (wx0, wx1), (wz0, wz1) = c.pto_x, c.pto_z
     for wall in ("side_ny", "side_py"):

@@ -1,8 +1,10 @@
 """Dimensions of the idealised SM-465 transmission, as frozen dataclasses.
 
 All lengths are millimetres; the defaults are the values of the geometry reference
-(``shared/sm465-geometry.md``). World frame: x along the shafts, y across the case,
-z up, base plate centred on the origin.
+(``shared/sm465-geometry.md``), with one placement change: the reference centres the
+base plate on the origin, here the case stands on the floor z = 0 (every z of the
+reference + 12.5 mm), as a MuJoCo Menagerie model does. World frame: x along the
+shafts, y across the case, z up, base plate centred on the origin in x and y.
 """
 
 from __future__ import annotations
@@ -111,15 +113,16 @@ class CaseSpec:
     main_bearing_height: float = 215.0
     counter_bearing_height: float = 100.0
     pto_x: tuple[float, float] = (-119.0, -21.0)
-    pto_z: tuple[float, float] = (35.0, 170.0)
+    pto_z: tuple[float, float] = (47.5, 182.5)
     lid: bool = False
     lid_thickness: float = 25.0
     lid_opening: tuple[float, float] = (240.0, 150.0)
+    """``pto_x`` and ``pto_z`` are world x and z of the PTO window (mm)."""
 
     @property
     def base_top(self) -> float:
-        """z of the top face of the base plate (12.5)."""
-        return self.base_thickness / 2.0
+        """z of the top face of the base plate (25)."""
+        return self.bottom + self.base_thickness
 
     @property
     def inner_half_x(self) -> float:
@@ -143,12 +146,12 @@ class CaseSpec:
 
     @property
     def bottom(self) -> float:
-        """z of the bottom face of the base plate (-12.5)."""
-        return -self.base_thickness / 2.0
+        """z of the bottom face of the base plate: 0, the floor the case stands on."""
+        return 0.0
 
     @property
     def top(self) -> float:
-        """z of the top edge of the walls (312.5)."""
+        """z of the top edge of the walls (325)."""
         return self.base_top + self.wall_height
 
     @property
@@ -158,12 +161,12 @@ class CaseSpec:
 
     @property
     def main_bearing_z(self) -> float:
-        """z of the mainshaft bearing hole's centre (227.5)."""
+        """z of the mainshaft bearing hole's centre (240)."""
         return self.base_top + self.main_bearing_height
 
     @property
     def counter_bearing_z(self) -> float:
-        """z of the countershaft bearing hole's centre (112.5)."""
+        """z of the countershaft bearing hole's centre (125)."""
         return self.base_top + self.counter_bearing_height
 
     @property
@@ -179,10 +182,15 @@ class Tessellation:
     Shaft circles get ``shaft_segments``-gons that circumscribe the true circle; bearing
     holes get ``hole_segments``-gons inscribed in the true hole. Both choices make the
     mesh enclose the real part, so a path free for the mesh is free for the part.
+
+    A hole's polygon lies at most r (1 - cos(pi / n)) inside its circle: 0.76 mm of the
+    40 mm bearing hole at 16 sides, the 22 mm of play around the mainshaft's tail less
+    3.5 %. 16 sides keep the case at 4 x 16 + 19 exact boxes (:func:`~.case.case_pieces`;
+    every side of a hole needs a piece of its own); 64 would take 275.
     """
 
     shaft_segments: int = 64
-    hole_segments: int = 64
+    hole_segments: int = 16
     detail_segments: int = 100
     helical_divisions: int = 8
 
