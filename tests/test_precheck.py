@@ -155,13 +155,15 @@ def test_planned_paths_are_identical_with_and_without_the_precheck(sm465, sm465_
 
 @pytest.mark.parametrize("radius", ["34", "22"])
 def test_every_bearing_variant_gets_the_precheck(radius: str):
-    """Variants whose strip pieces are slivers (34 mm) still get their hulls."""
+    """Every exact piece of every static part of a bearing variant gets its hull."""
     from treemission.assemblies import builtin
     from treemission.space import space_for
 
     assembly = builtin("sm465", {"bearing_radius": radius})
     checker = AssemblyChecker(assembly, space_for(assembly))
-    assert checker._pieces is not None and checker._pieces.piece_count > 100
+    pieces = sum(len(part.pieces.pieces) for part in assembly.static if part.pieces is not None)
+    assert pieces == 83 + 6  # the case's boxes and the countershaft's prisms
+    assert checker._pieces is not None and checker._pieces.piece_count == pieces
     # Every piece's vertices lie inside its own planes.
     p = checker._pieces
     for j in range(p.piece_count):
