@@ -321,7 +321,8 @@ reports is a real overlap of the convex pieces.
 candidate geom pair: the same bodies, keyframes and visual geoms, but each part's
 collision pieces merged where the merged hull stays within {_g(MJX_TOLERANCE)} mm of the part
 (`treemission.assembly.decompose.merge_pieces`; largest overshoot {_g(mjx_error, 3)} mm, so it is
-for simulation, not for proofs), no contype/conaffinity bits and explicit `<pair>`s from each
+for simulation, not for proofs; a part made only of boxes keeps them, since MJX compiles one
+collision function for every box against a given mesh), no contype/conaffinity bits and explicit `<pair>`s from each
 collision geom of `{moving.name}` to each of every static part and the floor
 ({int(mjx_model.npair)} pairs), and `<option {MJX_OPTION}/>`.
 
