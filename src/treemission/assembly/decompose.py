@@ -95,10 +95,11 @@ def is_convex(mesh: trimesh.Trimesh) -> bool:
     return hull_volume > 0 and abs(float(mesh.volume) - hull_volume) <= _CONVEX_RTOL * hull_volume
 
 
-def _is_box(mesh: trimesh.Trimesh) -> bool:
-    """True when a convex mesh fills its axis-aligned bounding box."""
+def fills_box(mesh: trimesh.Trimesh, rtol: float = _CONVEX_RTOL) -> bool:
+    """True when a convex mesh fills its axis-aligned bounding box (volumes equal within
+    ``rtol``, relative)."""
     box_volume = float(np.prod(np.ptp(np.asarray(mesh.vertices), axis=0)))
-    return box_volume > 0 and abs(float(mesh.volume) - box_volume) <= _CONVEX_RTOL * box_volume
+    return box_volume > 0 and abs(float(mesh.volume) - box_volume) <= rtol * box_volume
 
 
 def _hull_mesh(points: Array) -> trimesh.Trimesh:
@@ -203,7 +204,7 @@ def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None =
         _cache.move_to_end(key)
         return _cache[key]
     if is_convex(mesh):
-        result = Decomposition((ConvexPiece(f"{name_prefix}_00", mesh.copy(), is_box=_is_box(mesh)),), exact=True)
+        result = Decomposition((ConvexPiece(f"{name_prefix}_00", mesh.copy(), is_box=fills_box(mesh)),), exact=True)
     else:
         parts = _coacd_pieces(mesh, options)
         if not parts:
@@ -352,7 +353,7 @@ def _merge(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: floa
     pieces = []
     for n, i in enumerate(alive):
         mesh = _hull_mesh(vertices[i])
-        pieces.append(ConvexPiece(f"{name_prefix}_{n:0{width}d}", mesh, is_box=boxes[i] or _is_box(mesh)))
+        pieces.append(ConvexPiece(f"{name_prefix}_{n:0{width}d}", mesh, is_box=boxes[i] or fills_box(mesh)))
     exact = decomposition.exact and worst == 0.0
     return Decomposition(tuple(pieces), exact=exact, error_mm=0.0 if exact else max(worst, decomposition.error_mm))
 
@@ -398,7 +399,7 @@ def simplify_piece(piece: ConvexPiece, angle: float) -> tuple[ConvexPiece, float
     _, dist, _ = trimesh.proximity.closest_point(piece.mesh, np.asarray(mesh.vertices))
     inside = np.max(np.asarray(mesh.vertices) @ hull.equations[:, :3].T + hull.equations[:, 3], axis=1) <= 1e-9
     overshoot = float(np.max(np.where(inside, 0.0, dist)))
-    return ConvexPiece(piece.name, mesh, is_box=_is_box(mesh)), overshoot
+    return ConvexPiece(piece.name, mesh, is_box=fills_box(mesh)), overshoot
 
 
 def largest_face(piece: ConvexPiece) -> int:
@@ -430,6 +431,7 @@ __all__ = [
     "decompose",
     "decomposition_error",
     "decomposition_errors",
+    "fills_box",
     "hausdorff_mm",
     "is_convex",
     "largest_face",

@@ -30,7 +30,7 @@ import trimesh
 from ..errors import InputError
 from ..pose import minimal_rotation
 from ..space import rotations
-from .decompose import hausdorff_mm
+from .decompose import fills_box, hausdorff_mm
 from .meshes import closed, mass_properties, read_mesh, symmetry_error, transformed, unit_scale
 from .record import (
     RGBA,
@@ -266,7 +266,7 @@ class _Reader:
                                  f"{float(piece.convex_hull.volume):.6g}); a piece must be one convex solid")
             if align is not None and not np.array_equal(align, np.eye(3)):
                 piece = transformed(piece, align)
-            pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=_fills_box(piece)))
+            pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=fills_box(piece, CONVEX_RTOL)))
         error = hausdorff_mm(mesh, tuple(pieces))
         return Decomposition(tuple(pieces), exact=error <= EXACT_MM, error_mm=error)
 
@@ -351,12 +351,6 @@ def _convex(mesh: trimesh.Trimesh) -> bool:
         return True
     hull = float(mesh.convex_hull.volume)
     return hull > 0 and abs(float(mesh.volume) - hull) <= CONVEX_RTOL * hull
-
-
-def _fills_box(mesh: trimesh.Trimesh) -> bool:
-    """True when a convex mesh fills its axis-aligned bounding box."""
-    box = float(np.prod(np.ptp(np.asarray(mesh.vertices), axis=0)))
-    return box > 0 and abs(float(mesh.volume) - box) <= CONVEX_RTOL * box
 
 
 def _aligned(placement: Placement, align: np.ndarray) -> Placement:

@@ -49,7 +49,7 @@ import mujoco
 import numpy as np
 import trimesh
 
-from ..assembly.decompose import merge_pieces, part_pieces, simplify_pieces
+from ..assembly.decompose import fills_box, merge_pieces, part_pieces, simplify_pieces
 from ..assembly.record import Assembly, ConvexPiece, Decomposition, MovingPart, Placement, StaticPart
 from ..errors import InputError
 from ..limits import OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
@@ -184,11 +184,10 @@ def box_frame(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray, np.ndarray
     """A box mesh (mm) as its centre (3,), half sizes (3,) (mm) and unit quaternion (4,)
     (w, x, y, z) of its axes. An axis-aligned box gets the identity. Raises
     :class:`InputError` when the mesh does not fill the box found."""
-    vertices = np.asarray(mesh.vertices, dtype=np.float64)
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    volume = abs(float(mesh.volume))
-    if abs(float(np.prod(hi - lo)) - volume) <= 1e-9 * volume:
+    if fills_box(mesh):
+        lo, hi = (np.asarray(b, dtype=np.float64) for b in mesh.bounds)
         return (lo + hi) / 2.0, (hi - lo) / 2.0, np.array([1.0, 0.0, 0.0, 0.0])
+    volume = abs(float(mesh.volume))
     to_origin, extents = trimesh.bounds.oriented_bounds(mesh)
     extents = np.asarray(extents, dtype=np.float64)
     if abs(float(np.prod(extents)) - volume) > 1e-9 * volume:

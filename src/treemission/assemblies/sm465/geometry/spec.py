@@ -102,7 +102,8 @@ class CaseSpec:
     """The case: base plate, two end walls with bearing holes, two side walls with PTO
     windows, open at the top unless ``lid``: then a plate ``lid_thickness`` thick lies on
     the walls, as long and wide as the case, with a centred rectangular opening
-    ``lid_opening`` (x, y) wide. Lengths in mm."""
+    ``lid_opening`` (x, y) wide. ``pto_x`` and ``pto_z`` are the PTO window's world x and
+    z ranges. Lengths in mm."""
 
     wall: float = 25.0
     inner_length: float = 280.0
@@ -117,7 +118,6 @@ class CaseSpec:
     lid: bool = False
     lid_thickness: float = 25.0
     lid_opening: tuple[float, float] = (240.0, 150.0)
-    """``pto_x`` and ``pto_z`` are world x and z of the PTO window (mm)."""
 
     @property
     def base_top(self) -> float:
