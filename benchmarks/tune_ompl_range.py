@@ -20,7 +20,7 @@ import statistics
 import sys
 import time
 
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.bench.rows import BenchJob, BenchRow, PlannerSpec
 from treemission.bench.worker import BenchWorker
 

@@ -9,7 +9,7 @@ leaves it, and ``MUJOCO_GL`` for the subprocesses the tests start, alone.
 
 from __future__ import annotations
 
-from treemission.glbackend import choose_gl_backend
+from treemission.sim.gl import choose_gl_backend
 
 choose_gl_backend()
 
@@ -19,9 +19,9 @@ import mujoco  # noqa: E402, F401  (after the backend is chosen, on purpose)
 import pytest  # noqa: E402
 
 if TYPE_CHECKING:
-    from treemission.assembly.record import Assembly
     from treemission.collision import AssemblyChecker
-    from treemission.space import MotionSpace
+    from treemission.model.assembly import Assembly
+    from treemission.spaces import MotionSpace
 
 
 @pytest.fixture(scope="session")
@@ -35,7 +35,7 @@ def sm465() -> Assembly:
 @pytest.fixture(scope="session")
 def sm465_space(sm465: Assembly) -> MotionSpace:
     """The SM-465 mainshaft's state space (R3xS2)."""
-    from treemission.space import space_for
+    from treemission.spaces import space_for
 
     return space_for(sm465)
 
@@ -70,7 +70,7 @@ def slot() -> Assembly:
     axis of symmetry. Convex pieces are given exactly (boxes)."""
     import trimesh
 
-    from treemission.assembly.record import (
+    from treemission.model.assembly import (
         Assembly,
         Box,
         Camera,

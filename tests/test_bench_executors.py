@@ -17,7 +17,7 @@ from collections.abc import Iterator
 
 import pytest
 
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.bench.executors import (
     DaskExecutor,
     Executor,

@@ -16,8 +16,7 @@ pytest.importorskip("ompl")
 
 import ompl.base as ob
 
-from treemission.assembly.record import Box, OutsideBox
-from treemission.assembly.source import AssemblySource, problem_source
+from treemission.assemblies.source import AssemblySource, problem_source
 from treemission.bench.ompl_peer import (
     _problem_states,
     fcl_segment_fraction,
@@ -31,9 +30,10 @@ from treemission.bench.rows import TIMING_FIELDS, BenchJob, BenchRow, PlannerSpe
 from treemission.bench.worker import BenchWorker
 from treemission.collision import AssemblyChecker, CollisionSettings
 from treemission.errors import InputError
-from treemission.problem import goal_state
-from treemission.space import SE3Space, space_for, sweep_bound
-from treemission.space import rotations as rot
+from treemission.geometry import rotations as rot
+from treemission.model.assembly import Box, OutsideBox
+from treemission.spaces import SE3Space, space_for, sweep_bound
+from treemission.workflow.endpoints import goal_state
 
 PROBLEMS = Path(__file__).parents[1] / "problems"
 SM465 = AssemblySource(builtin="sm465")

@@ -55,7 +55,7 @@ from hypothesis import strategies as st
 from hypothesis.control import currently_in_test_context
 
 from treemission.cli import main
-from treemission.pose import interpolate, to_axis_form, to_pose
+from treemission.geometry.sphere import interpolate, to_axis_form, to_pose
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLE_PATH = REPO / "renders" / "sample_path.json"

@@ -15,7 +15,7 @@ from treemission.assemblies.sm465.geometry import Transmission, TransmissionSpec
 from treemission.assemblies.sm465.geometry.case import case_pieces, ring_boxes
 from treemission.assemblies.sm465.geometry.polygons import inscribed_polygon
 from treemission.errors import InputError
-from treemission.mjcf.spec import box_frame
+from treemission.sim.mjcf.spec import box_frame
 
 
 def _variant(**case: object) -> Transmission:

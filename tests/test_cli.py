@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from treemission.cli import main
-from treemission.pipeline import TIMING_KEYS
+from treemission.workflow.plan import TIMING_KEYS
 
 
 def run(*args: str) -> subprocess.CompletedProcess[str]:
@@ -176,7 +176,7 @@ def _copy(path: Path, folder: Path, name: str = "path.json") -> Path:
 
 def test_verification_names_the_path_it_verified(planned: Path, tmp_path: Path,
                                                  capsys: pytest.CaptureFixture[str]) -> None:
-    from treemission.outputs import sha256_file
+    from treemission.files import sha256_file
 
     p = _copy(planned, tmp_path)
     code, out, _ = _main(capsys, "verify", str(p))
@@ -265,8 +265,8 @@ def test_the_width_message_states_the_true_bound(width: str) -> None:
 
 def test_a_run_leaves_one_identifiable_set(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                            monkeypatch: pytest.MonkeyPatch) -> None:
-    from treemission import render
-    from treemission.outputs import sha256_file
+    from treemission.files import sha256_file
+    from treemission.viz import video as render
 
     small = ("--width", "160", "--height", "120", "--fps", "10")
     assert _main(capsys, "--seed", "1", "--out-dir", str(tmp_path), "-q", *small)[0] == 0
@@ -298,7 +298,7 @@ def test_a_run_leaves_one_identifiable_set(tmp_path: Path, capsys: pytest.Captur
 def _zigzag(folder: Path, corners: int) -> Path:
     import numpy as np
 
-    from treemission.path import PathFile, save_path
+    from treemission.io.pathfile import PathFile, save_path
 
     poses = np.array([[(-1) ** i * 9000.0, 0.0, 9000.0, 0.0, 0.0] for i in range(corners)])
     return save_path(PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses),

@@ -9,8 +9,8 @@ import pytest
 from treemission.assemblies import builtin
 from treemission.collision import AssemblyChecker, CollisionSettings, bisection_order, max_resolution
 from treemission.errors import InputError
-from treemission.pose import interpolate, to_axis_form
-from treemission.space import space_for
+from treemission.geometry.sphere import interpolate, to_axis_form
+from treemission.spaces import space_for
 
 SM465 = builtin("sm465")
 SPACE = space_for(SM465)

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from treemission.assembly.record import Assembly
-from treemission.collision.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
+from treemission.geometry.containment import NestingTest, Solid, SolidInterior, may_contain, summarise
+from treemission.model.assembly import Assembly
 
 
 def _box(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:

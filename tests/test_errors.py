@@ -13,17 +13,17 @@ from pathlib import Path
 import pytest
 
 import treemission
-from treemission import cli
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
+from treemission.cli import app as cli
 from treemission.collision import CollisionSettings
 from treemission.errors import InputError, PlanningFailedError, RenderBackendError
-from treemission.figures.settings import FigureSettings
-from treemission.pipeline import PlanSettings, plan_removal
-from treemission.planner import PlannerSettings
-from treemission.render import RenderSettings
-from treemission.smoothing import SmoothingSettings
-from treemission.space import SpaceSettings
-from treemission.verify import ReplaySettings
+from treemission.planning import PlannerSettings
+from treemission.planning.smoothing import SmoothingSettings
+from treemission.sim.replay import ReplaySettings
+from treemission.spaces import SpaceSettings
+from treemission.viz.figures.settings import FigureSettings
+from treemission.viz.video import RenderSettings
+from treemission.workflow.plan import PlanSettings, plan_removal
 
 PACKAGE = Path(treemission.__file__).parent
 FLAG = re.compile(r"(?<![\w-])--[a-z][a-z-]*")

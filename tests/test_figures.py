@@ -14,27 +14,27 @@ import numpy as np
 import pytest
 from matplotlib.image import imread
 
-import treemission.figures as figures
-from treemission.assembly.record import Assembly
-from treemission.assembly.source import AssemblySource
+import treemission.viz.figures as figures
+from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError
-from treemission.figures import ClearanceData, FigureSettings, draw_figures, draw_overview, kept_margin
-from treemission.figures import clearance as clearance_fig
-from treemission.figures import models as models_fig
-from treemission.figures import overview as overview_fig
-from treemission.figures import path_figure as path_fig
-from treemission.figures import pose as pose_fig
-from treemission.figures import sequence as sequence_fig
-from treemission.figures import trees as trees_fig
-from treemission.figures.along import along_path, states_at_fractions
-from treemission.figures.arc import metric_fraction
-from treemission.figures.canvas import new_figure, pixel_size, save_png
-from treemission.figures.display import display_models, part_at
-from treemission.figures.panels import distinct_colours
-from treemission.figures.scene import lambert, reduce_faces
-from treemission.figures.trees import tree_edges
-from treemission.path import PathFile, load_path
-from treemission.space import MotionSpace, R3S2Space, SE3Space, SpaceSettings, space_for
+from treemission.io.pathfile import PathFile, load_path
+from treemission.model.assembly import Assembly
+from treemission.spaces import MotionSpace, R3S2Space, SE3Space, SpaceSettings, space_for
+from treemission.viz.figures import ClearanceData, FigureSettings, draw_figures, draw_overview, kept_margin
+from treemission.viz.figures import clearance as clearance_fig
+from treemission.viz.figures import models as models_fig
+from treemission.viz.figures import overview as overview_fig
+from treemission.viz.figures import path_figure as path_fig
+from treemission.viz.figures import pose as pose_fig
+from treemission.viz.figures import sequence as sequence_fig
+from treemission.viz.figures import trees as trees_fig
+from treemission.viz.figures.along import along_path, states_at_fractions
+from treemission.viz.figures.arc import metric_fraction
+from treemission.viz.figures.canvas import new_figure, pixel_size, save_png
+from treemission.viz.figures.display import display_models, part_at
+from treemission.viz.figures.panels import distinct_colours
+from treemission.viz.figures.scene import lambert, reduce_faces
+from treemission.viz.figures.trees import tree_edges
 
 H = math.pi / 2
 START = (80.0, 0.0, 250.0, H, 0.0)
@@ -74,8 +74,8 @@ def sample() -> PathFile:
 @pytest.fixture(scope="module")
 def replayed(sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> dict:
     """verification.json's document of the sample path, from a real MuJoCo replay."""
-    from treemission.mjcf import build_model
-    from treemission.verify import verify_path
+    from treemission.sim.mjcf import build_model
+    from treemission.sim.replay import verify_path
 
     return verify_path(sample, sm465_space, build_model(sm465)).to_json()
 
@@ -300,7 +300,7 @@ def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path, sm465: A
 
 
 def test_pngs_get_ordinary_file_permissions(tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace) -> None:
-    old = os.umask(0o077)  # the one rule of treemission.outputs: 0644 whatever the umask
+    old = os.umask(0o077)  # the one rule of treemission.files: 0644 whatever the umask
     try:
         png = draw_overview(sm465, sm465_space, _path(), tmp_path, SETTINGS)
     finally:
@@ -323,8 +323,8 @@ def test_a_failed_write_leaves_neither_target_nor_temporary(tmp_path: Path) -> N
 
 def test_drawing_does_not_load_pyplot() -> None:
     code = ("import sys; from pathlib import Path; import tempfile; import numpy as np; "
-            "import treemission.figures as f; from treemission.path import PathFile; "
-            "from treemission.assemblies import builtin; from treemission.space import space_for; "
+            "import treemission.viz.figures as f; from treemission.io.pathfile import PathFile; "
+            "from treemission.assemblies import builtin; from treemission.spaces import space_for; "
             "a = builtin('sm465'); s = space_for(a); "
             "p = np.array([[80, 0, 250, 1.5708, 0], [0, 0, 512.5, 0, 0]], float); "
             "d = tempfile.mkdtemp(); "
@@ -445,7 +445,7 @@ def test_labels_say_translation_and_rotation_and_name_the_metric(sm465: Assembly
 
 def test_the_sequence_explains_the_start_only_when_the_path_starts_there(
         tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> None:
-    from treemission.figures.draw import _start_note
+    from treemission.viz.figures.draw import _start_note
 
     assert sm465.note("start") and _start_note(sm465, sm465_space, sample) == sm465.note("start")
     moved = RAW.copy()

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from treemission import glbackend
 from treemission.errors import RenderBackendError
-from treemission.path import load_path
+from treemission.io.pathfile import load_path
+from treemission.sim import gl as glbackend
 
 EGL_PACKAGES = glbackend.INSTALL_HINTS["egl"]
 OSMESA_PACKAGES = glbackend.INSTALL_HINTS["osmesa"]
@@ -56,7 +56,7 @@ def test_verify_needs_no_opengl(case: str, path_json: Path, tmp_path: Path) -> N
 
 def _osmesa_works() -> bool:
     clean = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
-    done = subprocess.run([sys.executable, "-c", "from treemission.glbackend import probe_backend as p; "
+    done = subprocess.run([sys.executable, "-c", "from treemission.sim.gl import probe_backend as p; "
                            "print(p('osmesa') is None)"], env=clean, capture_output=True, text=True,
                           timeout=120, check=False)
     return done.stdout.strip() == "True"
@@ -130,7 +130,7 @@ def test_disable_rendering_leaves_an_imported_mujoco_alone() -> None:
 
 
 def test_disable_rendering_makes_mujoco_import_without_opengl() -> None:
-    code = ("import os, sys; from treemission.glbackend import disable_rendering, loaded_backend\n"
+    code = ("import os, sys; from treemission.sim.gl import disable_rendering, loaded_backend\n"
             "assert disable_rendering(); import mujoco\n"
             "print(os.environ['MUJOCO_GL'], loaded_backend())")
     clean = {k: v for k, v in os.environ.items() if k not in _DISPLAY_VARS}

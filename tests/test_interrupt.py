@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from treemission import cli
-from treemission.interrupt import EXIT_CODE, InterruptGuard
-from treemission.path import load_path
+from treemission.cli import app as cli
+from treemission.cli.interrupt import EXIT_CODE, InterruptGuard
+from treemission.io.pathfile import load_path
 
 DELAYS_S = (0.3, 0.8, 1.3, 1.8, 2.5)
 """When SIGINT is sent after the start: in the imports (trimesh swallows it there), in

@@ -20,11 +20,12 @@ import pytest
 import trimesh
 from scipy.spatial import ConvexHull
 
-import treemission.mjcf as mjcf
+import treemission.sim.mjcf as mjcf
 from treemission.assemblies.sm465.geometry import Transmission
-from treemission.assembly import decompose as decompose_module
-from treemission.assembly.decompose import THRESHOLD, decompose, decomposition_error, hausdorff_mm, is_convex
-from treemission.assembly.record import (
+from treemission.errors import InputError
+from treemission.geometry import pieces as decompose_module
+from treemission.geometry.pieces import THRESHOLD, decompose, decomposition_error, hausdorff_mm, is_convex
+from treemission.model.assembly import (
     Assembly,
     Box,
     ConvexPiece,
@@ -36,8 +37,7 @@ from treemission.assembly.record import (
     Placement,
     StaticPart,
 )
-from treemission.errors import InputError
-from treemission.mjcf import (
+from treemission.sim.mjcf import (
     COLLISION_GROUP,
     VISUAL_GROUP,
     build_model,
@@ -46,9 +46,9 @@ from treemission.mjcf import (
     export_model,
     free_joint_name,
 )
-from treemission.mjcf import export as export_module
-from treemission.mjcf.export import check_export_folder, foreign_entries
-from treemission.space import MotionSpace
+from treemission.sim.mjcf import export as export_module
+from treemission.sim.mjcf.export import check_export_folder, foreign_entries
+from treemission.spaces import MotionSpace
 from treemission.units import STEEL_DENSITY, mm_to_m
 
 COMMITTED = Path(__file__).parents[1] / "models" / "sm465"
@@ -160,7 +160,7 @@ def test_importing_the_mesh_helpers_does_not_import_mujoco() -> None:
     import subprocess
     import sys
 
-    code = "import sys, treemission.mjcf.meshes, treemission.mjcf; print('mujoco' in sys.modules)"
+    code = "import sys, treemission.sim.mjcf.meshes, treemission.sim.mjcf; print('mujoco' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 

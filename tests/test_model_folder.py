@@ -14,10 +14,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission.assembly.record import Assembly
-from treemission.assembly.source import load_assembly, problem_source
-from treemission.mjcf import export_model
-from treemission.mjcf.scene import default_keyframes
+from treemission.assemblies.source import load_assembly, problem_source
+from treemission.model.assembly import Assembly
+from treemission.sim.mjcf import export_model
+from treemission.sim.mjcf.scene import default_keyframes
 
 ROOT = Path(__file__).parents[1]
 COMMITTED = ROOT / "models" / "sm465"

@@ -9,15 +9,15 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission.assembly.record import Assembly, Placement
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker, CollisionSettings, max_resolution
 from treemission.errors import InputError, PoseInCollisionError
-from treemission.mjcf import build_model
-from treemission.pipeline import PlanSettings, plan_removal
-from treemission.space import MotionSpace
-from treemission.space.rotations import from_matrix
-from treemission.verify import verify_path
+from treemission.geometry.rotations import from_matrix
+from treemission.model.assembly import Assembly, Placement
+from treemission.sim.mjcf import build_model
+from treemission.sim.replay import verify_path
+from treemission.spaces import MotionSpace
+from treemission.workflow.plan import PlanSettings, plan_removal
 
 SOURCE = AssemblySource(builtin="sm465")
 

@@ -1,4 +1,4 @@
-"""Output locations, the atomic writer and the run manifest (treemission.outputs)."""
+"""Output locations, the atomic writer and the run manifest (treemission.files)."""
 
 from __future__ import annotations
 
@@ -10,20 +10,16 @@ from pathlib import Path
 import pytest
 
 from treemission.errors import InputError
-from treemission.outputs import (
+from treemission.files import (
     FILE_MODE,
-    MANIFEST_FILE,
-    MANIFEST_FORMAT,
-    RunManifest,
     atomic_file,
     check_file,
     check_folder,
-    read_manifest,
     sha256_file,
-    update_manifest,
     write_bytes_atomic,
     write_json_atomic,
 )
+from treemission.io.manifest import MANIFEST_FILE, MANIFEST_FORMAT, RunManifest, read_manifest, update_manifest
 
 
 def _mode(path: Path) -> int:

@@ -9,12 +9,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError, PathFileError
-from treemission.outputs import sha256_file
-from treemission.path import FORMAT, MAX_ANGLE_RAD, MAX_COORDINATE_MM, PathFile, load_path, save_path
-from treemission.pose import to_axis_form
-from treemission.space import R3S2Space, SpaceSettings, densify, frame_count, path_length, sweep_bound
+from treemission.files import sha256_file
+from treemission.geometry.sphere import to_axis_form
+from treemission.io.pathfile import FORMAT, MAX_ANGLE_RAD, MAX_COORDINATE_MM, PathFile, load_path, save_path
+from treemission.spaces import R3S2Space, SpaceSettings, densify, frame_count, path_length, sweep_bound
 
 SPACE = R3S2Space(SpaceSettings(lower=(-300.0, -300.0, 0.0), upper=(300.0, 300.0, 600.0), step_size=20.0,
                                 step_size_rot=0.15, w_rot=165.0), reach=166.0)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from treemission.errors import InputError
-from treemission.planner import PlannerSettings, RRTConnect, Tree
-from treemission.smoothing import SmoothingSettings, shortcut
+from treemission.planning import PlannerSettings, RRTConnect, Tree
+from treemission.planning.smoothing import SmoothingSettings, shortcut
 
 
 class Plane:
@@ -201,7 +201,7 @@ def test_vertex_reduction_keeps_the_farthest_reachable_waypoint() -> None:
 
 @pytest.mark.parametrize("seed", range(4))
 def test_shortcutting_adds_no_degenerate_segment(seed: int) -> None:
-    from treemission.smoothing import SNAP
+    from treemission.planning.smoothing import SNAP
 
     world = WallWorld()
     result = RRTConnect(Plane(), world).plan(START, GOAL, np.random.default_rng(seed))

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from treemission.pose import (
+from treemission.geometry.sphere import (
     W_ROT,
     angles_from_axis,
     axis_from_angles,

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 import trimesh
 
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker, CollisionSettings
-from treemission.collision.containment import SolidInterior
 from treemission.collision.cylinders import CylinderStack, enclosing_stack
 from treemission.collision.separation import APART, MAY, SURE, PieceSet
-from treemission.pipeline import PlanSettings, plan_removal
-from treemission.pose import rotation_from_axis
+from treemission.geometry.containment import SolidInterior
+from treemission.geometry.sphere import rotation_from_axis
+from treemission.workflow.plan import PlanSettings, plan_removal
 
 
 def _random_unit(rng: np.random.Generator) -> np.ndarray:
@@ -157,7 +157,7 @@ def test_planned_paths_are_identical_with_and_without_the_precheck(sm465, sm465_
 def test_every_bearing_variant_gets_the_precheck(radius: str):
     """Every exact piece of every static part of a bearing variant gets its hull."""
     from treemission.assemblies import builtin
-    from treemission.space import space_for
+    from treemission.spaces import space_for
 
     assembly = builtin("sm465", {"bearing_radius": radius})
     checker = AssemblyChecker(assembly, space_for(assembly))

@@ -16,15 +16,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
+from scripts import write_examples as examples
 
-from treemission.assembly import examples
-from treemission.assembly.ompl_cfg import read_ompl_cfg
-from treemission.assembly.record import Assembly, OutsideBox, Placement
-from treemission.assembly.source import load_assembly, problem_source
-from treemission.assembly.toml_problem import read_toml_problem
+from treemission.assemblies.ompl_cfg import read_ompl_cfg
+from treemission.assemblies.source import load_assembly, problem_source
+from treemission.assemblies.toml_problem import read_toml_problem
 from treemission.collision import AssemblyChecker, CollisionSettings
 from treemission.errors import InputError
-from treemission.space import rotations, space_for
+from treemission.geometry import rotations
+from treemission.model.assembly import Assembly, OutsideBox, Placement
+from treemission.spaces import space_for
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = ROOT / "problems"
@@ -327,7 +328,7 @@ def test_toml_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callabl
 
 
 def test_the_example_parts_bring_exact_measured_pieces(loaded: dict[str, Assembly]) -> None:
-    from treemission.assembly.decompose import decomposition_error
+    from treemission.geometry.pieces import decomposition_error
     peg, ring = loaded["peg_in_hole"], loaded["ring_on_hook"]
     parts = [*peg.static, *ring.static, ring.moving]
     assert [p.name for p in parts] == ["block", "hook", "ring"]

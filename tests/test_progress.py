@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import io
 
-from treemission.progress import ProgressLine, bar
+from treemission.cli.progress import ProgressLine, bar
 
 
 class Tty(io.StringIO):

@@ -7,12 +7,12 @@ import importlib
 import pytest
 
 MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemission.assemblies.sm465.geometry",
-           "treemission.assembly.source", "treemission.assembly.toml_problem",
-           "treemission.assembly.ompl_cfg", "treemission.assembly.meshes", "treemission.assembly.examples",
-           "treemission.space", "treemission.space.rotations", "treemission.collision",
-           "treemission.collision.containment", "treemission.planner", "treemission.path", "treemission.mjcf",
-           "treemission.render", "treemission.figures", "treemission.verify", "treemission.outputs",
-           "treemission.limits", "treemission.problem"]
+           "treemission.assemblies.source", "treemission.assemblies.toml_problem",
+           "treemission.assemblies.ompl_cfg", "treemission.assemblies.meshes",
+           "treemission.spaces", "treemission.geometry.rotations", "treemission.collision",
+           "treemission.geometry.containment", "treemission.planning", "treemission.io.pathfile",
+           "treemission.sim.mjcf", "treemission.viz.video", "treemission.viz.figures", "treemission.sim.replay",
+           "treemission.files", "treemission.io.manifest", "treemission.limits", "treemission.workflow.endpoints"]
 
 
 @pytest.mark.parametrize("name", MODULES)

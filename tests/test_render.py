@@ -16,18 +16,21 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission import glbackend
-from treemission.assembly.record import Assembly
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError, RenderBackendError
-from treemission.mjcf import build_model
-from treemission.path import PathFile, load_path
-from treemission.render import RenderResult, RenderSettings, render_video, still_path
-from treemission.render.closeup import clearances, closeup_view, find_tightest
-from treemission.render.framing import View, Window, fit, track
-from treemission.render.overlay import Caption, Painter
-from treemission.render.scene import add_polyline, decimate_polyline, resolve_camera
-from treemission.render.trajectory import (
+from treemission.io.pathfile import PathFile, load_path
+from treemission.model.assembly import Assembly
+from treemission.sim import gl as glbackend
+from treemission.sim.mjcf import build_model
+from treemission.sim.replay import verify_states
+from treemission.sim.replay.body import MovingBody
+from treemission.spaces import MotionSpace, densify, segment_lengths, space_for
+from treemission.viz.video import RenderResult, RenderSettings, render_video, still_path
+from treemission.viz.video.closeup import clearances, closeup_view, find_tightest
+from treemission.viz.video.framing import View, Window, fit, track
+from treemission.viz.video.overlay import Caption, Painter
+from treemission.viz.video.scene import add_polyline, decimate_polyline, resolve_camera
+from treemission.viz.video.trajectory import (
     constant_speed_states,
     display_frames,
     display_qpos,
@@ -35,10 +38,7 @@ from treemission.render.trajectory import (
     motion_frame_count,
     sweep_length,
 )
-from treemission.render.video import check_frame_budget, video_frames
-from treemission.space import MotionSpace, densify, segment_lengths, space_for
-from treemission.verify import verify_states
-from treemission.verify.body import MovingBody
+from treemission.viz.video.video import check_frame_budget, video_frames
 
 START = (80.0, 0.0, 250.0, math.pi / 2, 0.0)
 WAYPOINTS = np.array([START, (40.0, 0.0, 312.5, 1.2, 0.0), (0.0, 0.0, 412.5, 0.3, 0.5)])
@@ -270,7 +270,7 @@ def test_probe_reports_a_broken_backend() -> None:
 
 
 def _choose_in_fresh_process(**env: str) -> subprocess.CompletedProcess[str]:
-    code = ("import os, sys; from treemission.glbackend import choose_gl_backend\n"
+    code = ("import os, sys; from treemission.sim.gl import choose_gl_backend\n"
             "name = choose_gl_backend(); assert 'mujoco' not in sys.modules\n"
             "print(name, os.environ['MUJOCO_GL'])")
     clean = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}

@@ -25,9 +25,9 @@ import numpy as np
 import pytest
 
 from treemission.errors import InputError
-from treemission.path import PathFile
-from treemission.report import PAGE_FILE, Page, page_html, run_page, write_page
-from treemission.space import R3S2Space, SpaceSettings
+from treemission.io.pathfile import PathFile
+from treemission.spaces import R3S2Space, SpaceSettings
+from treemission.viz.report import PAGE_FILE, Page, page_html, run_page, write_page
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 H = math.pi / 2

@@ -12,13 +12,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission.assembly.record import Assembly
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker
-from treemission.mjcf import build_model
-from treemission.pipeline import plan_removal
-from treemission.space import MotionSpace, densify
-from treemission.verify import verify_path
+from treemission.model.assembly import Assembly
+from treemission.sim.mjcf import build_model
+from treemission.sim.replay import verify_path
+from treemission.spaces import MotionSpace, densify
+from treemission.workflow.plan import plan_removal
 
 
 @pytest.fixture(scope="module")

@@ -11,10 +11,10 @@ import trimesh
 
 from treemission.assemblies import builtin
 from treemission.assemblies.sm465.geometry import TransmissionSpec
-from treemission.assembly.record import Assembly
 from treemission.collision import AssemblyChecker
 from treemission.errors import InputError
-from treemission.space import MotionSpace, space_for
+from treemission.model.assembly import Assembly
+from treemission.spaces import MotionSpace, space_for
 
 RADII = (40.0, 30.0, 26.0, 22.0)
 HOLE_SIDES = TransmissionSpec().tessellation.hole_segments
@@ -171,7 +171,7 @@ def test_lid_settings_shape_the_lid(variants: dict) -> None:
 
 def test_small_play_makes_the_planner_step_fit_the_bearing_pocket() -> None:
     from treemission.assemblies import builtin
-    from treemission.space import space_for
+    from treemission.spaces import space_for
 
     assert builtin("sm465").step_size is None  # the default problem keeps the default steps
     tight = builtin("sm465", {"bearing_radius": "26"})

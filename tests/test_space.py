@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from treemission.assembly.record import Box, Placement
-from treemission.pose import minimal_rotation
-from treemission.space import R3S2Space, SE3Space, SpaceSettings, densify, frame_count, sweep_bound
-from treemission.space import rotations as rot
+from treemission.geometry import rotations as rot
+from treemission.geometry.sphere import minimal_rotation
+from treemission.model.assembly import Box, Placement
+from treemission.spaces import R3S2Space, SE3Space, SpaceSettings, densify, frame_count, sweep_bound
 
 SETTINGS = SpaceSettings(lower=(-100.0, -100.0, 0.0), upper=(100.0, 100.0, 200.0), step_size=20.0,
                          step_size_rot=0.15, w_rot=165.0)

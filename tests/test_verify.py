@@ -1,4 +1,4 @@
-"""Kinematic replay in real MuJoCo (treemission.verify) on the built-in SM-465: known-free
+"""Kinematic replay in real MuJoCo (treemission.sim.replay) on the built-in SM-465: known-free
 paths pass, paths pushed into the countershaft or the bearing wall fail naming the
 geoms, the clearance search matches a brute-force search, MuJoCo agrees with FCL near
 contact, the verdict states the collision pieces' fidelity and is inconclusive when
@@ -16,15 +16,14 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission.assembly.record import Assembly
-from treemission.assembly.source import AssemblySource
+from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker
 from treemission.errors import InputError, ModelError
+from treemission.geometry.rotations import from_matrix
+from treemission.io.pathfile import PathFile
 from treemission.limits import count_text
-from treemission.path import PathFile
-from treemission.space import MotionSpace, densify, frame_count, space_for
-from treemission.space.rotations import from_matrix
-from treemission.verify import (
+from treemission.model.assembly import Assembly
+from treemission.sim.replay import (
     MovingBody,
     ReplaySettings,
     VerificationReport,
@@ -35,6 +34,7 @@ from treemission.verify import (
     verify_states,
     write_report,
 )
+from treemission.spaces import MotionSpace, densify, frame_count, space_for
 
 ROOT = Path(__file__).parents[1]
 COMMITTED_SCENE = ROOT / "models" / "sm465" / "scene.xml"
@@ -58,7 +58,7 @@ def _path(poses: np.ndarray) -> PathFile:
 
 @pytest.fixture(scope="module")
 def model(sm465: Assembly) -> mujoco.MjModel:
-    from treemission.mjcf import build_model
+    from treemission.sim.mjcf import build_model
 
     return build_model(sm465)
 
@@ -370,8 +370,8 @@ def test_a_replay_beyond_its_frame_budget_is_refused_before_it_starts(model: muj
 
 def test_the_report_names_the_path_file_it_verified(model: mujoco.MjModel, sm465_space: MotionSpace,
                                                     tmp_path: Path) -> None:
-    from treemission.outputs import sha256_file
-    from treemission.path import load_path, save_path
+    from treemission.files import sha256_file
+    from treemission.io.pathfile import load_path, save_path
 
     source = save_path(_path(ABOVE), tmp_path / "paths" / "above.json")
     loaded = load_path(source)
@@ -386,7 +386,7 @@ def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjMode
                                                            sm465_space: MotionSpace) -> None:
     """At a coarse resolution the replay samples a free path too sparsely to prove the
     motion between its frames free: not 'verified'."""
-    from treemission.path import load_path
+    from treemission.io.pathfile import load_path
 
     path = load_path(ROOT / "renders" / "sample_path.json")
     coarse = verify_path(path, sm465_space, model, ReplaySettings(resolution=400.0))
@@ -399,7 +399,7 @@ def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjMode
 
 
 def test_verification_names_no_part_of_any_assembly() -> None:
-    """treemission.verify works on whatever model it is handed: no part names in it."""
+    """treemission.sim.replay works on whatever model it is handed: no part names in it."""
     package = ROOT / "src" / "treemission" / "verify"
     for source in sorted(package.glob("*.py")):
         text = source.read_text()

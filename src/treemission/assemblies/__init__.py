@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from ..assembly.record import Assembly
 from ..errors import InputError
+from ..model.assembly import Assembly
 
 Builder = Callable[[Mapping[str, str]], Assembly]
 

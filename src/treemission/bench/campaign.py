@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..assembly.source import AssemblySource
+from ..assemblies.source import AssemblySource
 from ..errors import InputError
 from .rows import BenchJob, PlannerSpec
 

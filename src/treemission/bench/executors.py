@@ -15,7 +15,7 @@ worker process's main function (:class:`LocalPool`) or an attribute of a Dask ac
 (:class:`DaskExecutor`); this module holds no mutable state.
 
 Bench renders nothing, so every worker imports MuJoCo with rendering off
-(:func:`treemission.glbackend.disable_rendering`, as the command line does for commands
+(:func:`treemission.sim.gl.disable_rendering`, as the command line does for commands
 that render nothing): benchmarking needs no OpenGL, whatever ``MUJOCO_GL`` says.
 """
 
@@ -202,7 +202,7 @@ def pool_worker_main(conn: Connection) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
     _exit_with_parent()
-    from ..glbackend import disable_rendering
+    from ..sim.gl import disable_rendering
 
     disable_rendering()  # before anything imports mujoco: bench renders nothing
     from .worker import BenchWorker
@@ -392,7 +392,7 @@ class DaskBenchActor:
     methods on the worker's single actor thread, so the worker runs one job at a time."""
 
     def __init__(self, address: str) -> None:
-        from ..glbackend import disable_rendering
+        from ..sim.gl import disable_rendering
 
         disable_rendering()  # a no-op if the Dask worker has imported mujoco already
         from .worker import BenchWorker

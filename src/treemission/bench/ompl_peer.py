@@ -2,7 +2,7 @@
 the very problem treemission plans (the same start, goal, working volume and obstacles).
 
 OMPL has no sphere space, so the peer always plans in OMPL's SE(3) with treemission's
-:class:`~treemission.space.SE3Space` next to it: a state is (x, y, z, qw, qx, qy, qz),
+:class:`~treemission.spaces.SE3Space` next to it: a state is (x, y, z, qw, qx, qy, qz),
 mm and a unit quaternion. The two agree on
 
 - the metric: OMPL's SE3 distance is the weighted sum of its two parts, the Euclidean
@@ -56,13 +56,13 @@ import fcl
 import numpy as np
 import trimesh
 
-from ..assembly.record import Assembly, Placement
 from ..collision import AssemblyChecker, CollisionSettings
 from ..collision.world import obstacle_meshes
 from ..errors import InputError
-from ..problem import check_free, check_in_volume, goal_state, pose_text
-from ..space import MotionSpace, SE3Space, space_for
-from ..space import rotations as rot
+from ..geometry import rotations as rot
+from ..model.assembly import Assembly, Placement
+from ..spaces import MotionSpace, SE3Space, space_for
+from ..workflow.endpoints import check_free, check_in_volume, goal_state, pose_text
 from .rows import BenchJob, BenchRow
 from .worker import World, path_figures
 

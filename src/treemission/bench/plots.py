@@ -1,5 +1,5 @@
 """Benchmark plots: matplotlib on Agg canvases (no pyplot, so no global figure state),
-each PNG written atomically through :func:`treemission.outputs.atomic_file`.
+each PNG written atomically through :func:`treemission.files.atomic_file`.
 
 - :func:`plot_plan_times` (``plan_time_distribution.png``): each planner's plan times of
   its solved runs on a log ms axis, as a strip of runs over a box (quartiles, whiskers
@@ -32,7 +32,7 @@ from matplotlib.patches import Rectangle
 from matplotlib.ticker import FuncFormatter
 
 from ..errors import InputError
-from ..outputs import atomic_file
+from ..files import atomic_file
 from .report import check_budget, planner_order, summarize
 from .rows import BenchRow
 

@@ -24,7 +24,7 @@ from typing import Any, get_type_hints
 import numpy as np
 
 from ..errors import InputError
-from ..outputs import atomic_file, shown
+from ..files import atomic_file, shown
 from .rows import BenchRow
 
 OURS = "treemission"

@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..assembly.record import Assembly
-from ..assembly.source import AssemblySource, load_assembly
+from ..assemblies.source import AssemblySource, load_assembly
 from ..collision import AssemblyChecker, CollisionSettings
 from ..errors import PlanningFailedError
-from ..space import MotionSpace, arc_lengths, path_length, space_for
+from ..model.assembly import Assembly
+from ..spaces import MotionSpace, arc_lengths, path_length, space_for
 from .rows import BenchJob, BenchRow
 
 if TYPE_CHECKING:
@@ -41,7 +41,7 @@ class World:
     def model(self) -> mujoco.MjModel:
         """The scene model verification replays in."""
         if self._model is None:
-            from ..mjcf import build_model
+            from ..sim.mjcf import build_model
 
             self._model = build_model(self.assembly)
         return self._model
@@ -50,7 +50,7 @@ class World:
     def decomposition_error(self) -> float:
         """How far MuJoCo's collision pieces may lie from the planning meshes, mm."""
         if self._error is None:
-            from ..assembly.decompose import decomposition_error
+            from ..geometry.pieces import decomposition_error
 
             self._error = decomposition_error(self.assembly)
         return self._error
@@ -66,8 +66,8 @@ class World:
 
     def verify(self, space: MotionSpace, states: np.ndarray, seed: int) -> tuple[str, float, float]:
         """Replay states (k, dim) of ``space`` in MuJoCo: (verdict, min clearance mm, s)."""
-        from ..path import PathFile
-        from ..verify import verify_path
+        from ..io.pathfile import PathFile
+        from ..sim.replay import verify_path
 
         t0 = time.perf_counter()
         poses = space.to_poses(states)
@@ -114,8 +114,8 @@ class BenchWorker:
 
 
 def _run_treemission(world: World, job: BenchJob) -> BenchRow:
-    from ..pipeline import PlanSettings, plan_removal
-    from ..planner import PlannerSettings
+    from ..planning import PlannerSettings
+    from ..workflow.plan import PlanSettings, plan_removal
 
     assembly = world.assembly
     res = job.resolution

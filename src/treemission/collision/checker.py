@@ -30,10 +30,10 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
-from ..assembly.record import Assembly, MovingPart, Region
 from ..errors import InputError
-from ..space import MotionSpace, sweep_bound
-from .containment import NestingTest, Solid
+from ..geometry.containment import NestingTest, Solid
+from ..model.assembly import Assembly, MovingPart, Region
+from ..spaces import MotionSpace, sweep_bound
 from .cylinders import CylinderStack, enclosing_stack
 from .separation import MAY, SURE, PieceSet, hull_vertices
 from .world import FLOOR, obstacle_meshes, placed

@@ -82,7 +82,7 @@ def _inner_radii(mesh: trimesh.Trimesh, axis: Array, v: Array, z: Array, faces: 
     """Per slab between consecutive levels: the least distance from the axis of any
     triangle reaching into the open slab, when the axis there lies inside the solid
     (then the disc of that radius does too); else -1."""
-    from .containment import SolidInterior
+    from ..geometry.containment import SolidInterior
 
     helper = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     e1 = np.cross(axis, helper)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from ..assembly.record import Assembly, Placement
+from ..model.assembly import Assembly, Placement
 
 FLOOR = "floor"
 """The floor's name among the obstacles (and of MuJoCo's floor geom)."""

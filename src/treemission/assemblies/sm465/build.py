@@ -1,4 +1,4 @@
-"""Build the SM-465 :class:`~treemission.assembly.record.Assembly` from its parameters.
+"""Build the SM-465 :class:`~treemission.model.assembly.Assembly` from its parameters.
 
 The static parts are the countershaft (at its pose) and the case; the moving part is
 the mainshaft, axially symmetric about its +z, which the parametric code can grow by
@@ -21,7 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...assembly.record import (
+from ...errors import InputError
+from ...geometry.rotations import from_matrix
+from ...geometry.sphere import rotation_from_axis, to_axis_form
+from ...model.assembly import (
     Assembly,
     Box,
     Camera,
@@ -34,9 +37,6 @@ from ...assembly.record import (
     Region,
     StaticPart,
 )
-from ...errors import InputError
-from ...pose import rotation_from_axis, to_axis_form
-from ...space.rotations import from_matrix
 from ...units import m_to_mm
 from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
 from .geometry.spec import CaseSpec
@@ -293,7 +293,7 @@ def check_start(assembly: Assembly) -> None:
     """Raise :class:`InputError` when the assembly's start is not valid for the collision
     checker at its default settings (1 mm of clearance to every obstacle)."""
     from ...collision import AssemblyChecker
-    from ...space import space_for
+    from ...spaces import space_for
 
     space = space_for(assembly)
     checker = AssemblyChecker(assembly, space)

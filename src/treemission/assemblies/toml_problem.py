@@ -1,0 +1,397 @@
+"""treemission's own problem files: an assembly from mesh files, described in TOML.
+
+The README's section "Problem files" documents the format with a complete example. In
+short: ``[problem]`` (name, description, the file's ``unit``), one ``[[static]]`` table
+per fixed part, ``[moving]`` (the part to take out, with its density or mass and
+optionally its axis of symmetry), ``[start]``, ``[goal]`` (a placement, or
+``outside = {lower, upper}``), ``[volume]``, optionally ``[floor]``, ``[[camera]]`` and
+``[planning]`` (the problem's default collision ``resolution``). A part may list
+``pieces``: convex mesh files that together make up its solid, MuJoCo's collision
+pieces for it; their fidelity is measured (:func:`.decompose.hausdorff_mm`), and they
+count as exact only when the measurement says so.
+
+Every length in the file and in its meshes is in the file's unit and is stored in mm;
+angles are degrees; mesh paths are relative to the file. Every mistake (a missing key,
+an unknown one, a wrong type, an unreadable or open mesh) is an :class:`InputError` with
+a one-line message naming the file and the table.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, TypeVar
+
+import numpy as np
+import trimesh
+
+from ..errors import InputError
+from ..geometry import rotations
+from ..geometry.pieces import fills_box, hausdorff_mm
+from ..geometry.sphere import minimal_rotation
+from ..model.assembly import (
+    RGBA,
+    Assembly,
+    Box,
+    Camera,
+    ConvexPiece,
+    Decomposition,
+    Floor,
+    Goal,
+    MovingPart,
+    OutsideBox,
+    Placement,
+    Quat,
+    StaticPart,
+    Vec3,
+)
+from .meshes import closed, mass_properties, read_mesh, symmetry_error, transformed, unit_scale
+
+T = TypeVar("T")
+
+TABLES = ("problem", "static", "moving", "start", "goal", "volume", "floor", "camera", "planning")
+"""The top-level tables of a problem file."""
+
+KEYS = {
+    "problem": ("name", "description", "unit"),
+    "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba"),
+    "moving": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba"),
+    "start": ("position", "quaternion", "rotation", "note"),
+    "goal": ("position", "quaternion", "rotation", "outside", "note"),
+    "volume": ("lower", "upper"),
+    "floor": ("height",),
+    "camera": ("name", "position", "target", "fovy"),
+    "planning": ("resolution",),
+    "rotation": ("axis", "angle"),
+    "outside": ("lower", "upper"),
+}
+"""The keys each table may hold."""
+
+SYMMETRY_TOLERANCE = (0.1, 0.02)
+"""A declared axis of symmetry is accepted when turning the part about it moves its
+surface by at most 0.1 mm + 2 % of its reach (room for a faceted round part)."""
+
+EXACT_MM = 1e-5
+"""Listed pieces count as exact when their measured two-sided Hausdorff distance from
+the collision mesh is at most this (mm, 10 nm): what rounding a mesh file's coordinates
+to single precision (STL, most PLY) moves a part some 100 mm across (the ring's pieces,
+read from float PLY in cm, measure 1.2e-6 mm)."""
+
+CONVEX_RTOL = 1e-6
+"""A listed piece is convex when trimesh says so or its volume is its hull's to this
+relative tolerance."""
+
+QUAT_TOLERANCE = 1e-3
+"""A quaternion whose length is this close to 1 is normalised; any other is refused."""
+
+
+class _Table:
+    """One TOML table with the file and table it came from, for messages."""
+
+    def __init__(self, data: object, where: str, kind: str) -> None:
+        if not isinstance(data, dict):
+            raise InputError(f"{where} must be a table")
+        self.data: dict[str, Any] = data
+        self.where = where
+        unknown = sorted(set(data) - set(KEYS[kind]))
+        if unknown:
+            raise InputError(f"{where}: unknown key {unknown[0]!r}; known keys: {', '.join(sorted(KEYS[kind]))}")
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def _get(self, key: str, default: T | None, check: Callable[[Any], T], what: str) -> T:
+        if key not in self.data:
+            if default is None:
+                raise InputError(f"{self.where}: {key!r} is missing ({what})")
+            return default
+        try:
+            return check(self.data[key])
+        except (TypeError, ValueError):
+            raise InputError(f"{self.where}: {key!r} must be {what}, got {self.data[key]!r}") from None
+
+    def text(self, key: str, default: str | None = None) -> str:
+        def check(v: Any) -> str:
+            if not isinstance(v, str) or not v.strip():
+                raise TypeError
+            return v.strip()
+        return self._get(key, default, check, "a non-empty string")
+
+    def number(self, key: str, default: float | None = None, positive: bool = False) -> float:
+        def check(v: Any) -> float:
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or (positive and v <= 0):
+                raise ValueError
+            return float(v)
+        return self._get(key, default, check, "a positive number" if positive else "a finite number")
+
+    def vector(self, key: str, n: int = 3, default: tuple[float, ...] | None = None) -> tuple[float, ...]:
+        def check(v: Any) -> tuple[float, ...]:
+            if not isinstance(v, list) or len(v) != n:
+                raise ValueError
+            if not all(not isinstance(x, bool) and isinstance(x, int | float) and math.isfinite(x) for x in v):
+                raise ValueError
+            return tuple(float(x) for x in v)
+        return self._get(key, default, check, f"a list of {n} finite numbers")
+
+    def table(self, key: str, kind: str) -> _Table:
+        return _Table(self.data[key], f"{self.where} {key}", kind)
+
+
+def _vec3(values: tuple[float, ...], scale: float = 1.0) -> Vec3:
+    return (values[0] * scale, values[1] * scale, values[2] * scale)
+
+
+def _quat(values: Any) -> Quat:
+    q = np.asarray(values, dtype=np.float64)
+    return (float(q[0]), float(q[1]), float(q[2]), float(q[3]))
+
+
+def _rotation(table: _Table) -> Quat:
+    """The orientation a table gives as ``quaternion = [w, x, y, z]`` or as
+    ``rotation = {axis = [x, y, z], angle = degrees}``; the identity if neither."""
+    if table.has("quaternion") and table.has("rotation"):
+        raise InputError(f"{table.where}: give the orientation as 'quaternion' or as 'rotation', not both")
+    if table.has("quaternion"):
+        q = np.asarray(table.vector("quaternion", 4))
+        norm = float(np.linalg.norm(q))
+        if abs(norm - 1.0) > QUAT_TOLERANCE:
+            raise InputError(f"{table.where}: 'quaternion' must be a unit quaternion [w, x, y, z], got "
+                             f"{table.data['quaternion']} (length {norm:.6g})")
+        return _quat(q / norm)
+    if table.has("rotation"):
+        turn = table.table("rotation", "rotation")
+        axis = np.asarray(turn.vector("axis"))
+        if not np.linalg.norm(axis) > 1e-9:
+            raise InputError(f"{turn.where}: 'axis' must not be zero")
+        return _quat(rotations.from_axis_angle(axis, math.radians(turn.number("angle"))))
+    return (1.0, 0.0, 0.0, 0.0)
+
+
+def _placement(table: _Table, scale: float, required: bool = True) -> Placement:
+    """``position`` (required, or the origin) and orientation of a table."""
+    position = table.vector("position", default=None if required else (0.0, 0.0, 0.0))
+    return Placement(_vec3(position, scale), _rotation(table))
+
+
+def _rgba(table: _Table, default: RGBA) -> RGBA:
+    values = table.vector("rgba", 4, default)
+    if not all(0.0 <= v <= 1.0 for v in values):
+        raise InputError(f"{table.where}: 'rgba' must be 4 numbers from 0 to 1, got {list(values)}")
+    return (values[0], values[1], values[2], values[3])
+
+
+def _box(table: _Table, scale: float) -> Box:
+    lower, upper = _vec3(table.vector("lower"), scale), _vec3(table.vector("upper"), scale)
+    if any(hi <= lo for lo, hi in zip(lower, upper, strict=True)):
+        raise InputError(f"{table.where}: 'lower' must be below 'upper' on every axis, got "
+                         f"{table.data['lower']} .. {table.data['upper']}")
+    return Box(lower, upper)
+
+
+class _Reader:
+    """Reads one problem file; holds its directory and unit."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        try:
+            doc = tomllib.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise InputError(f"{path}: no such problem file") from None
+        except OSError as exc:
+            raise InputError(f"cannot read the problem file {path} ({exc.strerror or exc})") from exc
+        except UnicodeDecodeError:
+            raise InputError(f"{path}: a problem file must be UTF-8 text") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise InputError(f"{path}: not valid TOML ({' '.join(str(exc).split())})") from None
+        unknown = sorted(set(doc) - set(TABLES))
+        if unknown:
+            raise InputError(f"{path}: unknown table [{unknown[0]}]; tables: {', '.join(TABLES)}")
+        self.doc = doc
+        problem = self._table("problem")
+        self.name = problem.text("name", path.stem)
+        self.description = problem.data.get("description", "")
+        if not isinstance(self.description, str):
+            raise InputError(f"{problem.where}: 'description' must be a string")
+        if not problem.has("unit"):
+            raise InputError(f"{problem.where}: 'unit' is missing; units: mm, cm, m, inch")
+        self.scale = unit_scale(problem.data["unit"], f"{problem.where} unit")
+
+    def _table(self, name: str) -> _Table:
+        if name not in self.doc:
+            raise InputError(f"{self.path}: the table [{name}] is missing")
+        if isinstance(self.doc[name], list):
+            raise InputError(f"{self.path}: [{name}] is one table, written [{name}], not [[{name}]]")
+        return _Table(self.doc[name], f"{self.path.name} [{name}]", name)
+
+    def _tables(self, name: str) -> list[_Table]:
+        items = self.doc.get(name, [])
+        if not isinstance(items, list):
+            raise InputError(f"{self.path}: [[{name}]] is a list of tables, written [[{name}]]")
+        return [_Table(item, f"{self.path.name} [[{name}]] #{i + 1}", name) for i, item in enumerate(items)]
+
+    def _file(self, table: _Table, key: str) -> Path:
+        return (self.path.parent / table.text(key)).resolve()
+
+    def _mesh(self, table: _Table, key: str = "mesh") -> trimesh.Trimesh:
+        return closed(read_mesh(self._file(table, key), self.scale), self._file(table, key))
+
+    def _visual(self, table: _Table) -> trimesh.Trimesh | None:
+        return read_mesh(self._file(table, "visual"), self.scale) if table.has("visual") else None
+
+    def _piece_files(self, table: _Table) -> list[Path] | None:
+        """The files of a part's ``pieces`` list, or None without one."""
+        if not table.has("pieces"):
+            return None
+        files = table.data["pieces"]
+        if not isinstance(files, list) or not files or not all(isinstance(f, str) and f.strip() for f in files):
+            raise InputError(f"{table.where}: 'pieces' must be a non-empty list of mesh file names, got {files!r}")
+        return [(self.path.parent / f.strip()).resolve() for f in files]
+
+    def _pieces(self, table: _Table, name: str, mesh: trimesh.Trimesh,
+                align: np.ndarray | None = None) -> Decomposition | None:
+        """A part's listed convex pieces (in its mesh's frame, turned by ``align`` as its
+        mesh was), each checked closed and convex, with their measured fidelity."""
+        files = self._piece_files(table)
+        if files is None:
+            return None
+        width = max(2, len(str(len(files) - 1)))
+        pieces = []
+        for i, file in enumerate(files):
+            piece = closed(read_mesh(file, self.scale), file)
+            if not _convex(piece):
+                raise InputError(f"{table.where}: the piece {file.name} is not convex (its volume "
+                                 f"{float(piece.volume):.6g} mm^3 is less than its hull's "
+                                 f"{float(piece.convex_hull.volume):.6g}); a piece must be one convex solid")
+            if align is not None and not np.array_equal(align, np.eye(3)):
+                piece = transformed(piece, align)
+            pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=fills_box(piece, CONVEX_RTOL)))
+        error = hausdorff_mm(mesh, tuple(pieces))
+        return Decomposition(tuple(pieces), exact=error <= EXACT_MM, error_mm=error)
+
+    def static(self) -> tuple[StaticPart, ...]:
+        parts = []
+        for table in self._tables("static"):
+            name, mesh = table.text("name"), self._mesh(table)
+            parts.append(StaticPart(
+                name=name, collision=mesh, visual=self._visual(table), pieces=self._pieces(table, name, mesh),
+                placement=_placement(table, self.scale, required=False),
+                rgba=_rgba(table, (0.6, 0.6, 0.65, 1.0))))
+        return tuple(parts)
+
+    def moving(self) -> tuple[MovingPart, np.ndarray]:
+        """The moving part, and the rotation (3, 3) that turned its mesh so that a
+        declared axis became +z (identity without one): placements are corrected by it."""
+        table = self._table("moving")
+        mesh, visual = self._mesh(table), self._visual(table)
+        align = np.eye(3)
+        axis: Vec3 | None = None
+        if table.has("axis"):
+            a = np.asarray(table.vector("axis"))
+            if not np.linalg.norm(a) > 1e-9:
+                raise InputError(f"{table.where}: 'axis' must not be zero")
+            align = minimal_rotation(a / np.linalg.norm(a), np.array([0.0, 0.0, 1.0]))
+            mesh = transformed(mesh, align)
+            visual = transformed(visual, align) if visual is not None else None
+            axis = (0.0, 0.0, 1.0)
+        if table.has("density") == table.has("mass"):
+            raise InputError(f"{table.where}: give 'density' (kg/m^3) or 'mass' (kg), exactly one")
+        mass = (mass_properties(mesh, density=table.number("density", positive=True)) if table.has("density")
+                else mass_properties(mesh, mass=table.number("mass", positive=True)))
+        name = table.text("name")
+        part = MovingPart(name=name, collision=mesh, mass=mass, visual=visual, axis=axis,
+                          pieces=self._pieces(table, name, mesh, align), rgba=_rgba(table, (0.78, 0.22, 0.2, 1.0)))
+        if axis is not None:
+            error, allowed = symmetry_error(mesh), SYMMETRY_TOLERANCE[0] + SYMMETRY_TOLERANCE[1] * part.reach
+            if error > allowed:
+                raise InputError(f"{table.where}: {part.name} is not symmetric about its 'axis' through its mesh "
+                                 f"origin: turning it about the axis moves its surface by up to {error:.3g} mm "
+                                 f"(at most {allowed:.3g} mm allowed); leave 'axis' out for a part without one")
+        return part, align
+
+    def placement(self, name: str, align: np.ndarray) -> tuple[Placement, str | None]:
+        table = self._table(name)
+        return _aligned(_placement(table, self.scale), align), _note(table)
+
+    def goal(self, align: np.ndarray) -> tuple[Goal, str | None]:
+        table = self._table("goal")
+        if table.has("outside"):
+            if any(table.has(k) for k in ("position", "quaternion", "rotation")):
+                raise InputError(f"{table.where}: give a placement (position, rotation) or 'outside', not both")
+            return OutsideBox(_box(table.table("outside", "outside"), self.scale)), _note(table)
+        if not table.has("position"):
+            raise InputError(f"{table.where}: give the goal as 'position' (and a rotation) or as "
+                             f"'outside = {{ lower = [...], upper = [...] }}'")
+        return _aligned(_placement(table, self.scale), align), _note(table)
+
+    def cameras(self) -> tuple[Camera, ...]:
+        return tuple(Camera(t.text("name"), _vec3(t.vector("position"), self.scale),
+                            _vec3(t.vector("target"), self.scale), t.number("fovy", 45.0, positive=True))
+                     for t in self._tables("camera"))
+
+    def resolution(self) -> float:
+        """``[planning] resolution`` (the file's unit) in mm; the record's default without it."""
+        if "planning" not in self.doc:
+            return float(Assembly.resolution)
+        table = self._table("planning")
+        if not table.has("resolution"):
+            return float(Assembly.resolution)
+        return table.number("resolution", positive=True) * self.scale
+
+    def floor(self) -> Floor | None:
+        if "floor" not in self.doc:
+            return None
+        return Floor(self._table("floor").number("height") * self.scale)
+
+
+def _convex(mesh: trimesh.Trimesh) -> bool:
+    """True when a closed mesh is convex: trimesh says so, or its volume is its hull's."""
+    if mesh.is_convex:
+        return True
+    hull = float(mesh.convex_hull.volume)
+    return hull > 0 and abs(float(mesh.volume) - hull) <= CONVEX_RTOL * hull
+
+
+def _aligned(placement: Placement, align: np.ndarray) -> Placement:
+    """The placement of the realigned part frame that puts the part where ``placement``
+    put the part as its file gives it: world = R v = R align^T (align v)."""
+    if np.array_equal(align, np.eye(3)):
+        return placement
+    return Placement(placement.position, _quat(rotations.from_matrix(placement.rotation() @ align.T)))
+
+
+def _note(table: _Table) -> str | None:
+    return table.text("note") if table.has("note") else None
+
+
+def _inside(volume: Box, placement: Placement, what: str, where: str) -> None:
+    if not volume.contains(np.asarray(placement.position)):
+        raise InputError(f"{where}: the {what} position {tuple(round(v, 6) for v in placement.position)} mm lies "
+                         f"outside the working volume {volume.lower} .. {volume.upper} mm")
+
+
+def read_toml_problem(path: Path) -> Assembly:
+    """The assembly a TOML problem file describes (see the module docstring and the
+    README); raises :class:`InputError` with a one-line message on any mistake in it."""
+    path = Path(path)
+    reader = _Reader(path)
+    static = reader.static()
+    moving, align = reader.moving()
+    start, start_note = reader.placement("start", align)
+    goal, goal_note = reader.goal(align)
+    volume = _box(reader._table("volume"), reader.scale)
+    resolution = reader.resolution()
+    _inside(volume, start, "start", path.name)
+    if isinstance(goal, Placement):
+        _inside(volume, goal, "goal", path.name)
+    notes = tuple((topic, text) for topic, text in (("start", start_note), ("goal", goal_note)) if text)
+    try:
+        return Assembly(name=reader.name, static=static, moving=moving, start=start, goal=goal, volume=volume,
+                        floor=reader.floor(), cameras=reader.cameras(), notes=notes,
+                        description=reader.description.strip(), resolution=resolution)
+    except InputError as exc:
+        raise InputError(f"{path.name}: {exc}") from None
+
+
+__all__ = ["EXACT_MM", "KEYS", "TABLES", "read_toml_problem"]

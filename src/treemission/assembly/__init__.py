@@ -1,1 +1,0 @@
-"""The assembly record and readers of problem files."""

@@ -1,0 +1,7 @@
+"""``python -m treemission.cli.app.app``."""
+
+import sys
+
+from .app import main
+
+sys.exit(main())

@@ -1,0 +1,443 @@
+"""Convex decomposition of imported meshes for engines that collide meshes as convex
+hulls (MuJoCo), and how faithful it is.
+
+MuJoCo collides every mesh geom as its convex hull, so a part whose collision mesh is
+not convex needs convex pieces. Parametric assemblies bring exact pieces of their own
+(:attr:`StaticPart.pieces`, :attr:`MovingPart.pieces`); for a part without them
+:func:`decompose` makes them: a convex mesh is its own single, exact piece, any other
+is split by CoACD (approximate convex decomposition, https://github.com/SarahWeiii/CoACD)
+and its fidelity is measured (:func:`hausdorff_mm`). FCL keeps planning on the original
+meshes; the pieces are only what MuJoCo proves a plan with.
+
+Lengths mm. Deterministic: CoACD runs with a fixed seed, the surfaces are sampled with
+fixed seeds, and the same mesh gives the same pieces and the same error.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+from numpy.typing import NDArray
+from scipy.spatial import ConvexHull
+
+from ..errors import InputError
+from ..model.assembly import Assembly, ConvexPiece, Decomposition, MovingPart, StaticPart
+
+Array = NDArray[np.float64]
+
+THRESHOLD = 0.05
+"""CoACD's concavity threshold (its default): it keeps splitting until every piece is
+within this concavity of its hull, measured with the mesh scaled to unit size, so for a
+part of largest extent L the hulls stray about THRESHOLD * L at most."""
+
+SAMPLES = 20_000
+"""Area-uniform random points drawn on each of the two surfaces by :func:`hausdorff_mm`
+(plus every vertex of both)."""
+
+SEED = 0
+"""Seed of CoACD and of the surface sampling."""
+
+_CONVEX_RTOL = 1e-9
+"""A closed mesh whose volume is its hull's to this relative tolerance is convex."""
+
+_INSIDE_RTOL = 1e-9
+"""Points within this fraction of a mesh's size of a hull face count as on it."""
+
+_CACHE_SIZE = 32
+
+
+@dataclass(frozen=True)
+class Options:
+    """How :func:`decompose` splits a mesh and measures the result.
+
+    ``threshold``: CoACD's concavity threshold (smaller: more pieces, closer fit);
+    ``max_pieces``: CoACD's limit on the number of pieces (-1: none); ``samples``: points
+    per surface for the error estimate; ``seed``: CoACD's and the sampling's seed.
+    """
+
+    threshold: float = THRESHOLD
+    max_pieces: int = -1
+    samples: int = SAMPLES
+    seed: int = SEED
+
+    def __post_init__(self) -> None:
+        if not (0.0 < self.threshold <= 1.0):
+            raise InputError(f"the decomposition threshold must be in (0, 1], got {self.threshold}")
+        if self.max_pieces == 0 or self.max_pieces < -1:
+            raise InputError(f"max_pieces must be -1 (no limit) or at least 1, got {self.max_pieces}")
+        if self.samples < 1:
+            raise InputError(f"samples must be at least 1, got {self.samples}")
+
+
+_cache: OrderedDict[tuple[str, str, Options], Decomposition] = OrderedDict()
+_merged: OrderedDict[tuple[str, ...], Decomposition] = OrderedDict()
+
+
+def _fingerprint(mesh: trimesh.Trimesh) -> str:
+    """SHA-256 of a mesh's vertices and faces (what the decomposition depends on)."""
+    digest = hashlib.sha256()
+    digest.update(np.ascontiguousarray(mesh.vertices, dtype=np.float64).tobytes())
+    digest.update(np.ascontiguousarray(mesh.faces, dtype=np.int64).tobytes())
+    return digest.hexdigest()
+
+
+def is_convex(mesh: trimesh.Trimesh) -> bool:
+    """True when ``mesh`` is closed and bounds its own convex hull: its volume equals the
+    hull's (relative tolerance 1e-9), so MuJoCo's hull of it is exactly it."""
+    if len(mesh.faces) < 4 or not mesh.is_watertight:
+        return False
+    hull_volume = float(mesh.convex_hull.volume)
+    return hull_volume > 0 and abs(float(mesh.volume) - hull_volume) <= _CONVEX_RTOL * hull_volume
+
+
+def fills_box(mesh: trimesh.Trimesh, rtol: float = _CONVEX_RTOL) -> bool:
+    """True when a convex mesh fills its axis-aligned bounding box (volumes equal within
+    ``rtol``, relative)."""
+    box_volume = float(np.prod(np.ptp(np.asarray(mesh.vertices), axis=0)))
+    return box_volume > 0 and abs(float(mesh.volume) - box_volume) <= rtol * box_volume
+
+
+def _hull_mesh(points: Array) -> trimesh.Trimesh:
+    """The convex hull of ``points`` as a closed, outward-facing mesh."""
+    hull: trimesh.Trimesh = trimesh.convex.convex_hull(points)
+    return hull
+
+
+def _coacd_pieces(mesh: trimesh.Trimesh, options: Options) -> list[Array]:
+    """CoACD's pieces of ``mesh``: the vertices (k, 3) of each convex piece, mm."""
+    import coacd  # imported here: only meshes without pieces of their own need it
+
+    coacd.set_log_level("error")
+    parts = coacd.run_coacd(
+        coacd.Mesh(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)),
+        threshold=options.threshold, max_convex_hull=options.max_pieces, seed=options.seed)
+    return [np.asarray(vertices, dtype=np.float64) for vertices, _faces in parts]
+
+
+def _sample(mesh: trimesh.Trimesh, count: int, seed: int) -> Array:
+    """``count`` area-uniform points on ``mesh`` and all its vertices; (count + v, 3)."""
+    points, _ = trimesh.sample.sample_surface(mesh, count, seed=seed)
+    return np.vstack([np.asarray(points, dtype=np.float64), np.asarray(mesh.vertices, dtype=np.float64)])
+
+
+def _inside_any(points: Array, hulls: list[ConvexHull], tol: float) -> NDArray[np.bool_]:
+    """(n,) True where a point lies in (or within ``tol`` of) at least one hull."""
+    inside = np.zeros(len(points), dtype=bool)
+    for hull in hulls:
+        todo = ~inside
+        offsets = points[todo] @ hull.equations[:, :3].T + hull.equations[:, 3]
+        inside[np.flatnonzero(todo)[np.max(offsets, axis=1) <= tol]] = True
+    return inside
+
+
+def hausdorff_mm(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], samples: int = SAMPLES,
+                 seed: int = SEED) -> float:
+    """Estimated two-sided Hausdorff distance (mm) between the closed ``mesh`` and the
+    convex ``pieces`` (their hulls, as MuJoCo sees them), taken on the surfaces where
+    contacts happen.
+
+    One side: how far a point on the pieces' surface lies outside the mesh's solid (a
+    contact MuJoCo reports that deep where the mesh has none); the other: how far a
+    point on the mesh's surface lies outside every piece (a contact with the mesh that
+    MuJoCo misses by that much). A surface point inside the other solid counts 0, so the
+    seams where pieces meet inside the part (cracks of no width that nothing can enter)
+    do not count as error, as they would in a plain surface-to-surface distance. Each
+    side is taken over ``samples`` area-uniform random points (default 20 000) on that
+    surface together with all its vertices (fixed seeds).
+
+    It is an estimate from below: a bump between samples can be missed. Since distance
+    is 1-Lipschitz, the true value exceeds the estimate by at most the largest gap
+    between samples, which for random points on a surface of area A is a few times
+    sqrt(A / samples) (0.8 mm on a 60 mm block with a hole at the default count).
+    """
+    if not pieces:
+        raise ValueError("a decomposition needs at least one piece")
+    scale = float(np.linalg.norm(np.ptp(np.asarray(mesh.vertices), axis=0)))
+    tol = _INSIDE_RTOL * scale
+    hull_meshes = [_hull_mesh(np.asarray(p.mesh.vertices, dtype=np.float64)) for p in pieces]
+    hulls = [ConvexHull(np.asarray(h.vertices)) for h in hull_meshes]
+    offsets = np.cumsum([0] + [len(h.vertices) for h in hull_meshes[:-1]])
+    skin = trimesh.Trimesh(vertices=np.vstack([h.vertices for h in hull_meshes]),
+                           faces=np.vstack([h.faces + k for h, k in zip(hull_meshes, offsets, strict=True)]),
+                           process=False)
+
+    # Pieces -> mesh: distance to the mesh surface of the piece points outside the mesh.
+    # (Only points off the mesh surface need the slower inside test.)
+    on_pieces = _sample(skin, samples, seed)
+    _, out_dist, _ = trimesh.proximity.closest_point(mesh, on_pieces)
+    off = np.flatnonzero(out_dist > tol)
+    off = off[~mesh.contains(on_pieces[off])] if len(off) else off
+    overshoot = float(np.max(out_dist[off], initial=0.0))
+
+    # Mesh -> pieces: distance to the nearest hull of the mesh points outside every hull
+    # (for such a point the nearest hull surface point is the nearest point of the union).
+    on_mesh = _sample(mesh, samples, seed + 1)
+    missed = on_mesh[~_inside_any(on_mesh, hulls, tol)]
+    shortfall = 0.0
+    if len(missed):
+        _, in_dist, _ = trimesh.proximity.closest_point(skin, missed)
+        shortfall = float(np.max(in_dist))
+    return max(overshoot, shortfall)
+
+
+def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None = None) -> Decomposition:
+    """Convex pieces standing for the closed ``mesh`` (mm), named ``{name_prefix}_00``,
+    ``{name_prefix}_01``, ...
+
+    A convex mesh (:func:`is_convex`) is one exact piece, itself. Any other is split by
+    CoACD (``options``: threshold, piece limit, seed) into convex hulls, and the result
+    carries ``exact=False`` and ``error_mm``, the estimated two-sided Hausdorff distance
+    between the pieces and the mesh (:func:`hausdorff_mm`, ``options.samples`` points per
+    surface). Results are cached by the mesh's bytes, prefix and options.
+    """
+    options = options or Options()
+    if not mesh.is_watertight:
+        raise InputError(f"the collision mesh of {name_prefix!r} is not closed; it cannot be decomposed into convex "
+                         "pieces (nor collided as a solid): repair it first")
+    key = (_fingerprint(mesh), name_prefix, options)
+    if key in _cache:
+        _cache.move_to_end(key)
+        return _cache[key]
+    if is_convex(mesh):
+        result = Decomposition((ConvexPiece(f"{name_prefix}_00", mesh.copy(), is_box=fills_box(mesh)),), exact=True)
+    else:
+        parts = _coacd_pieces(mesh, options)
+        if not parts:
+            raise InputError(f"CoACD returned no convex pieces for {name_prefix!r}")
+        width = max(2, len(str(len(parts) - 1)))
+        pieces = tuple(ConvexPiece(f"{name_prefix}_{i:0{width}d}", _hull_mesh(v)) for i, v in enumerate(parts))
+        result = Decomposition(pieces, exact=False,
+                               error_mm=hausdorff_mm(mesh, pieces, options.samples, options.seed))
+    _cache[key] = result
+    if len(_cache) > _CACHE_SIZE:
+        _cache.popitem(last=False)
+    return result
+
+
+def part_pieces(part: StaticPart | MovingPart, options: Options | None = None) -> Decomposition:
+    """The part's own pieces, or :func:`decompose` of its collision mesh (prefix: its name)."""
+    return part.pieces if part.pieces is not None else decompose(part.collision, part.name, options)
+
+
+def with_pieces(assembly: Assembly, options: Options | None = None) -> Assembly:
+    """``assembly`` with every part's ``pieces`` filled in (:func:`part_pieces`)."""
+    static = tuple(dataclasses.replace(p, pieces=part_pieces(p, options)) for p in assembly.static)
+    moving = dataclasses.replace(assembly.moving, pieces=part_pieces(assembly.moving, options))
+    return dataclasses.replace(assembly, static=static, moving=moving)
+
+
+def decomposition_errors(assembly: Assembly, options: Options | None = None) -> dict[str, float]:
+    """Each part's decomposition error (mm) by part name: 0 for exact pieces."""
+    parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
+    out = {}
+    for part in parts:
+        pieces = part_pieces(part, options)
+        out[part.name] = 0.0 if pieces.exact else float(pieces.error_mm)
+    return out
+
+
+def decomposition_error(assembly: Assembly, options: Options | None = None) -> float:
+    """The largest decomposition error (mm) over the assembly's parts; 0 when every part's
+    pieces are exact. Decomposes (and caches) the parts that bring no pieces."""
+    return max(decomposition_errors(assembly, options).values(), default=0.0)
+
+
+def _touching(vertices: list[Array], hulls: list[ConvexHull], alive: list[int], i: int, tol: float) -> list[int]:
+    """The alive pieces (other than ``i``) that share a point with piece ``i``: a vertex of
+    one lies in (or within ``tol`` of) the other."""
+    out = []
+    for j in alive:
+        if j == i:
+            continue
+        a = np.max(vertices[j] @ hulls[i].equations[:, :3].T + hulls[i].equations[:, 3], axis=1)
+        b = np.max(vertices[i] @ hulls[j].equations[:, :3].T + hulls[j].equations[:, 3], axis=1)
+        if np.min(a) <= tol or np.min(b) <= tol:
+            out.append(j)
+    return out
+
+
+def _hull_probes(points: Array, per_face: int, rng: np.random.Generator) -> Array:
+    """Points on the hull of ``points``: its vertices, every triangle's centroid and edge
+    midpoints (where a face bridging a concavity is deepest for prisms and fans), and
+    ``per_face`` random points per triangle; (m, 3) mm."""
+    hull = ConvexHull(points)
+    tri = points[hull.simplices]  # (f, 3, 3)
+    mids = np.vstack([(tri[:, 0] + tri[:, 1]) / 2, (tri[:, 1] + tri[:, 2]) / 2, (tri[:, 2] + tri[:, 0]) / 2])
+    w = rng.dirichlet(np.ones(3), size=(len(tri), per_face))  # (f, per_face, 3)
+    random = np.einsum("fkj,fjd->fkd", w, tri).reshape(-1, 3)
+    return np.vstack([points[hull.vertices], tri.mean(axis=1), mids, random])
+
+
+def _overshoot(solid: trimesh.Trimesh, probes: Array, hulls: list[ConvexHull], tol: float) -> float:
+    """Largest distance (mm) from the solid's surface of the probes that lie outside every
+    original piece (``hulls``); 0 when none does."""
+    outside = probes[~_inside_any(probes, hulls, tol)]
+    if not len(outside):
+        return 0.0
+    _, dist, _ = trimesh.proximity.closest_point(solid, outside)
+    return float(np.max(dist))
+
+
+def merge_pieces(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
+                 seed: int = SEED) -> Decomposition:
+    """Fewer convex pieces for ``solid`` (closed, mm): touching pieces of
+    ``decomposition`` are merged into their common convex hull, cheapest first, while the
+    hull reaches no more than ``tolerance`` mm outside ``solid`` (as probed on the hull's
+    surface: vertices, triangle centroids and edge midpoints, and random points, seeded).
+
+    For simulators that pay per geom pair (MJX, MuJoCo Warp), not for proofs: a merged
+    hull spans a concavity (e.g. several sides of a hole), so the result is exact only
+    when every merge cost 0 (then ``exact`` is kept). Otherwise ``error_mm`` is the largest
+    accepted overshoot, or the decomposition's own error when larger; an estimate from
+    below, like :func:`hausdorff_mm`. Pieces are named ``{name_prefix}_00``, ... in
+    order; a merged piece keeps the place of its first member. Raises :class:`InputError`
+    for a negative tolerance.
+    """
+
+    if not tolerance >= 0.0:
+        raise InputError(f"the merge tolerance must be at least 0 mm, got {tolerance}")
+    key = (_fingerprint(solid), *(_fingerprint(p.mesh) for p in decomposition.pieces), repr(tolerance), name_prefix,
+           str(seed), repr(decomposition.exact), repr(decomposition.error_mm))
+    if key in _merged:
+        _merged.move_to_end(key)
+        return _merged[key]
+    result = _merge(solid, decomposition, tolerance, name_prefix, seed)
+    _merged[key] = result
+    if len(_merged) > _CACHE_SIZE:
+        _merged.popitem(last=False)
+    return result
+
+
+def _merge(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
+           seed: int) -> Decomposition:
+    """:func:`merge_pieces` without its cache."""
+    import heapq
+
+    rng = np.random.default_rng(seed)
+    scale = float(np.linalg.norm(np.ptp(np.asarray(solid.vertices), axis=0)))
+    tol = _INSIDE_RTOL * scale
+    vertices = [np.asarray(_hull_mesh(np.asarray(p.mesh.vertices)).vertices, dtype=np.float64)
+                for p in decomposition.pieces]
+    originals = [ConvexHull(v) for v in vertices]
+    hulls = list(originals)
+    boxes = [p.is_box for p in decomposition.pieces]
+    alive = list(range(len(vertices)))
+    heap: list[tuple[float, int, int]] = []
+
+    def push(i: int) -> None:
+        for j in _touching(vertices, hulls, alive, i, tol):
+            cost = _overshoot(solid, _hull_probes(np.vstack([vertices[i], vertices[j]]), 2, rng), originals, tol)
+            if cost <= tolerance:
+                heapq.heappush(heap, (cost, min(i, j), max(i, j)))
+
+    for i in list(alive):
+        push(i)
+    worst = 0.0
+    while heap:
+        cost, i, j = heapq.heappop(heap)
+        if i not in alive or j not in alive:
+            continue
+        merged = np.vstack([vertices[i], vertices[j]])
+        hull = ConvexHull(merged)
+        vertices[i], hulls[i] = merged[hull.vertices], ConvexHull(merged[hull.vertices])
+        boxes[i] = False
+        alive.remove(j)
+        worst = max(worst, cost)
+        push(i)
+    width = max(2, len(str(len(alive) - 1)))
+    pieces = []
+    for n, i in enumerate(alive):
+        mesh = _hull_mesh(vertices[i])
+        pieces.append(ConvexPiece(f"{name_prefix}_{n:0{width}d}", mesh, is_box=boxes[i] or fills_box(mesh)))
+    exact = decomposition.exact and worst == 0.0
+    return Decomposition(tuple(pieces), exact=exact, error_mm=0.0 if exact else max(worst, decomposition.error_mm))
+
+
+def simplify_piece(piece: ConvexPiece, angle: float) -> tuple[ConvexPiece, float]:
+    """A convex piece with fewer faces that holds ``piece``, and how far (mm) it reaches
+    beyond it.
+
+    The piece's face normals are thinned by farthest-point selection (from the largest
+    face's, each next one the normal farthest from those kept) until every face normal is
+    within ``angle`` / 2 (rad) of a kept one; each kept plane is moved out to the piece's
+    farthest vertex along its normal, so their intersection holds the piece (a 64-gon
+    prism with ``angle`` = 2 pi / 16 becomes the 16-gon prism around it).
+    The overshoot is exact: the distance from a convex piece is convex, so it is largest
+    at a vertex of the new piece. Boxes are returned as they are."""
+    from scipy.spatial import HalfspaceIntersection
+
+    if piece.is_box:
+        return piece, 0.0
+    points = np.asarray(piece.mesh.vertices, dtype=np.float64)
+    hull = ConvexHull(points)
+    normals = hull.equations[:, :3]
+    areas = np.zeros(len(normals))
+    keys = np.round(normals, 9)
+    unique, inverse = np.unique(keys, axis=0, return_inverse=True)
+    tri = points[hull.simplices]
+    np.add.at(areas, np.arange(len(normals)), np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]),
+                                                              axis=1) / 2)
+    group_area = np.bincount(inverse.ravel(), weights=areas, minlength=len(unique))
+    dirs = unique / np.linalg.norm(unique, axis=1, keepdims=True)
+    kept = [int(np.argmax(group_area))]
+    gap = np.arccos(np.clip(dirs @ dirs[kept[0]], -1.0, 1.0))
+    while np.max(gap) > angle / 2.0 + 1e-9:
+        far = np.flatnonzero(gap >= np.max(gap) - 1e-9)
+        pick = int(far[np.argmax(group_area[far])])
+        kept.append(pick)
+        gap = np.minimum(gap, np.arccos(np.clip(dirs @ dirs[pick], -1.0, 1.0)))
+    planes = dirs[kept]
+    offsets = np.max(points @ planes.T, axis=0)
+    centre = points.mean(axis=0)
+    corners = HalfspaceIntersection(np.column_stack([planes, -offsets]), centre).intersections
+    mesh = _hull_mesh(np.asarray(corners, dtype=np.float64))
+    _, dist, _ = trimesh.proximity.closest_point(piece.mesh, np.asarray(mesh.vertices))
+    inside = np.max(np.asarray(mesh.vertices) @ hull.equations[:, :3].T + hull.equations[:, 3], axis=1) <= 1e-9
+    overshoot = float(np.max(np.where(inside, 0.0, dist)))
+    return ConvexPiece(piece.name, mesh, is_box=fills_box(mesh)), overshoot
+
+
+def largest_face(piece: ConvexPiece) -> int:
+    """How many vertices the piece's planar face with the most of them has."""
+    points = np.asarray(piece.mesh.vertices, dtype=np.float64)
+    hull = ConvexHull(points)
+    _, inverse = np.unique(np.round(hull.equations, 9), axis=0, return_inverse=True)
+    inverse = inverse.ravel()
+    return max(len(np.unique(hull.simplices[inverse == g])) for g in np.unique(inverse))
+
+
+def simplify_pieces(decomposition: Decomposition, angle: float, max_face_vertices: int) -> Decomposition:
+    r"""The pieces with a planar face of more than ``max_face_vertices`` vertices
+    :func:`simplify_piece`\ d, the others kept: exact only if no piece grew; the error
+    grows by the largest overshoot (mm)."""
+    results = [simplify_piece(p, angle) if largest_face(p) > max_face_vertices else (p, 0.0)
+               for p in decomposition.pieces]
+    grown = max((o for _, o in results), default=0.0)
+    exact = decomposition.exact and grown == 0.0
+    return Decomposition(tuple(p for p, _ in results), exact=exact,
+                         error_mm=0.0 if exact else decomposition.error_mm + grown)
+
+
+__all__ = [
+    "SAMPLES",
+    "SEED",
+    "THRESHOLD",
+    "Options",
+    "decompose",
+    "decomposition_error",
+    "decomposition_errors",
+    "fills_box",
+    "hausdorff_mm",
+    "is_convex",
+    "largest_face",
+    "merge_pieces",
+    "part_pieces",
+    "simplify_piece",
+    "simplify_pieces",
+    "with_pieces",
+]

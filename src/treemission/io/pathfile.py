@@ -1,0 +1,276 @@
+"""The path file, ``treemission.path/2`` (``treemission.path/1`` files still load).
+
+A path file is JSON::
+
+    {"format": "treemission.path/2", "units": {"length": "mm", "angle": "rad"},
+     "space": "R3xS2", "pose_layout": ["x", "y", "z", "theta", "phi"],
+     "assembly": {"builtin": "sm465", "settings": {}},
+     "seed": N, "start": [...], "goal": [...],
+     "raw": [[...], ...], "smoothed": [[...], ...], "stats": {...}}
+
+``space`` names the state space (:mod:`treemission.spaces`) and ``pose_layout`` its pose
+numbers: R3xS2 poses are (x, y, z, theta, phi), the part frame's origin in mm and the
+direction (sin theta cos phi, sin theta sin phi, cos theta) of its symmetry axis; SE3
+poses are (x, y, z, qw, qx, qy, qz), the origin and the unit quaternion of the part's
+orientation. ``assembly`` says which problem was planned: a built-in assembly with its
+settings, or a problem file with the SHA-256 of its bytes. Between consecutive waypoints
+the motion is the space's interpolation (linear in position, SLERP in orientation).
+
+A ``treemission.path/1`` file is an R3xS2 path of the built-in SM-465.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..assemblies.source import AssemblySource
+from ..errors import InputError, PathFileError
+from ..files import shown, write_json_atomic
+from ..geometry.sphere import Array
+from ..limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM
+
+FORMAT = "treemission.path/2"
+FORMAT_V1 = "treemission.path/1"
+UNITS = {"length": "mm", "angle": "rad"}
+LAYOUTS = {"R3xS2": ("x", "y", "z", "theta", "phi"), "SE3": ("x", "y", "z", "qw", "qx", "qy", "qz")}
+"""The pose layout of each space's path-file poses."""
+
+MAX_PATH_FILE_BYTES = 256 * 2**20
+"""A path file larger than this (bytes) is refused unread: the replay and video budgets
+cap any path's waypoints far below it."""
+
+MAX_SEED = 2**63
+"""Seeds are 0 <= seed < 2**63, as ``--seed`` takes them."""
+
+ENDPOINT_TOLERANCE = 1e-9
+"""Relative tolerance when a path file's ``start``/``goal`` are compared with the first
+and last waypoints (position: times max(1 mm, |position|); orientation: unit vectors)."""
+
+SM465 = AssemblySource(builtin="sm465")
+"""The problem a ``treemission.path/1`` file was planned for."""
+
+
+@dataclass(frozen=True)
+class PathFile:
+    """Contents of a path file: ``raw`` and ``smoothed`` are (k, n) pose arrays in the
+    layout of ``space``; ``start`` and ``goal`` are poses (n,)."""
+
+    seed: int
+    start: tuple[float, ...]
+    goal: tuple[float, ...]
+    raw: Array
+    smoothed: Array
+    stats: dict[str, Any] = field(default_factory=dict)
+    space: str = "R3xS2"
+    assembly: AssemblySource = SM465
+    source: Path | None = field(default=None, compare=False)
+    """The file this was read from (None when made in memory)."""
+    sha256: str | None = field(default=None, compare=False, repr=False)
+    """Hex SHA-256 of the bytes it was read from (None when made in memory)."""
+
+    @property
+    def pose_layout(self) -> tuple[str, ...]:
+        """Names of a pose's numbers."""
+        return LAYOUTS[self.space]
+
+    def to_json(self) -> dict[str, Any]:
+        """The JSON document as a dict."""
+        return {
+            "format": FORMAT,
+            "units": dict(UNITS),
+            "space": self.space,
+            "pose_layout": list(self.pose_layout),
+            "assembly": self.assembly.to_json(),
+            "seed": int(self.seed),
+            "start": [float(v) for v in self.start],
+            "goal": [float(v) for v in self.goal],
+            "raw": np.asarray(self.raw, dtype=float).tolist(),
+            "smoothed": np.asarray(self.smoothed, dtype=float).tolist(),
+            "stats": self.stats,
+        }
+
+
+def save_path(path: PathFile, target: Path) -> Path:
+    """Write ``path`` to ``target`` (atomically)."""
+    return write_json_atomic(path.to_json(), target)
+
+
+def _number(value: object) -> bool:
+    """True for a JSON number: int or float, not bool (a string is no number)."""
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...]) -> Array:
+    """The poses under ``key`` as (k, n) floats, refusing anything but lists of n JSON
+    numbers within the working volume (:data:`MAX_COORDINATE_MM`; R3xS2 angles within
+    :data:`MAX_ANGLE_RAD`; SE3 quaternions of length near 1)."""
+    n = len(layout)
+    names = ", ".join(layout)
+    if key not in doc:
+        raise PathFileError(f"{shown(source)}: '{key}' is missing")
+    value = doc[key]
+    single = key in ("start", "goal")
+    rows = [value] if single else value
+    shape = f"a pose of {n} numbers" if single else f"a list of poses of {n} numbers"
+    if not isinstance(rows, list) or not rows or not all(isinstance(r, list) for r in rows):
+        raise PathFileError(f"{shown(source)}: '{key}' must be {shape} ({names})")
+    for i, row in enumerate(rows):
+        where = f"'{key}'" if single else f"'{key}'[{i}]"
+        if len(row) != n:
+            raise PathFileError(f"{shown(source)}: {where} must hold {n} numbers ({names}), got {len(row)}")
+        for v in row:
+            if not _number(v):
+                raise PathFileError(f"{shown(source)}: {where} holds {json.dumps(v)}, which is not a JSON number")
+            try:
+                f = float(v)
+            except OverflowError:
+                f = math.inf
+            if not math.isfinite(f):
+                raise PathFileError(f"{shown(source)}: {where} holds a non-finite number")
+    arr = np.asarray(rows, dtype=np.float64)
+    size = np.abs(arr[:, :3])
+    if np.any(size > MAX_COORDINATE_MM):
+        i = int(np.argmax(np.max(size, axis=1)))
+        where = f"'{key}'" if single else f"'{key}'[{i}]"
+        raise PathFileError(f"{shown(source)}: {where} holds a coordinate of {float(np.max(size)):g} mm, outside "
+                            f"the working volume (|x|, |y|, |z| <= {MAX_COORDINATE_MM:g} mm)")
+    if n == 5:
+        size = np.abs(arr[:, 3:5])
+        if np.any(size > MAX_ANGLE_RAD):
+            i = int(np.argmax(np.max(size, axis=1)))
+            where = f"'{key}'" if single else f"'{key}'[{i}]"
+            raise PathFileError(f"{shown(source)}: {where} holds an angle of {float(np.max(size)):g} rad, beyond "
+                                f"the limit |theta|, |phi| <= {MAX_ANGLE_RAD:g} rad")
+    else:
+        norms = np.linalg.norm(arr[:, 3:7], axis=1)
+        bad = np.flatnonzero(np.abs(norms - 1.0) > 1e-6)
+        if bad.size:
+            where = f"'{key}'" if single else f"'{key}'[{int(bad[0])}]"
+            raise PathFileError(f"{shown(source)}: {where} holds a quaternion of length {norms[bad[0]]:.9g}, "
+                                "not a unit quaternion")
+    return arr
+
+
+def _placement_of(pose: Array, n: int) -> tuple[Array, Array]:
+    """Position (3,) and a representation of the orientation to compare: the axis for
+    R3xS2 poses, the sign-fixed quaternion for SE3."""
+    if n == 5:
+        th, ph = float(pose[3]), float(pose[4])
+        return pose[:3], np.array([math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th)])
+    q = pose[3:7] / np.linalg.norm(pose[3:7])
+    return pose[:3], (q if q[np.argmax(np.abs(q))] > 0 else -q)
+
+
+def _same_pose(a: Array, b: Array) -> bool:
+    """True when poses ``a`` and ``b`` place the part alike within :data:`ENDPOINT_TOLERANCE`
+    ((theta, phi) and (theta, phi + 2 pi) are one pose; q and -q are one orientation)."""
+    (pa, ra), (pb, rb) = _placement_of(a, len(a)), _placement_of(b, len(b))
+    scale = max(1.0, float(np.linalg.norm(pa)), float(np.linalg.norm(pb)))
+    return (float(np.linalg.norm(pa - pb)) <= ENDPOINT_TOLERANCE * scale
+            and float(np.linalg.norm(ra - rb)) <= ENDPOINT_TOLERANCE)
+
+
+def _check_endpoints(path: PathFile, source: Path) -> None:
+    """Refuse a file whose ``start``/``goal`` are not the first/last waypoints of ``raw``
+    and ``smoothed``: such a file describes two different motions."""
+    start, goal = np.asarray(path.start), np.asarray(path.goal)
+    for key, poses in (("smoothed", path.smoothed), ("raw", path.raw)):
+        for end, index, pose in (("start", 0, start), ("goal", -1, goal)):
+            if not _same_pose(pose, poses[index]):
+                waypoint = ", ".join(f"{v:g}" for v in poses[index])
+                given = ", ".join(f"{v:g}" for v in pose)
+                which = "first" if index == 0 else "last"
+                raise PathFileError(f"{shown(source)}: '{end}' ({given}) is not the {which} waypoint of '{key}' "
+                                    f"({waypoint}); the file is inconsistent")
+
+
+def _reject_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def load_path(source: Path) -> PathFile:
+    """Read and validate a ``treemission.path/2`` (or ``/1``) file.
+
+    Poses must be lists of JSON numbers (not strings, not true/false) in the layout of
+    the file's space, within the working volume (:data:`MAX_COORDINATE_MM`,
+    :data:`MAX_ANGLE_RAD`, unit quaternions), and ``start`` and
+    ``goal`` must be the first and last waypoints of ``raw`` and ``smoothed``. The result
+    carries the file's name and the SHA-256 of the bytes read. Raises
+    :class:`PathFileError` with a one-line reason when the file is missing, is not JSON,
+    or does not follow the format.
+    """
+    source = Path(source)
+    try:
+        if source.exists() and not source.is_dir() and not source.is_file():
+            raise PathFileError(f"{shown(source)}: not a regular file")
+        with source.open("rb") as fh:
+            data = fh.read(MAX_PATH_FILE_BYTES + 1)
+        if len(data) > MAX_PATH_FILE_BYTES:
+            raise PathFileError(f"{shown(source)}: larger than {MAX_PATH_FILE_BYTES // 2**20} MiB, more than a "
+                                "path file holds")
+    except FileNotFoundError as exc:
+        raise PathFileError(f"{shown(source)}: no such path file; run 'treemission plan' to make one") from exc
+    except IsADirectoryError as exc:
+        raise PathFileError(f"{shown(source)}: is a folder, not a path file") from exc
+    except OSError as exc:
+        raise PathFileError(f"{shown(source)}: cannot read the path file ({exc.strerror or exc})") from exc
+    try:
+        doc = json.loads(data.decode("utf-8"), parse_constant=_reject_constant)
+    except UnicodeDecodeError as exc:
+        raise PathFileError(f"{shown(source)}: not a UTF-8 text file ({exc.reason} at byte {exc.start})") from exc
+    except json.JSONDecodeError as exc:
+        raise PathFileError(f"{shown(source)}: not valid JSON (line {exc.lineno}: {exc.msg})") from exc
+    except (ValueError, RecursionError) as exc:  # NaN/Infinity, a 5000-digit integer, [[[[...]]]]
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
+        raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
+    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
+        raise PathFileError(f"{shown(source)}: not a {FORMAT} file (the 'format' field is missing or different)")
+    space: str
+    if doc["format"] == FORMAT_V1:
+        space, assembly = "R3xS2", SM465
+    else:
+        named = doc.get("space")
+        if not isinstance(named, str) or named not in LAYOUTS:
+            raise PathFileError(f"{shown(source)}: 'space' must be one of {', '.join(LAYOUTS)}, got "
+                                f"{json.dumps(named)[:40]}")
+        space = named
+        if doc.get("pose_layout") != list(LAYOUTS[space]):
+            raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {list(LAYOUTS[space])}")
+        try:
+            assembly = AssemblySource.from_json(doc.get("assembly"))
+        except InputError as exc:
+            raise PathFileError(f"{shown(source)}: {exc}") from None
+    layout = LAYOUTS[space]
+    if doc.get("units") != UNITS:
+        raise PathFileError(f"{shown(source)}: units must be {UNITS}")
+    seed = doc.get("seed")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < MAX_SEED:
+        raise PathFileError(f"{shown(source)}: 'seed' must be an integer from 0 to 2**63 - 1")
+    stats = doc.get("stats", {})
+    if not isinstance(stats, dict):
+        raise PathFileError(f"{shown(source)}: 'stats' must be an object")
+    path = PathFile(
+        seed=seed,
+        start=tuple(float(v) for v in _poses(doc, "start", source, layout)[0]),
+        goal=tuple(float(v) for v in _poses(doc, "goal", source, layout)[0]),
+        raw=_poses(doc, "raw", source, layout),
+        smoothed=_poses(doc, "smoothed", source, layout),
+        stats=stats,
+        space=space,
+        assembly=assembly,
+        source=source,
+        sha256=hashlib.sha256(data).hexdigest(),
+    )
+    _check_endpoints(path, source)
+    return path
+
+
+__all__ = ["FORMAT", "FORMAT_V1", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile", "load_path",
+           "save_path"]

@@ -1,0 +1,358 @@
+"""The model folder's README.md for any assembly, written from the assembly and the
+compiled model (deterministic text)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import mujoco
+import numpy as np
+
+from ...geometry.pieces import SAMPLES, decomposition_errors, part_pieces
+from ...model.assembly import Assembly, MovingPart, Placement, StaticPart
+from ...units import mm_to_m
+from .contact import drop_test
+from .scene import MJX_OPTION, MJX_SCENE_FILE, SCENE_FILE, model_file, scene_cameras
+from .spec import (
+    COLLISION_GROUP,
+    CONTACT_SOLREF,
+    MESHDIR,
+    MJX_TOLERANCE,
+    VISUAL_GROUP,
+    class_names,
+    free_joint_name,
+    model_pieces,
+)
+from .thumbnail import THUMBNAIL_KEY, thumbnail_file
+
+MUJOCO_NEEDED = "3.2"
+"""The oldest MuJoCo the folder is written for (the project's own lower bound; the tests
+load it with the installed one)."""
+
+LICENSE = """MIT License
+
+Copyright (c) the treemission authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy
+of this software and associated documentation files (the "Software"), to deal
+in the Software without restriction, including without limitation the rights
+to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
+copies of the Software, and to permit persons to whom the Software is
+furnished to do so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in all
+copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+SOFTWARE.
+"""
+
+CHANGELOG = """# Changelog
+
+Changes to the layout of the model folders `treemission export` writes, newest first.
+The models themselves follow from their assembly; regenerate a folder to update it.
+
+## Folder format 3
+
+- A box collision piece in any orientation is a box geom (turned by a `quat`); a part
+  made only of boxes keeps them in the MJX variant, where MJX compiles one collision
+  function for every box against a given mesh (distinct meshes each need their own).
+- The built-in SM-465 stands on the floor z = 0 (it stood on z = -12.5 mm: every z
+  moved up 12.5 mm), and its case collides as 83 exact boxes (273, then 199 convex
+  pieces before): bearing holes are 16-gons, not 64-gons.
+
+## Folder format 2
+
+- Default classes nested under one class named after the model (`NAME` >
+  `NAME_visual`, `NAME_collision`), so they clash with no other model's classes.
+- Mesh files named `assets/MESH.stl`, with no compiler `meshdir`: the model loads when
+  included from any folder and when attached through MjSpec.
+- No `<size nkey>` element (it warned on every MjSpec attach).
+- MJX variant: `mjx_NAME.xml` and `mjx_scene.xml` (merged collision pieces, explicit
+  contact pairs, fewer solver iterations).
+- Stiffer contacts in the collision class (solref), with a measured drop in the README.
+- `LICENSE` and this changelog; the thumbnail is named after the model (`NAME.png`).
+
+## Folder format 1
+
+- `NAME.xml`, `scene.xml`, `assets/`, `README.md`, `thumbnail.png`.
+"""
+
+
+def license_text() -> str:
+    """The folder's LICENSE: MIT, as the treemission project."""
+    return LICENSE
+
+
+def changelog_text() -> str:
+    """The folder's CHANGELOG.md: the folder format's changes."""
+    return CHANGELOG
+
+
+def _g(value: float, digits: int = 6) -> str:
+    """A number as short text, no negative zero."""
+    return f"{float(value) + 0.0:.{digits}g}"
+
+
+def _vec(values: object, digits: int = 6) -> str:
+    return "(" + ", ".join(_g(v, digits) for v in np.asarray(values, dtype=float).ravel()) + ")"
+
+
+def _geom_counts(model: mujoco.MjModel, body: str) -> tuple[int, int, int, int]:
+    """(visual, collision, collision boxes, collision meshes) geoms of a body."""
+    ids = np.flatnonzero(model.geom_bodyid == model.body(body).id)
+    visual = int(np.sum(model.geom_group[ids] == VISUAL_GROUP))
+    coll = ids[model.geom_group[ids] == COLLISION_GROUP]
+    boxes = int(np.sum(model.geom_type[coll] == mujoco.mjtGeom.mjGEOM_BOX))
+    meshes = int(np.sum(model.geom_type[coll] == mujoco.mjtGeom.mjGEOM_MESH))
+    return visual, len(coll), boxes, meshes
+
+
+def _turn_text(quat: tuple[float, float, float, float]) -> str:
+    """The rotation of a unit quaternion as 'turned A deg about (x, y, z)'."""
+    q = np.asarray(quat, dtype=float) / np.linalg.norm(quat)
+    q = -q if q[0] < 0 else q
+    angle = 2.0 * math.atan2(float(np.linalg.norm(q[1:])), float(q[0]))
+    if angle < 1e-12:
+        return "not turned"
+    return f"turned {_g(math.degrees(angle), 4)} deg about {_vec(q[1:] / np.linalg.norm(q[1:]), 4)}"
+
+
+def _placement_text(placement: Placement) -> str:
+    return (f"origin {_vec(placement.position)} mm, quaternion {_vec(placement.quat)} "
+            f"({_turn_text(placement.quat)})")
+
+
+def _fidelity(part: StaticPart | MovingPart) -> str:
+    pieces = part_pieces(part)
+    if pieces.exact:
+        return "exact: the pieces' union is the collision mesh's solid"
+    return (f"CoACD, within {_g(pieces.error_mm, 3)} mm (estimated two-sided Hausdorff distance, "
+            f"{SAMPLES} samples per surface)")
+
+
+def _keyframe_lines(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[str]:
+    lines = []
+    for name, placement in keyframes.items():
+        line = f"- `{name}`: {_placement_text(placement)}"
+        note = assembly.note(name)
+        if note:
+            line += f". {note[0].upper()}{note[1:]}"
+        if placement == assembly.start:
+            line += ". It is also the body's pose in the XML (qpos0)"
+        lines.append(line + ".")
+    return lines or ["None."]
+
+
+def _pair_count(model: mujoco.MjModel, body: str) -> int:
+    """Candidate geom pairs between ``body`` and every other body: the explicit pairs
+    when the model has them, else the colliding geoms (contype/conaffinity) of the body
+    times those of other bodies that pass the bit test (static bodies welded together
+    never pair with each other, so only the moving body's pairs are left)."""
+    if model.npair:
+        return int(model.npair)
+    bid = model.body(body).id
+    mine = [g for g in range(model.ngeom) if model.geom_bodyid[g] == bid]
+    others = [g for g in range(model.ngeom) if model.geom_bodyid[g] != bid]
+    ct, ca = model.geom_contype, model.geom_conaffinity
+    return sum(1 for a in mine for b in others if (ct[a] & ca[b]) or (ct[b] & ca[a]))
+
+
+def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Assembly,
+                keyframes: Mapping[str, Placement]) -> str:
+    """README.md for the folder holding ``{assembly.name}.xml``, ``scene.xml``, their MJX
+    variants and ``assets/``; ``model`` and ``mjx_model`` are the two scenes compiled.
+
+    Prose comes from the assembly: its description, its note ``"model"`` (what the bodies
+    and pieces are, under "Bodies and geoms") and the notes named as keyframes (why a
+    keyframe is where it is)."""
+    moving = assembly.moving
+    free = free_joint_name(assembly)
+    parts: list[StaticPart | MovingPart] = [*assembly.static, moving]
+    rows = []
+    for part in parts:
+        what = f"free joint `{free}`" if part is moving else "static, welded to the world"
+        vis, coll, boxes, meshes = _geom_counts(model, part.name)
+        rows.append(f"| `{part.name}` | {what} | {vis} | {coll} ({boxes} boxes, {meshes} convex meshes) |")
+    errors = decomposition_errors(assembly)
+    worst = max(errors.values(), default=0.0)
+    pieces_rows = [f"| `{part.name}` | {len(part_pieces(part).pieces)} | {_fidelity(part)} |"
+                   for part in parts]
+    overall = ("0 mm: every part's pieces are exact, so MuJoCo collides the very solids the planner\n"
+               "checked with FCL." if worst == 0.0 else
+               f"{_g(worst, 3)} mm (the largest over the parts): a contact MuJoCo reports, or misses,\n"
+               "may be off by that much from the meshes the planner checked with FCL. The error of a\n"
+               "CoACD decomposition is an estimate from surface samples; its true value can be larger\n"
+               "by about the spacing of the samples.")
+    cameras = scene_cameras(assembly)
+    camera_lines = [f"- `{c.name}`: from {_vec(c.position, 5)} mm looking at {_vec(c.target, 5)} mm, "
+                    f"fovy {_g(c.fovy, 4)} deg." for c in cameras]
+    if not assembly.cameras:
+        camera_lines[0] += " (The assembly names no camera; this one sees all its parts.)"
+    floor = ("no floor" if assembly.floor is None else
+             f"the floor is the plane z = {_g(float(mm_to_m(assembly.floor.height)))} m (geom `floor`, in "
+             f"`{SCENE_FILE}`)")
+    mass = moving.mass
+    body = model.body(moving.name)
+    first_key = next(iter(keyframes), None)
+    key_snippet = (f'mujoco.mj_resetDataKeyframe(model, data, model.key("{first_key}").id)\n'
+                   if first_key else "")
+    description = assembly.description.strip() or f"The {assembly.name} assembly."
+    note = assembly.note("model")
+    model_note = f"\n{note.strip()}\n" if note else ""
+    lo, hi = assembly.volume.lower, assembly.volume.upper
+    top, visual_class, collision_class = class_names(assembly)
+    name, thumb = assembly.name, thumbnail_file(assembly.name)
+    mjx_rows = [f"| `{part.name}` | {len(part_pieces(part).pieces)} | {len(model_pieces(part, True).pieces)} |"
+                for part in parts]
+    mjx_error = max((0.0 if d.exact else d.error_mm) for d in (model_pieces(p, True) for p in parts))
+    drop = drop_test(assembly)
+    return f"""# {assembly.name}: MuJoCo model
+
+![{assembly.name}, start]({thumb})
+
+{description}
+
+MuJoCo model of a removal problem: {len(assembly.static)} static part(s) welded to the world and
+the moving part `{moving.name}` on a free joint, for proving a plan that takes it out.
+
+Generated by `uv run treemission export` (`treemission.sim.mjcf.export_model`, built with
+`mujoco.MjSpec`); do not edit by hand, regenerate.
+
+## Files
+
+- `{model_file(assembly)}`: the assembly (compiler, default classes, assets, worldbody, keyframes).
+- `{SCENE_FILE}`: includes `{model_file(assembly)}`; adds {"the floor, " if assembly.floor else ""}lights \
+and the cameras {", ".join(f"`{c.name}`" for c in cameras)}.
+- `mjx_{name}.xml`, `{MJX_SCENE_FILE}`: the variant for MJX and MuJoCo Warp (below).
+- `{MESHDIR}/`: binary STL meshes of both variants, in metres.
+- `{thumb}`: offscreen render of the `{THUMBNAIL_KEY}` keyframe from `{cameras[0].name}`.
+- `LICENSE`, `CHANGELOG.md`.
+
+MuJoCo {MUJOCO_NEEDED} or newer (as treemission; tested with {mujoco.__version__}).
+
+## Loading
+
+```python
+import mujoco
+
+model = mujoco.MjModel.from_xml_path("{SCENE_FILE}")
+data = mujoco.MjData(model)
+{key_snippet}mujoco.mj_forward(model, data)
+```
+
+or look at it with `python -m mujoco.viewer --mjcf={SCENE_FILE}` (collision geoms are group
+{COLLISION_GROUP}: press {COLLISION_GROUP} to show them).
+
+## Using it in another scene
+
+`{model_file(assembly)}` holds no floor, light or global option, so it can be added to any scene:
+
+- `<include file="path/to/{model_file(assembly)}"/>` from any folder: mesh files are named
+  `{MESHDIR}/...` relative to the model file and there is no compiler `meshdir`
+  (MuJoCo resolves an included file's paths from its own folder but ignores its meshdir).
+- `spec.attach(mujoco.MjSpec.from_file("{model_file(assembly)}"), prefix="a_", frame=...)`
+  through MjSpec, as many copies as wanted, each with its own prefix.
+
+Its default classes are `{top}` and, nested under it, `{visual_class}` and `{collision_class}`,
+so they clash with no other model's `visual` or `collision` class. The free joint's
+keyframes are in world coordinates (a free joint's qpos is the body's world pose): a copy
+attached under a moved frame, or included into a scene that moves it, needs its keyframes
+moved with it.
+
+## Units and frames
+
+SI: metres, kilograms, seconds, radians (the planner works in mm; the conversion is
+`treemission.units`; this README gives lengths in mm where it says so). World frame: z up;
+{floor}. The working volume of the moving part's frame origin
+is {_vec(lo)} to {_vec(hi)} mm.
+Every body frame is its part's frame: a static body sits at its part's placement, and
+the free joint's qpos is the moving part frame's origin (m) followed by its orientation
+as a unit quaternion (w, x, y, z).
+
+## Bodies and geoms
+
+| body | joint | visual geoms | collision geoms |
+|---|---|---|---|
+{chr(10).join(rows)}
+
+- Class `{visual_class}` (group {VISUAL_GROUP}): no contacts, no mass; one geom `<part>_visual` per body, the
+  part's visual mesh.
+- Class `{collision_class}` (group {COLLISION_GROUP}, hidden by default, margin 0): every geom is convex, since
+  MuJoCo collides a mesh as its convex hull; each is one convex piece of the part's collision
+  mesh (the mesh the planner checks with FCL), a box geom where the piece is a box.
+  {_pair_count(model, moving.name)} candidate geom pairs (the moving part's collision geoms against every other
+  body's and the floor; the static bodies are welded together and never pair).
+{model_note}
+Moving part `{moving.name}`: mass {_g(body.mass[0])} kg, centre of mass {_vec(mass.com)} mm in its frame,
+principal moments {_vec(mass.inertia)} kg m^2 about axes at quaternion {_vec(mass.frame)}.
+The static bodies carry no mass.
+
+## Collision pieces and their fidelity
+
+| part | pieces | fidelity |
+|---|---|---|
+{chr(10).join(pieces_rows)}
+
+Decomposition error: {overall}
+
+## Contacts
+
+The collision class sets solref {_vec(CONTACT_SOLREF)} (time constant s, damping ratio), stiffer than
+MuJoCo's default (0.02, 1) and twice the default 2 ms timestep. Measured: the moving part,
+dropped alone onto a floor plane at {_g(drop.speed, 3)} m/s in its start orientation, sinks
+{_g(drop.sink_mm, 3)} mm into it (with MuJoCo's default solref: {_g(drop.default_sink_mm, 3)} mm; with these
+settings and a {_g(drop.fine_timestep * 1e3, 3)} ms timestep: {_g(drop.fine_sink_mm, 3)} mm). That is for simulating
+with the model. A clearance
+check needs no contact settings at all: treemission's verification replays poses
+kinematically and reads MuJoCo's signed distances and penetration depths, which solref,
+solimp and the timestep do not change; margin and gap are 0 so every contact MuJoCo
+reports is a real overlap of the convex pieces.
+
+## MJX variant
+
+`{MJX_SCENE_FILE}` includes `mjx_{name}.xml`, for MJX and MuJoCo Warp, which pay for every
+candidate geom pair: the same bodies, keyframes and visual geoms, but each part's
+collision pieces merged where the merged hull stays within {_g(MJX_TOLERANCE)} mm of the part
+(`treemission.geometry.pieces.merge_pieces`; largest overshoot {_g(mjx_error, 3)} mm, so it is
+for simulation, not for proofs; a part made only of boxes keeps them, since MJX compiles one
+collision function for every box against a given mesh), no contype/conaffinity bits and explicit `<pair>`s from each
+collision geom of `{moving.name}` to each of every static part and the floor
+({int(mjx_model.npair)} pairs), and `<option {MJX_OPTION}/>`.
+
+| part | pieces | MJX pieces |
+|---|---|---|
+{chr(10).join(mjx_rows)}
+
+```python
+import mujoco
+from mujoco import mjx
+
+model = mujoco.MjModel.from_xml_path("{MJX_SCENE_FILE}")
+mx = mjx.put_model(model)
+```
+
+## Keyframes
+
+The free joint's qpos per keyframe (placements of the moving part's frame, in world
+coordinates: the free joint's qpos is the body's world pose):
+
+{chr(10).join(_keyframe_lines(assembly, keyframes))}
+
+## Cameras
+
+{chr(10).join(camera_lines)}
+
+## Licence
+
+MIT, as the treemission project.
+"""
+
+
+__all__ = ["MUJOCO_NEEDED", "changelog_text", "license_text", "readme_text"]

@@ -1,0 +1,30 @@
+"""Verification in MuJoCo, for any assembly and any state space.
+
+- :mod:`.body`: :class:`MovingBody`, the model's moving body (body id, free-joint qpos
+  address, reach, states to qpos), shared by replay and rendering.
+- :mod:`.clearance`: the pruned per-frame clearance search between the moving body's
+  collision geoms and every other collision geom.
+- :mod:`.replay`: :func:`verify_path` / :func:`verify_states`, the kinematic replay and
+  its report (``verification.json``).
+"""
+
+from __future__ import annotations
+
+from .body import MovingBody, body_reach_mm, state_qpos
+from .kinematic import (
+    REPORT_FORMAT,
+    Penetration,
+    ReplaySettings,
+    VerificationReport,
+    check_budget,
+    decomposition_text,
+    path_identity,
+    replay_frames,
+    verify_path,
+    verify_states,
+    write_report,
+)
+
+__all__ = ["REPORT_FORMAT", "MovingBody", "Penetration", "ReplaySettings", "VerificationReport", "body_reach_mm",
+           "check_budget", "decomposition_text", "path_identity", "replay_frames", "state_qpos", "verify_path",
+           "verify_states", "write_report"]

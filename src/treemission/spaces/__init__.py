@@ -1,0 +1,45 @@
+"""State spaces of a rigid moving part: R^3 x S^2 for a part with an axis of symmetry,
+SE(3) for any other. :func:`space_for` picks the one an assembly's moving part needs."""
+
+from __future__ import annotations
+
+from ..model.assembly import Assembly
+from .base import (
+    MotionSpace,
+    SpaceSettings,
+    arc_lengths,
+    densify,
+    frame_count,
+    path_length,
+    segment_lengths,
+    sweep_bound,
+)
+from .r3s2 import R3S2Space
+from .se3 import SE3Space
+
+SPACES = {"R3xS2": R3S2Space, "SE3": SE3Space}
+"""The spaces by the name a path file stores."""
+
+
+def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: str | None = None) -> MotionSpace:
+    """The state space of ``assembly``'s moving part: R3xS2 when it has an axis of
+    symmetry, else SE3 (``kind`` forces one; R3xS2 needs the axis)."""
+    part = assembly.moving
+    if settings is None:
+        steps = 0.12 if assembly.step_size is None else assembly.step_size / part.reach
+        settings = SpaceSettings.for_part(assembly.volume, part.reach, steps=steps)
+    kind = kind or ("R3xS2" if part.axis is not None else "SE3")
+    if kind == "R3xS2" and part.axis is None:
+        from ..errors import InputError
+
+        raise InputError(f"the R3xS2 space needs a part with an axis of symmetry; {part.name} has none")
+    if kind not in SPACES:
+        from ..errors import InputError
+
+        raise InputError(f"unknown state space {kind!r}; spaces: {', '.join(SPACES)}")
+    space: MotionSpace = R3S2Space(settings, part.reach) if kind == "R3xS2" else SE3Space(settings, part.reach)
+    return space
+
+
+__all__ = ["SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths", "densify",
+           "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]

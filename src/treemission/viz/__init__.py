@@ -1,0 +1,1 @@
+"""Pictures of plans and verifications: figures, video and the report page."""

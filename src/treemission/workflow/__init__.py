@@ -1,0 +1,1 @@
+"""The workflow: a problem built once and the stages over it."""
