@@ -20,9 +20,9 @@ import statistics
 import sys
 import time
 
-from treemission.assemblies.source import AssemblySource
 from treemission.bench.rows import BenchJob, BenchRow, PlannerSpec
 from treemission.bench.worker import BenchWorker
+from treemission.model.source import AssemblySource
 
 DEFAULT_RANGES = "10,20,30,40,60,80,100,150,default"
 

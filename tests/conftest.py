@@ -22,31 +22,36 @@ if TYPE_CHECKING:
     from treemission.collision import AssemblyChecker
     from treemission.model.assembly import Assembly
     from treemission.spaces import MotionSpace
+    from treemission.workflow import Problem
 
 
 @pytest.fixture(scope="session")
-def sm465() -> Assembly:
+def sm465_problem() -> Problem:
+    """The built-in SM-465 as a workflow problem, prepared once per run (its checkers,
+    model and piece error are built when first used and shared)."""
+    from treemission.model.source import AssemblySource
+    from treemission.workflow import load_problem
+
+    return load_problem(AssemblySource(builtin="sm465"))
+
+
+@pytest.fixture(scope="session")
+def sm465(sm465_problem: Problem) -> Assembly:
     """The built-in SM-465 assembly at its reference geometry, built once per run."""
-    from treemission.assemblies import builtin
-
-    return builtin("sm465")
+    return sm465_problem.assembly
 
 
 @pytest.fixture(scope="session")
-def sm465_space(sm465: Assembly) -> MotionSpace:
+def sm465_space(sm465_problem: Problem) -> MotionSpace:
     """The SM-465 mainshaft's state space (R3xS2)."""
-    from treemission.spaces import space_for
-
-    return space_for(sm465)
+    return sm465_problem.space
 
 
 @pytest.fixture(scope="session")
-def sm465_checker(sm465: Assembly, sm465_space: MotionSpace) -> AssemblyChecker:
+def sm465_checker(sm465_problem: Problem) -> AssemblyChecker:
     """A collision checker of the SM-465 at the default settings (its counters are
     shared across tests: do not assert on them)."""
-    from treemission.collision import AssemblyChecker
-
-    return AssemblyChecker(sm465, sm465_space)
+    return sm465_problem.checker()
 
 
 def _extruded(outline: list[tuple[float, float]], depth: float):  # type: ignore[no-untyped-def]

@@ -17,7 +17,6 @@ from collections.abc import Iterator
 
 import pytest
 
-from treemission.assemblies.source import AssemblySource
 from treemission.bench.executors import (
     DaskExecutor,
     Executor,
@@ -29,6 +28,7 @@ from treemission.bench.executors import (
 )
 from treemission.bench.rows import TIMING_FIELDS, BenchJob, BenchRow, PlannerSpec
 from treemission.errors import InputError
+from treemission.model.source import AssemblySource
 
 SOURCE = AssemblySource(builtin="sm465", settings=())
 JOBS = [BenchJob(SOURCE, PlannerSpec(), seed, verify=False) for seed in (1, 2, 3, 4)] + [

@@ -16,7 +16,7 @@ pytest.importorskip("ompl")
 
 import ompl.base as ob
 
-from treemission.assemblies.source import AssemblySource, problem_source
+from treemission.assemblies.source import problem_source
 from treemission.bench.ompl_peer import (
     _problem_states,
     fcl_segment_fraction,
@@ -32,6 +32,7 @@ from treemission.collision import AssemblyChecker, CollisionSettings
 from treemission.errors import InputError
 from treemission.geometry import rotations as rot
 from treemission.model.assembly import Box, OutsideBox
+from treemission.model.source import AssemblySource
 from treemission.spaces import SE3Space, space_for, sweep_bound
 from treemission.workflow.endpoints import goal_state
 

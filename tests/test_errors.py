@@ -13,17 +13,18 @@ from pathlib import Path
 import pytest
 
 import treemission
-from treemission.assemblies.source import AssemblySource
 from treemission.cli import app as cli
+from treemission.cli import commands
 from treemission.collision import CollisionSettings
 from treemission.errors import InputError, PlanningFailedError, RenderBackendError
-from treemission.planning import PlannerSettings
+from treemission.model.source import AssemblySource
+from treemission.planning import Budget, RRTConnectSettings
 from treemission.planning.smoothing import SmoothingSettings
 from treemission.sim.replay import ReplaySettings
 from treemission.spaces import SpaceSettings
 from treemission.viz.figures.settings import FigureSettings
 from treemission.viz.video import RenderSettings
-from treemission.workflow.plan import PlanSettings, plan_removal
+from treemission.workflow import PlanSettings, Problem, plan
 
 PACKAGE = Path(treemission.__file__).parent
 FLAG = re.compile(r"(?<![\w-])--[a-z][a-z-]*")
@@ -31,8 +32,8 @@ FLAG = re.compile(r"(?<![\w-])--[a-z][a-z-]*")
 
 BAD_SETTINGS: dict[str, Callable[[], object]] = {
     "smoothing attempts": lambda: SmoothingSettings(attempts=-1),
-    "planner iterations": lambda: PlannerSettings(max_iterations=0),
-    "planner connect radius": lambda: PlannerSettings(connect_radius=-1.0),
+    "planner iterations": lambda: Budget(iterations=0),
+    "planner connect radius": lambda: RRTConnectSettings(connect_radius=-1.0),
     "replay resolution": lambda: ReplaySettings(resolution=0.0),
     "replay clearance cutoff": lambda: ReplaySettings(clearance_cutoff=-1.0),
     "replay block motion": lambda: ReplaySettings(block_motion=0.0),
@@ -54,7 +55,7 @@ def test_settings_reject_bad_values_with_input_error(name: str) -> None:
 
 
 def _library_modules() -> list[Path]:
-    return [f for f in sorted(PACKAGE.rglob("*.py")) if f.name != "cli.py"]
+    return [f for f in sorted(PACKAGE.rglob("*.py")) if "cli" not in f.relative_to(PACKAGE).parts]
 
 
 def test_library_error_messages_name_no_command_line_option() -> None:
@@ -81,10 +82,10 @@ def test_settings_checks_raise_only_input_error() -> None:
     assert found == []
 
 
-def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice(sm465, sm465_space) -> None:
-    settings = PlanSettings(planner=PlannerSettings(max_iterations=3))
+def test_planning_failure_is_about_the_search_and_the_cli_adds_the_advice(sm465_problem: Problem) -> None:
+    settings = PlanSettings(budget=Budget(iterations=3))
     with pytest.raises(PlanningFailedError) as caught:
-        plan_removal(sm465, sm465_space, 1, AssemblySource(builtin="sm465"), settings)
+        plan(sm465_problem, 1, settings)
     assert "3 iterations" in str(caught.value) and not FLAG.search(str(caught.value))
     line = cli._error_line(caught.value)
     assert line.startswith("treemission: error: no path found") and "--iterations" in line and "\n" not in line
@@ -99,7 +100,7 @@ def test_a_value_error_in_a_command_is_a_bug_with_its_traceback(monkeypatch: pyt
     def buggy(args: argparse.Namespace) -> int:
         raise ValueError("a bug, not a user mistake")
 
-    monkeypatch.setitem(cli._COMMANDS, "plan", buggy)
+    monkeypatch.setitem(commands.COMMANDS, "plan", buggy)
     with pytest.raises(ValueError, match="a bug"):
         cli.main(["plan", "--out-dir", str(tmp_path)])
 
@@ -109,6 +110,6 @@ def test_an_input_error_in_a_command_is_one_line_and_exit_2(monkeypatch: pytest.
     def bad_input(args: argparse.Namespace) -> int:
         raise InputError("the widget must be blue, got red")
 
-    monkeypatch.setitem(cli._COMMANDS, "plan", bad_input)
+    monkeypatch.setitem(commands.COMMANDS, "plan", bad_input)
     assert cli.main(["plan", "--out-dir", str(tmp_path)]) == 2
     assert capsys.readouterr().err == "treemission: error: the widget must be blue, got red\n"

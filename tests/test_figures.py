@@ -8,6 +8,7 @@ import os
 import stat
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,12 +16,15 @@ import pytest
 from matplotlib.image import imread
 
 import treemission.viz.figures as figures
-from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError
-from treemission.io.pathfile import PathFile, load_path
+from treemission.files import FolderSink
+from treemission.io.pathfile import load_path
 from treemission.model.assembly import Assembly
+from treemission.model.source import AssemblySource
+from treemission.planning import PlannerGraph
+from treemission.planning.plan import Plan
 from treemission.spaces import MotionSpace, R3S2Space, SE3Space, SpaceSettings, space_for
-from treemission.viz.figures import ClearanceData, FigureSettings, draw_figures, draw_overview, kept_margin
+from treemission.viz.figures import ClearanceData, FigureSettings, draw_figures, draw_overview
 from treemission.viz.figures import clearance as clearance_fig
 from treemission.viz.figures import models as models_fig
 from treemission.viz.figures import overview as overview_fig
@@ -34,7 +38,8 @@ from treemission.viz.figures.canvas import new_figure, pixel_size, save_png
 from treemission.viz.figures.display import display_models, part_at
 from treemission.viz.figures.panels import distinct_colours
 from treemission.viz.figures.scene import lambert, reduce_faces
-from treemission.viz.figures.trees import tree_edges
+from treemission.viz.figures.trees import graph_edges
+from treemission.workflow import Problem, verify
 
 H = math.pi / 2
 START = (80.0, 0.0, 250.0, H, 0.0)
@@ -48,8 +53,39 @@ MODULES = {m.FILENAME: m for m in (overview_fig, models_fig, path_fig, trees_fig
 SAMPLE = Path(__file__).parents[1] / "renders" / "sample_path.json"
 
 
-def _path() -> PathFile:
-    return PathFile(seed=7, start=START, goal=GOAL, raw=RAW.copy(), smoothed=SMOOTHED.copy())
+def _plan(raw: np.ndarray, smoothed: np.ndarray | None = None, seed: int = 7, space: str = "R3xS2",
+          graph: PlannerGraph | None = None, source: AssemblySource | None = None) -> Plan:
+    """A plan of ``raw`` and ``smoothed`` poses (the path file's layout of ``space``)."""
+    from treemission.spaces import SPACES
+
+    codec = SPACES[space]
+    smoothed = raw if smoothed is None else smoothed
+    return Plan(source=source or AssemblySource(builtin="sm465"), space=space, seed=seed, raw=codec.from_poses(raw),
+                smoothed=codec.from_poses(smoothed), graph=graph)
+
+
+def _path() -> Plan:
+    return _plan(RAW.copy(), SMOOTHED.copy())
+
+
+def _graph(*trees: tuple[np.ndarray, np.ndarray]) -> PlannerGraph:
+    """Trees (nodes, parents) as one planner graph: start tree, goal tree."""
+    vertices, edges, component, offset = [], [], [], 0
+    for k, (nodes, parents) in enumerate(trees):
+        vertices.append(nodes)
+        child = np.flatnonzero(parents >= 0)
+        edges.append(np.column_stack([parents[child] + offset, child + offset]))
+        component.append(np.full(len(nodes), k))
+        offset += len(nodes)
+    return PlannerGraph(np.vstack(vertices), np.vstack(edges).astype(np.int64).reshape(-1, 2),
+                        np.concatenate(component).astype(np.int64), ("start tree", "goal tree")[:len(trees)])
+
+
+def _draw(out: Path, *args: object, **kwargs: object) -> list[Path]:
+    """draw_figures into the folder ``out``; the written files."""
+    out.mkdir(parents=True, exist_ok=True)
+    names = draw_figures(args[0], args[1], args[2], FolderSink(out), *args[3:], **kwargs)  # type: ignore[arg-type]
+    return [out / name for name in names]
 
 
 def _tree(space: MotionSpace, root: np.ndarray, n: int, spread: float,
@@ -67,27 +103,25 @@ def _metric_space(w_rot: float) -> R3S2Space:
 
 
 @pytest.fixture(scope="module")
-def sample() -> PathFile:
-    return load_path(SAMPLE)
+def sample() -> Plan:
+    return load_path(SAMPLE).plan
 
 
 @pytest.fixture(scope="module")
-def replayed(sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> dict:
+def replayed(sm465_problem: Problem, sample: Plan) -> dict:
     """verification.json's document of the sample path, from a real MuJoCo replay."""
-    from treemission.sim.mjcf import build_model
-    from treemission.sim.replay import verify_path
-
-    return verify_path(sample, sm465_space, build_model(sm465)).to_json()
+    return verify(sm465_problem, sample).to_json()
 
 
 @pytest.fixture(scope="module")
 def drawn(tmp_path_factory: pytest.TempPathFactory, sm465: Assembly, sm465_space: MotionSpace,
-          sample: PathFile, replayed: dict) -> list[Path]:
+          sample: Plan, replayed: dict) -> list[Path]:
     rng = np.random.default_rng(3)
-    ends = sm465_space.from_poses(np.array([sample.start, sample.goal]))
-    trees = (_tree(sm465_space, ends[0], 15, 60.0, rng), _tree(sm465_space, ends[1], 40, 60.0, rng))
+    ends = np.array([sample.start, sample.goal])
+    graph = _graph(_tree(sm465_space, ends[0], 15, 60.0, rng), _tree(sm465_space, ends[1], 40, 60.0, rng))
     out = tmp_path_factory.mktemp("figs")
-    return draw_figures(sm465, sm465_space, sample, out, trees, SETTINGS, clearance=ClearanceData.from_json(replayed))
+    return _draw(out, sm465, sm465_space, replace(sample, graph=graph), SETTINGS,
+                 clearance=ClearanceData.from_json(replayed))
 
 
 def _rgb(png: Path) -> np.ndarray:
@@ -136,33 +170,25 @@ def test_overview_red_comes_from_the_goal_pose(tmp_path: Path, sm465: Assembly,
                                                sm465_space: MotionSpace) -> None:
     """Recolour the goal pose blue and the red pixels go: they are the part at the goal."""
     path = _path()
-    png = draw_overview(sm465, sm465_space, path, tmp_path, SETTINGS)
+    png = tmp_path / draw_overview(sm465, sm465_space, path, FolderSink(tmp_path), SETTINGS)
     assert _mask(_rgb(png), "red").mean() > 0.005
     blue_goal = FigureSettings(dpi=SETTINGS.dpi, panel_inches=SETTINGS.panel_inches,
                                palette=figures.Palette(goal=(0.2, 0.2, 0.9)))
-    png = draw_overview(sm465, sm465_space, path, tmp_path, blue_goal)
+    png = tmp_path / draw_overview(sm465, sm465_space, path, FolderSink(tmp_path), blue_goal)
     assert _mask(_rgb(png), "red").mean() < 0.0005
 
 
 def test_without_trees_the_trees_figure_is_skipped(tmp_path: Path, sm465: Assembly,
                                                    sm465_space: MotionSpace) -> None:
-    written = draw_figures(sm465, sm465_space, _path(), tmp_path, None, SETTINGS)
+    written = _draw(tmp_path, sm465, sm465_space, _path(), SETTINGS)
     assert [p.name for p in written] == ["overview.png", "models.png", "path.png", "sequence.png", "pose.png"]
     assert [p.name for p in written] == figures.figure_files(False, clearance=False)
     assert not (tmp_path / "trees.png").exists()
 
 
-def test_out_dir_that_is_a_file_is_an_input_error(tmp_path: Path, sm465: Assembly,
-                                                  sm465_space: MotionSpace) -> None:
-    target = tmp_path / "not_a_dir"
-    target.write_text("x")
-    with pytest.raises(InputError, match="not a directory"):
-        draw_figures(sm465, sm465_space, _path(), target, settings=SETTINGS)
-
-
 def test_a_path_of_another_space_is_an_input_error(tmp_path: Path, sm465: Assembly) -> None:
     with pytest.raises(InputError, match="R3xS2 path but the part moves in SE3"):
-        draw_figures(sm465, space_for(sm465, kind="SE3"), _path(), tmp_path, settings=SETTINGS)
+        draw_figures(sm465, space_for(sm465, kind="SE3"), _path(), FolderSink(tmp_path), settings=SETTINGS)
     assert list(tmp_path.iterdir()) == []
 
 
@@ -263,15 +289,17 @@ def test_lambert_is_brightest_facing_the_light_and_two_sided() -> None:
     assert lambert(tri, side, 0.3)[0] == pytest.approx(0.3)
 
 
-def test_tree_edges_join_children_to_parents() -> None:
+def test_graph_edges_join_each_components_ends() -> None:
     nodes = np.arange(21, dtype=float).reshape(3, 7)  # any state width: SE3 here
-    edges = tree_edges((nodes, np.array([-1, 0, 1])))
-    np.testing.assert_array_equal(edges[:, 0], nodes[1:, :3])
-    np.testing.assert_array_equal(edges[:, 1], nodes[:2, :3])
-    with pytest.raises(InputError, match="parent"):
-        tree_edges((nodes, np.array([-1, 0, 5])))
+    graph = _graph((nodes, np.array([-1, 0, 1])))
+    edges = graph_edges(graph, 0)
+    np.testing.assert_array_equal(edges[:, 1], nodes[1:, :3])
+    np.testing.assert_array_equal(edges[:, 0], nodes[:2, :3])
+    assert graph_edges(graph, 1).shape == (0, 2, 3)
+    with pytest.raises(InputError, match="past its last vertex"):
+        graph_edges(replace(graph, edges=np.array([[0, 5]])), 0)
     with pytest.raises(InputError, match="shapes"):
-        tree_edges((nodes, np.array([-1, 0])))
+        graph_edges(replace(graph, component=np.zeros(2, dtype=np.int64)), 0)
 
 
 def test_settings_are_validated() -> None:
@@ -293,16 +321,16 @@ def test_public_names_exist() -> None:
 def test_a_one_pose_path_and_root_only_trees_still_draw(tmp_path: Path, sm465: Assembly,
                                                         sm465_space: MotionSpace) -> None:
     one = np.array([START])
-    path = PathFile(seed=0, start=START, goal=START, raw=one, smoothed=one)
     root = (sm465_space.from_poses(one), np.array([-1]))
-    written = draw_figures(sm465, sm465_space, path, tmp_path, (root, root), SETTINGS)
+    path = _plan(one, seed=0, graph=_graph(root, root))
+    written = _draw(tmp_path, sm465, sm465_space, path, SETTINGS)
     assert len(written) == 6 and all(_rgb(p).std() > 0.05 for p in written)
 
 
 def test_pngs_get_ordinary_file_permissions(tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace) -> None:
     old = os.umask(0o077)  # the one rule of treemission.files: 0644 whatever the umask
     try:
-        png = draw_overview(sm465, sm465_space, _path(), tmp_path, SETTINGS)
+        png = tmp_path / draw_overview(sm465, sm465_space, _path(), FolderSink(tmp_path), SETTINGS)
     finally:
         os.umask(old)
     assert stat.S_IMODE(png.stat().st_mode) == 0o644
@@ -317,18 +345,19 @@ def test_a_failed_write_leaves_neither_target_nor_temporary(tmp_path: Path) -> N
 
     fig.savefig = broken  # type: ignore[method-assign]
     with pytest.raises(OSError, match="disk full"):
-        save_png(fig, tmp_path / "x.png")
+        save_png(fig, FolderSink(tmp_path), "x.png")
     assert list(tmp_path.iterdir()) == []
 
 
 def test_drawing_does_not_load_pyplot() -> None:
     code = ("import sys; from pathlib import Path; import tempfile; import numpy as np; "
-            "import treemission.viz.figures as f; from treemission.io.pathfile import PathFile; "
+            "import treemission.viz.figures as f; from treemission.planning.plan import Plan; "
+            "from treemission.files import FolderSink; from treemission.model.source import AssemblySource; "
             "from treemission.assemblies import builtin; from treemission.spaces import space_for; "
             "a = builtin('sm465'); s = space_for(a); "
-            "p = np.array([[80, 0, 250, 1.5708, 0], [0, 0, 512.5, 0, 0]], float); "
+            "p = s.from_poses(np.array([[80, 0, 250, 1.5708, 0], [0, 0, 512.5, 0, 0]], float)); "
             "d = tempfile.mkdtemp(); "
-            "f.draw_path(a, s, PathFile(0, tuple(p[0]), tuple(p[1]), p, p), Path(d), "
+            "f.draw_path(a, s, Plan(AssemblySource(builtin='sm465'), 'R3xS2', 0, p, p), FolderSink(Path(d)), "
             "settings=f.FigureSettings(dpi=30, panel_inches=2, max_faces=500)); "
             "print('matplotlib.pyplot' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
@@ -342,11 +371,10 @@ def test_every_figure_of_an_se3_assembly_is_drawn(tmp_path: Path, slot: Assembly
     assert space.name == "SE3"
     ends = np.stack([space.from_placement(slot.start), space.from_placement(slot.goal)])
     poses = space.to_poses(ends)
-    path = PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses,
-                    space="SE3", assembly=AssemblySource(problem=Path("slot.toml")))
     rng = np.random.default_rng(5)
-    trees = (_tree(space, ends[0], 8, 10.0, rng), _tree(space, ends[1], 8, 10.0, rng))
-    written = draw_figures(slot, space, path, tmp_path, trees, SETTINGS)
+    graph = _graph(_tree(space, ends[0], 8, 10.0, rng), _tree(space, ends[1], 8, 10.0, rng))
+    path = _plan(poses, seed=0, space="SE3", graph=graph, source=AssemblySource(problem=Path("slot.toml")))
+    written = _draw(tmp_path, slot, space, path, SETTINGS)
     assert [p.name for p in written] == figures.figure_files(True, clearance=False)
     for png in written:
         rgb = _rgb(png)
@@ -410,9 +438,9 @@ def test_without_anything_measured_there_is_no_tightest_moment(sm465_space: Moti
     assert "tightest" not in text and "kept margin" not in text and "(5 of 5 frames)" in text
 
 
-def test_the_kept_margin_is_the_paths_fine_margin(sample: PathFile) -> None:
-    assert kept_margin(sample) == sample.stats["settings"]["collision"]["fine_margin"]
-    assert kept_margin(_path()) is None
+def test_the_kept_margin_is_the_paths_fine_margin(sample: Plan) -> None:
+    assert sample.clearance == sample.settings["collision"]["fine_margin"]
+    assert _path().clearance is None
 
 
 def test_the_metric_fraction_weighs_rotation_by_w_rot() -> None:
@@ -433,7 +461,7 @@ def test_the_pose_figure_plots_position_and_rotation_from_the_start(sm465_space:
 
 
 def test_labels_say_translation_and_rotation_and_name_the_metric(sm465: Assembly, sm465_space: MotionSpace,
-                                                                sample: PathFile) -> None:
+                                                                sample: Plan) -> None:
     shown = display_models(sm465, SETTINGS)
     seq = _texts(sequence_fig.sequence_figure(sample, sm465_space, shown, SETTINGS, "lifted 10 mm"))
     assert "translation" in seq and "rotation" in seq and "planner's metric" in seq
@@ -444,13 +472,13 @@ def test_labels_say_translation_and_rotation_and_name_the_metric(sm465: Assembly
 
 
 def test_the_sequence_explains_the_start_only_when_the_path_starts_there(
-        tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> None:
+        tmp_path: Path, sm465: Assembly, sm465_space: MotionSpace, sample: Plan) -> None:
     from treemission.viz.figures.draw import _start_note
 
     assert sm465.note("start") and _start_note(sm465, sm465_space, sample) == sm465.note("start")
     moved = RAW.copy()
     moved[0, 0] += 5.0
-    other = PathFile(seed=0, start=tuple(moved[0]), goal=GOAL, raw=moved, smoothed=moved)
+    other = _plan(moved, seed=0)
     assert _start_note(sm465, sm465_space, other) is None
 
 
@@ -463,11 +491,11 @@ def test_intermediate_colours_keep_away_from_every_part_colour(sm465: Assembly) 
 
 
 def test_the_trees_figure_draws_the_start_tree_on_top_with_nodes_in_equal_panels(
-        sm465: Assembly, sm465_space: MotionSpace, sample: PathFile) -> None:
+        sm465: Assembly, sm465_space: MotionSpace, sample: Plan) -> None:
     rng = np.random.default_rng(1)
-    ends = sm465_space.from_poses(np.array([sample.start, sample.goal]))
-    trees = (_tree(sm465_space, ends[0], 6, 30.0, rng), _tree(sm465_space, ends[1], 20, 30.0, rng))
-    fig = trees_fig.trees_figure(sample, sm465_space, trees, display_models(sm465, SETTINGS), SETTINGS)
+    ends = np.array([sample.start, sample.goal])
+    graph = _graph(_tree(sm465_space, ends[0], 6, 30.0, rng), _tree(sm465_space, ends[1], 20, 30.0, rng))
+    fig = trees_fig.trees_figure(sample, sm465_space, graph, display_models(sm465, SETTINGS), SETTINGS)
     flat = fig.axes[1:3]
     sizes = {tuple(np.round(ax.get_position().size, 3)) for ax in flat}
     assert len(sizes) == 1, sizes

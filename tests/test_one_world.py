@@ -9,22 +9,20 @@ import mujoco
 import numpy as np
 import pytest
 
-from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker, CollisionSettings, max_resolution
 from treemission.errors import InputError, PoseInCollisionError
 from treemission.geometry.rotations import from_matrix
 from treemission.model.assembly import Assembly, Placement
-from treemission.sim.mjcf import build_model
-from treemission.sim.replay import verify_path
+from treemission.model.source import AssemblySource
 from treemission.spaces import MotionSpace
-from treemission.workflow.plan import PlanSettings, plan_removal
+from treemission.workflow import PlanSettings, Problem, plan, verify
 
 SOURCE = AssemblySource(builtin="sm465")
 
 
 @pytest.fixture(scope="module")
-def model(sm465: Assembly) -> mujoco.MjModel:
-    return build_model(sm465)
+def model(sm465_problem: Problem) -> mujoco.MjModel:
+    return sm465_problem.model
 
 
 def _mujoco_obstacles(model: mujoco.MjModel, moving: str) -> set[str]:
@@ -65,23 +63,22 @@ def _goal(space: MotionSpace, pose: tuple[float, ...]) -> Placement:
 @pytest.mark.parametrize("goal", [(0.0, 0.0, -300.0, 0.0, 0.0), (0.0, 250.0, 40.0, np.pi / 2, 0.0)])
 def test_a_goal_in_the_floor_is_refused(sm465: Assembly, sm465_space: MotionSpace,
                                         goal: tuple[float, ...]) -> None:
-    problem = replace(sm465, goal=_goal(sm465_space, goal))
+    problem = Problem(SOURCE, replace(sm465, goal=_goal(sm465_space, goal)))
     with pytest.raises(PoseInCollisionError, match="floor"):
-        plan_removal(problem, sm465_space, 1, SOURCE)
+        plan(problem, 1)
 
 
 def test_a_goal_outside_the_working_volume_is_refused(sm465: Assembly, sm465_space: MotionSpace) -> None:
-    problem = replace(sm465, goal=_goal(sm465_space, (0.0, 0.0, 5000.0, 0.0, 0.0)))
+    problem = Problem(SOURCE, replace(sm465, goal=_goal(sm465_space, (0.0, 0.0, 5000.0, 0.0, 0.0))))
     with pytest.raises(InputError, match="outside the working volume"):
-        plan_removal(problem, sm465_space, 1, SOURCE)
+        plan(problem, 1)
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
-def test_a_path_at_the_largest_resolution_is_clean_in_mujoco(model: mujoco.MjModel, sm465: Assembly,
+def test_a_path_at_the_largest_resolution_is_clean_in_mujoco(sm465_problem: Problem, sm465: Assembly,
                                                              sm465_space: MotionSpace, seed: int) -> None:
     resolution = max_resolution(sm465.moving)
     settings = PlanSettings(collision=CollisionSettings(resolution=resolution))
-    outcome = plan_removal(sm465, sm465_space, seed, SOURCE, settings)
-    report = verify_path(outcome.path, sm465_space, model=model)
+    report = verify(sm465_problem, plan(sm465_problem, seed, settings))
     assert report.ok, report.failure_message()
     assert report.min_clearance > 0.9  # the planner's 1 mm margin, less MuJoCo's polygon slack

@@ -9,30 +9,44 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError, PathFileError
 from treemission.files import sha256_file
 from treemission.geometry.sphere import to_axis_form
-from treemission.io.pathfile import FORMAT, MAX_ANGLE_RAD, MAX_COORDINATE_MM, PathFile, load_path, save_path
+from treemission.io.pathfile import FORMAT, MAX_ANGLE_RAD, MAX_COORDINATE_MM, load_path, plan_document, save_path
+from treemission.model.source import AssemblySource
+from treemission.planning.plan import Plan, PlanStats
 from treemission.spaces import R3S2Space, SpaceSettings, densify, frame_count, path_length, sweep_bound
 
 SPACE = R3S2Space(SpaceSettings(lower=(-300.0, -300.0, 0.0), upper=(300.0, 300.0, 600.0), step_size=20.0,
                                 step_size_rot=0.15, w_rot=165.0), reach=166.0)
 
 
-def _sample() -> PathFile:
-    raw = np.array([[80, 0, 250, np.pi / 2, 0], [60, 0, 312.5, 1.0, 0.1], [0, 0, 512.5, 0, 0]], dtype=float)
-    return PathFile(seed=3, start=tuple(raw[0]), goal=tuple(raw[-1]), raw=raw, smoothed=raw[[0, 2]],
-                    stats={"iterations": 10})
+RAW = np.array([[80, 0, 250, np.pi / 2, 0], [60, 0, 312.5, 1.0, 0.1], [0, 0, 512.5, 0, 0]], dtype=float)
+"""The sample's raw poses (x, y, z, theta, phi)."""
 
 
-def test_round_trip_is_exact(tmp_path: Path) -> None:
+def _sample() -> Plan:
+    raw = R3S2Space.from_poses(RAW)
+    return Plan(source=AssemblySource(builtin="sm465"), space="R3xS2", seed=3, raw=raw, smoothed=raw[[0, 2]],
+                stats=PlanStats(iterations=10))
+
+
+def _doc(plan: Plan) -> dict:
+    """The path file's JSON document of ``plan``."""
+    return plan_document(plan)
+
+
+def test_round_trip_keeps_the_poses(tmp_path: Path) -> None:
     p = _sample()
-    target = save_path(p, tmp_path / "sub" / "path.json")
-    back = load_path(target)
-    assert back.seed == 3 and back.start == p.start and back.goal == p.goal
-    assert np.array_equal(back.raw, p.raw) and np.array_equal(back.smoothed, p.smoothed)
-    assert back.stats == {"iterations": 10}
+    target = save_path(p, tmp_path / "sub" / "path.json").file
+    assert target is not None
+    back = load_path(target).plan
+    assert back.seed == 3 and back.source == p.source and back.space == "R3xS2"
+    np.testing.assert_allclose(back.raw, p.raw, atol=1e-15)
+    np.testing.assert_allclose(back.smoothed, p.smoothed, atol=1e-15)
+    assert back.stats.iterations == 10
+    again = save_path(back, tmp_path / "again.json").file
+    assert again is not None and json.loads(again.read_text())["raw"] == json.loads(target.read_text())["raw"]
     doc = json.loads(target.read_text())
     assert doc["format"] == FORMAT and doc["units"] == {"length": "mm", "angle": "rad"}
     assert not list(target.parent.glob(".path.json.*"))  # no temporary file left
@@ -58,7 +72,7 @@ def test_bad_files_give_one_line_errors(tmp_path: Path, content: str, message: s
     ("units", {"length": "m", "angle": "rad"}, "units"),
 ])
 def test_malformed_fields_are_named(tmp_path: Path, key: str, value: object, message: str) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc[key] = value
     f = tmp_path / "p.json"
     f.write_text(json.dumps(doc))
@@ -72,7 +86,7 @@ def test_missing_file(tmp_path: Path) -> None:
 
 
 def test_densify_bounds_displacement_and_keeps_waypoints() -> None:
-    poses = _sample().raw
+    poses = RAW
     dense = densify(SPACE, to_axis_form(poses), 0.5)
     steps = [sweep_bound(SPACE, a, b) for a, b in itertools.pairwise(dense)]
     assert max(steps) <= 0.5 + 1e-9
@@ -96,25 +110,26 @@ def _write(tmp_path: Path, doc: dict, name: str = "p.json") -> Path:
     ("start", "smoothed", 0), ("goal", "smoothed", -1), ("start", "raw", 0), ("goal", "raw", -1),
 ])
 def test_start_and_goal_must_be_the_end_waypoints(tmp_path: Path, end: str, key: str, index: int) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc[key][index] = [doc[key][index][0] + 1.0, *doc[key][index][1:]]  # 1 mm off
     with pytest.raises(PathFileError, match=f"'{end}' .* is not the (first|last) waypoint of '{key}'"):
         load_path(_write(tmp_path, doc))
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc[key][index] = [doc[key][index][0] * (1 + 1e-12), *doc[key][index][1:]]  # rounding: accepted
     load_path(_write(tmp_path, doc))
 
 
 def test_the_same_axis_in_other_angles_is_the_same_pose(tmp_path: Path) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     x, y, z, theta, phi = doc["start"]
     doc["start"] = [x, y, z, -theta, phi + np.pi]  # the same axis direction
-    assert load_path(_write(tmp_path, doc)).start == (x, y, z, -theta, phi + np.pi)
+    np.testing.assert_allclose(load_path(_write(tmp_path, doc)).plan.start, R3S2Space.from_poses(RAW[:1])[0],
+                               atol=1e-15)
 
 
 @pytest.mark.parametrize("value", ["12.5", True, False, None, [1.0], {"x": 1}])
 def test_pose_numbers_must_be_json_numbers(tmp_path: Path, value: object) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc["smoothed"][1] = [value, 0, 312.5, 1.0, 0.1]
     with pytest.raises(PathFileError, match=r"'smoothed'\[1\] holds .* not a JSON number"):
         load_path(_write(tmp_path, doc))
@@ -129,7 +144,7 @@ def test_pose_numbers_must_be_json_numbers(tmp_path: Path, value: object) -> Non
 ])
 def test_poses_beyond_the_working_volume_are_refused(tmp_path: Path, column: int, value: float,
                                                      message: str) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc["raw"][1][column] = value
     with pytest.raises(PathFileError, match=message) as info:
         load_path(_write(tmp_path, doc))
@@ -153,21 +168,21 @@ def test_json_that_python_would_half_accept_is_refused(tmp_path: Path, text: str
 
 @pytest.mark.parametrize("seed", [-1, 2**63, True])
 def test_seed_must_be_what_plan_accepts(tmp_path: Path, seed: object) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     doc["seed"] = seed
     with pytest.raises(PathFileError, match="'seed' must be an integer from 0"):
         load_path(_write(tmp_path, doc))
 
 
 def test_a_loaded_path_knows_its_file_and_hash(tmp_path: Path) -> None:
-    target = save_path(_sample(), tmp_path / "path.json")
+    written = save_path(_sample(), tmp_path / "path.json")
+    target = tmp_path / "path.json"
     back = load_path(target)
-    assert back.source == target and back.sha256 == sha256_file(target)
-    assert _sample().source is None and _sample().sha256 is None  # made in memory
+    assert back.file == target and back.sha256 == sha256_file(target) == written.sha256
 
 
 def test_densify_count_is_known_before_sampling_and_budgeted() -> None:
-    states = to_axis_form(_sample().raw)
+    states = to_axis_form(RAW)
     assert frame_count(SPACE, states, 0.5) == len(densify(SPACE, states, 0.5))
     assert frame_count(SPACE, states[:1], 0.5) == 1
     huge = frame_count(SPACE, states, 1e-300)  # no overflow, no allocation
@@ -178,28 +193,31 @@ def test_densify_count_is_known_before_sampling_and_budgeted() -> None:
 
 
 def test_a_v1_file_loads_as_an_sm465_path_in_r3s2(tmp_path: Path) -> None:
-    doc = _sample().to_json()
+    doc = _doc(_sample())
     for key in ("space", "pose_layout", "assembly"):
         del doc[key]
     doc["format"] = "treemission.path/1"
-    back = load_path(_write(tmp_path, doc))
-    assert back.space == "R3xS2" and back.assembly.builtin == "sm465" and back.pose_layout[3:] == ("theta", "phi")
-    assert np.array_equal(back.raw, _sample().raw)
+    back = load_path(_write(tmp_path, doc)).plan
+    assert back.space == "R3xS2" and back.source.builtin == "sm465"
+    np.testing.assert_allclose(back.raw, _sample().raw, atol=1e-15)
 
 
-def _se3_sample() -> PathFile:
+def _se3_sample() -> Plan:
     half = np.sqrt(0.5)
     raw = np.array([[0, 0, 10, 1, 0, 0, 0], [5, 0, 20, half, half, 0, 0], [9, 1, 30, 0, 0, 1, 0]], dtype=float)
-    return PathFile(seed=1, start=tuple(raw[0]), goal=tuple(raw[-1]), raw=raw, smoothed=raw[[0, 2]],
-                    space="SE3", assembly=AssemblySource(problem=Path("/p/bent.cfg"), sha256="ab" * 32))
+    return Plan(source=AssemblySource(problem=Path("/p/bent.cfg"), sha256="ab" * 32), space="SE3", seed=1,
+                raw=raw, smoothed=raw[[0, 2]])
 
 
 def test_an_se3_path_round_trips_with_its_problem_file(tmp_path: Path) -> None:
     p = _se3_sample()
-    back = load_path(save_path(p, tmp_path / "path.json"))
-    assert back.space == "SE3" and back.pose_layout == ("x", "y", "z", "qw", "qx", "qy", "qz")
-    assert back.assembly == p.assembly and back.assembly.sha256 == "ab" * 32
-    assert np.array_equal(back.smoothed, p.smoothed)
+    save_path(p, tmp_path / "path.json")
+    loaded = load_path(tmp_path / "path.json")
+    back = loaded.plan
+    assert back.space == "SE3" and json.loads((tmp_path / "path.json").read_text())["pose_layout"] == [
+        "x", "y", "z", "qw", "qx", "qy", "qz"]
+    assert back.source == p.source and back.source.sha256 == "ab" * 32
+    np.testing.assert_allclose(back.smoothed, p.smoothed, atol=1e-15)
 
 
 @pytest.mark.parametrize(("change", "message"), [
@@ -211,10 +229,10 @@ def test_an_se3_path_round_trips_with_its_problem_file(tmp_path: Path) -> None:
     (lambda d: d.update(goal=[9, 1, 30, 0, 0, -1, 0]), None),  # -q is the same orientation as q
 ])
 def test_se3_path_files_are_validated(tmp_path: Path, change: object, message: str | None) -> None:
-    doc = _se3_sample().to_json()
+    doc = _doc(_se3_sample())
     change(doc)  # type: ignore[operator]
     if message is None:
-        assert load_path(_write(tmp_path, doc)).space == "SE3"
+        assert load_path(_write(tmp_path, doc)).plan.space == "SE3"
         return
     with pytest.raises(PathFileError, match=message):
         load_path(_write(tmp_path, doc))

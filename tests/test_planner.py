@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pytest
 
 from treemission.errors import InputError
-from treemission.planning import PlannerSettings, RRTConnect, Tree
+from treemission.planning import Budget, RRTConnect, RRTConnectSettings, Solution, Tree
 from treemission.planning.smoothing import SmoothingSettings, shortcut
 
 
@@ -56,6 +57,12 @@ class WallWorld:
 START, GOAL = np.array([0.1, 0.1]), np.array([0.9, 0.1])
 
 
+def _solve(world: Any, seed: int, iterations: int = 30_000, space: Any = None, **settings: Any) -> Solution:
+    """RRT-Connect from START to GOAL on the plane (or ``space``) with ``settings``."""
+    return RRTConnect(RRTConnectSettings(**settings)).solve(
+        space or Plane(), world, START, GOAL, np.random.default_rng(seed), Budget(iterations=iterations))
+
+
 def _dense_free(world: WallWorld, path: np.ndarray) -> bool:
     return all(world.is_motion_valid(a, b) for a, b in itertools.pairwise(path))
 
@@ -63,8 +70,7 @@ def _dense_free(world: WallWorld, path: np.ndarray) -> bool:
 @pytest.mark.parametrize("seed", range(5))
 def test_finds_a_free_path_through_the_gap(seed: int) -> None:
     world = WallWorld()
-    result = RRTConnect(Plane(), world, PlannerSettings(max_iterations=5000, connect_radius=0.1)).plan(
-        START, GOAL, np.random.default_rng(seed))
+    result = _solve(world, seed, 5000, connect_radius=0.1)
     assert result.success
     path = result.path
     assert np.array_equal(path[0], START) and np.array_equal(path[-1], GOAL)
@@ -75,16 +81,17 @@ def test_finds_a_free_path_through_the_gap(seed: int) -> None:
 
 
 def test_same_seed_same_path_and_trees() -> None:
-    runs = [RRTConnect(Plane(), WallWorld()).plan(START, GOAL, np.random.default_rng(7)) for _ in range(2)]
+    runs = [_solve(WallWorld(), 7) for _ in range(2)]
     assert np.array_equal(runs[0].path, runs[1].path)
-    assert np.array_equal(runs[0].start_tree[0], runs[1].start_tree[0])
-    other = RRTConnect(Plane(), WallWorld()).plan(START, GOAL, np.random.default_rng(8))
+    assert np.array_equal(runs[0].graph.vertices, runs[1].graph.vertices)
+    other = _solve(WallWorld(), 8)
     assert not np.array_equal(runs[0].path, other.path)
 
 
 def test_trees_are_consistent() -> None:
-    result = RRTConnect(Plane(), WallWorld()).plan(START, GOAL, np.random.default_rng(1))
-    for (nodes, parents), root in ((result.start_tree, START), (result.goal_tree, GOAL)):
+    result = _solve(WallWorld(), 1)
+    for (nodes, parents), root in ((result.graph.subtree("start tree"), START),
+                                   (result.graph.subtree("goal tree"), GOAL)):
         assert np.array_equal(nodes[0], root) and parents[0] == -1
         assert np.all(parents[1:] < np.arange(1, len(parents)))  # parents come first
         steps = np.linalg.norm(nodes[1:] - nodes[parents[1:]], axis=1)
@@ -93,9 +100,8 @@ def test_trees_are_consistent() -> None:
 
 def test_closed_wall_fails_within_budget() -> None:
     world = WallWorld(gap_lo=2.0, gap_hi=2.0)
-    result = RRTConnect(Plane(), world, PlannerSettings(max_iterations=300)).plan(
-        START, GOAL, np.random.default_rng(0))
-    assert not result.success and result.path is None and result.iterations == 300
+    result = _solve(world, 0, 300)
+    assert not result.success and result.path is None and result.stats.iterations == 300
 
 
 def test_open_world_connects_at_once() -> None:
@@ -106,8 +112,8 @@ def test_open_world_connects_at_once() -> None:
         def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
             return True
 
-    result = RRTConnect(Plane(step=2.0), Free()).plan(START, GOAL, np.random.default_rng(0))
-    assert result.success and result.iterations == 1
+    result = _solve(Free(), 0, space=Plane(step=2.0))
+    assert result.success and result.stats.iterations == 1
 
 
 def test_tree_grows_past_its_capacity_and_finds_nearest() -> None:
@@ -122,7 +128,7 @@ def test_tree_grows_past_its_capacity_and_finds_nearest() -> None:
 
 def test_settings_are_validated() -> None:
     with pytest.raises(InputError):
-        PlannerSettings(max_iterations=0)
+        Budget(iterations=0)
     with pytest.raises(InputError):
         SmoothingSettings(attempts=-1)
 
@@ -134,7 +140,7 @@ def _length(path: np.ndarray) -> float:
 @pytest.mark.parametrize("seed", range(4))
 def test_shortcutting_never_lengthens_and_stays_free(seed: int) -> None:
     world = WallWorld()
-    result = RRTConnect(Plane(), world).plan(START, GOAL, np.random.default_rng(seed))
+    result = _solve(world, seed)
     smooth = shortcut(Plane(), world, result.path, np.random.default_rng(seed), SmoothingSettings(200))
     assert _length(smooth.path) <= _length(result.path) + 1e-12
     assert _length(smooth.path) < 0.9 * _length(result.path)
@@ -204,7 +210,7 @@ def test_shortcutting_adds_no_degenerate_segment(seed: int) -> None:
     from treemission.planning.smoothing import SNAP
 
     world = WallWorld()
-    result = RRTConnect(Plane(), world).plan(START, GOAL, np.random.default_rng(seed))
+    result = _solve(world, seed)
     smooth = shortcut(Plane(), world, result.path, np.random.default_rng(seed), SmoothingSettings(400))
     steps = np.linalg.norm(np.diff(smooth.path, axis=0), axis=1)
     assert steps.min() > SNAP * max(1.0, _length(result.path))
@@ -215,8 +221,7 @@ def test_lazy_and_eager_searches_both_return_free_paths(lazy: bool) -> None:
     """A lazy search checks tree edges only on a joining path; what it returns is free."""
     for seed in range(3):
         world = WallWorld()
-        result = RRTConnect(Plane(), world, PlannerSettings(max_iterations=5000, connect_radius=0.1, lazy=lazy)).plan(
-            START, GOAL, np.random.default_rng(seed))
+        result = _solve(world, seed, 5000, connect_radius=0.1, lazy=lazy)
         assert result.success and _dense_free(world, result.path)
 
 

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 import trimesh
 
-from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker, CollisionSettings
 from treemission.collision.cylinders import CylinderStack, enclosing_stack
 from treemission.collision.separation import APART, MAY, SURE, PieceSet
 from treemission.geometry.containment import SolidInterior
 from treemission.geometry.sphere import rotation_from_axis
-from treemission.workflow.plan import PlanSettings, plan_removal
+from treemission.model.source import AssemblySource
+from treemission.workflow import Problem, plan
 
 
 def _random_unit(rng: np.random.Generator) -> np.ndarray:
@@ -144,12 +144,11 @@ def test_motion_checks_agree(sm465, sm465_space, twin_checkers):
         assert fast.is_motion_valid(a, b) == plain.is_motion_valid(a, b)
 
 
-def test_planned_paths_are_identical_with_and_without_the_precheck(sm465, sm465_space, twin_checkers):
+def test_planned_paths_are_identical_with_and_without_the_precheck(sm465_problem: Problem, twin_checkers):
     fast, plain = twin_checkers
-    source = AssemblySource(builtin="sm465", settings=())
     for seed in (1, 2):
-        a = plan_removal(sm465, sm465_space, seed, source, PlanSettings(), checker=fast.fresh()).path
-        b = plan_removal(sm465, sm465_space, seed, source, PlanSettings(), checker=plain.fresh()).path
+        a = plan(sm465_problem, seed, checker=fast.fresh())
+        b = plan(sm465_problem, seed, checker=plain.fresh())
         assert np.array_equal(a.smoothed, b.smoothed) and np.array_equal(a.raw, b.raw)
 
 

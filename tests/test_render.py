@@ -9,23 +9,26 @@ import re
 import stat
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import imageio.v3 as iio
 import mujoco
 import numpy as np
 import pytest
 
-from treemission.assemblies.source import AssemblySource
 from treemission.errors import InputError, RenderBackendError
-from treemission.io.pathfile import PathFile, load_path
+from treemission.files import FolderSink
+from treemission.io.pathfile import load_path
 from treemission.model.assembly import Assembly
+from treemission.model.source import AssemblySource
 from treemission.sim import gl as glbackend
 from treemission.sim.mjcf import build_model
 from treemission.sim.replay import verify_states
 from treemission.sim.replay.body import MovingBody
-from treemission.spaces import MotionSpace, densify, segment_lengths, space_for
-from treemission.viz.video import RenderResult, RenderSettings, render_video, still_path
+from treemission.spaces import MotionSpace, R3S2Space, densify, segment_lengths, space_for
+from treemission.viz.video import RenderResult, RenderSettings, render_video, still_name
 from treemission.viz.video.closeup import clearances, closeup_view, find_tightest
 from treemission.viz.video.framing import View, Window, fit, track
 from treemission.viz.video.overlay import Caption, Painter
@@ -48,9 +51,39 @@ SMALL = RenderSettings(width=320, height=240, fps=10, speed=400.0, hold_seconds=
 SAMPLE = Path(__file__).parents[1] / "renders" / "sample_path.json"
 
 
-def _path(poses: np.ndarray) -> PathFile:
-    return PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses,
-                    smoothed=poses)
+def _path(poses: np.ndarray) -> np.ndarray:
+    """The waypoint states of (x, y, z, theta, phi) poses."""
+    return R3S2Space.from_poses(poses)
+
+
+@dataclass(frozen=True)
+class _Rendered:
+    """A :class:`RenderResult` with its files as paths in ``folder``."""
+
+    result: RenderResult
+    folder: Path
+
+    @property
+    def mp4(self) -> Path:
+        return self.folder / self.result.mp4
+
+    @property
+    def still(self) -> Path:
+        return self.folder / self.result.still
+
+    @property
+    def closeup(self) -> Path | None:
+        return None if self.result.closeup is None else self.folder / self.result.closeup
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.result, name)
+
+
+def _render(waypoints: np.ndarray, assembly: Assembly, space: MotionSpace, out: Path, *args: Any,
+            **kwargs: Any) -> _Rendered:
+    """render_video into ``out``'s folder under ``out``'s name."""
+    result = render_video(np.asarray(waypoints), assembly, space, FolderSink(out.parent), out.name, *args, **kwargs)
+    return _Rendered(result, out.parent)
 
 
 @pytest.fixture(scope="module")
@@ -68,7 +101,7 @@ def rendered(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace,
              tmp_path_factory: pytest.TempPathFactory):
     out = tmp_path_factory.mktemp("video") / "removal.mp4"
     calls: list[tuple[int, int]] = []
-    result = render_video(_path(WAYPOINTS), sm465, sm465_space, out, SMALL, model=model,
+    result = _render(_path(WAYPOINTS), sm465, sm465_space, out, SMALL, model=model,
                           progress=lambda i, n: calls.append((i, n)))
     return result, calls
 
@@ -112,7 +145,8 @@ def test_the_part_moves_between_frames_and_holds_at_the_ends(
 
 def test_still_is_the_middle_frame(rendered: tuple[RenderResult, list]) -> None:
     result, _ = rendered
-    assert result.still == still_path(result.mp4) == result.mp4.with_name("removal_still.png")
+    assert result.still == result.mp4.with_name(still_name(result.mp4.name))
+    assert result.still == result.mp4.with_name("removal_still.png")
     still = iio.imread(result.still)
     assert still.shape == (SMALL.height, SMALL.width, 3)
     middle = iio.imread(result.mp4, index=result.still_index, plugin="FFMPEG")
@@ -140,7 +174,7 @@ def test_interrupted_render_leaves_no_file(model: mujoco.MjModel, sm465: Assembl
             raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
-        render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "cut.mp4", SMALL, model=model,
+        _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "cut.mp4", SMALL, model=model,
                      progress=stop)
     assert list(tmp_path.iterdir()) == []
 
@@ -160,7 +194,7 @@ def test_unknown_camera_lists_the_cameras(model: mujoco.MjModel, sm465: Assembly
     names = [model.camera(i).name for i in range(model.ncam)]
     assert names == [c.name for c in sm465.cameras]  # the assembly's cameras, by name
     with pytest.raises(InputError, match="unknown camera 'nope'") as info:
-        render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
+        _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
                      RenderSettings(width=320, height=240, camera="nope"), model=model)
     assert all(name in str(info.value) for name in names)
     assert list(tmp_path.iterdir()) == []
@@ -171,7 +205,7 @@ def test_size_beyond_the_offscreen_buffer_names_the_maximum(
 ) -> None:
     w, h = int(model.vis.global_.offwidth), int(model.vis.global_.offheight)
     with pytest.raises(InputError, match=f"maximum is {w}x{h}"):
-        render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
+        _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
                      RenderSettings(width=w + 2, height=h), model=model)
 
 
@@ -304,16 +338,15 @@ def _orange_pixels(image: np.ndarray) -> int:
 def test_a_path_of_20000_waypoints_renders(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace,
                                            tmp_path: Path) -> None:
     """More waypoints than the scene has geoms (10 000): the line is drawn decimated."""
-    sample = load_path(SAMPLE)  # a real smoothed path (an R3xS2 path of the SM-465)
+    sample = load_path(SAMPLE).plan  # a real smoothed path (an R3xS2 path of the SM-465)
     assert sample.space == sm465_space.name
-    states = sm465_space.from_poses(sample.smoothed)
+    states = sample.smoothed
     sweep = float(segment_lengths(sm465_space, states, sm465_space.reach).sum())
     dense = sm465_space.to_poses(densify(sm465_space, states, sweep / 20_500))
     assert len(dense) > 20_000
     tiny = RenderSettings(width=160, height=120, fps=10, speed=400.0, hold_seconds=0.3)
-    results = [render_video(PathFile(seed=1, start=sample.start, goal=sample.goal, raw=p, smoothed=p),
-                            sm465, sm465_space, tmp_path / f"{name}.mp4", tiny, model=model)
-               for name, p in (("dense", dense), ("sparse", sample.smoothed))]
+    results = [_render(p, sm465, sm465_space, tmp_path / f"{name}.mp4", tiny, model=model)
+               for name, p in (("dense", sm465_space.from_poses(dense)), ("sparse", states))]
     for result in results:
         frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG")))
         assert frames.shape == (result.frames, 120, 160, 3)
@@ -361,16 +394,22 @@ def test_the_frame_count_is_known_and_budgeted_before_anything_is_made(
                                          r"budget of 100 frames"):
         check_frame_budget(_path(WAYPOINTS), sm465_space, long_hold, reach, budget=100)
     with pytest.raises(InputError, match="more than the budget of 100000 frames"):
-        render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
+        _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "x.mp4",
                      RenderSettings(width=320, height=240, hold_seconds=1e300), model=model)
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_path_of_another_space_is_refused(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace,
-                                            tmp_path: Path) -> None:
-    se3 = space_for(sm465, kind="SE3")
-    with pytest.raises(InputError, match="R3xS2 path but the part moves in SE3"):
-        render_video(_path(WAYPOINTS), sm465, se3, tmp_path / "x.mp4", SMALL, model=model)
+def test_a_path_of_another_space_is_refused(sm465: Assembly, tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from treemission.planning.plan import Plan
+    from treemission.workflow import Problem, film
+
+    source = AssemblySource(builtin="sm465")
+    se3 = Problem(source, replace(sm465, moving=replace(sm465.moving, axis=None)))
+    plan = Plan(source, "R3xS2", 0, _path(WAYPOINTS), _path(WAYPOINTS))
+    with pytest.raises(InputError, match="planned in the R3xS2 space, but mainshaft moves in SE3"):
+        film(se3, plan, FolderSink(tmp_path), SMALL)
     assert list(tmp_path.iterdir()) == []
 
 
@@ -392,7 +431,7 @@ def test_settings_messages_state_the_true_range(name: str, value: int, message: 
 def test_an_mp4_is_written_whatever_its_name_ends_in(model: mujoco.MjModel, sm465: Assembly,
                                                     sm465_space: MotionSpace, tmp_path: Path) -> None:
     tiny = RenderSettings(width=64, height=48, fps=5, speed=2000.0, hold_seconds=0.0)
-    result = render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "video", tiny,
+    result = _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "video", tiny,
                           model=model)  # FFMPEG refused it before
     frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG", extension=".mp4")))
     assert frames.shape == (result.frames, 48, 64, 3)
@@ -404,11 +443,9 @@ def test_an_mp4_is_written_whatever_its_name_ends_in(model: mujoco.MjModel, sm46
 TINY = RenderSettings(width=96, height=64, fps=10, speed=150.0, hold_seconds=0.3)
 
 
-def _se3_path(assembly: Assembly, space: MotionSpace) -> PathFile:
+def _se3_path(assembly: Assembly, space: MotionSpace) -> np.ndarray:
     """start -> goal of ``assembly`` in two waypoints: 60 mm along y and a quarter turn."""
-    poses = space.to_poses(np.stack([space.from_placement(assembly.start), space.from_placement(assembly.goal)]))
-    return PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses,
-                    space=space.name, assembly=AssemblySource(problem=Path("slot.toml")))
+    return np.stack([space.from_placement(assembly.start), space.from_placement(assembly.goal)])
 
 
 def test_an_se3_part_of_another_assembly_renders(slot: Assembly, tmp_path: Path) -> None:
@@ -416,7 +453,7 @@ def test_an_se3_part_of_another_assembly_renders(slot: Assembly, tmp_path: Path)
     assert space.name == "SE3"
     model = build_model(slot)
     path = _se3_path(slot, space)
-    result = render_video(path, slot, space, tmp_path / "slot.mp4", TINY, model=model)
+    result = _render(path, slot, space, tmp_path / "slot.mp4", TINY, model=model)
     frames = np.stack(list(iio.imiter(result.mp4, plugin="FFMPEG"))).astype(np.float64)
     body = MovingBody.of(model, slot.moving.name)
     assert frames.shape == (result.frames, 64, 96, 3)
@@ -436,8 +473,8 @@ def test_an_se3_part_of_another_assembly_renders(slot: Assembly, tmp_path: Path)
     assert np.abs(frames[0] - frames[-1]).mean() > 2.0
     assert iio.imread(result.still).std() > 10
     # The last frame shows the part at the goal: the SE(3) orientation as it is, no transport.
-    states = constant_speed_states(space, space.from_poses(path.smoothed), TINY.step_mm, body.reach)
-    assert np.allclose(display_qpos(space, states)[-1], body.qpos(space, space.from_poses(path.smoothed[-1:]))[0])
+    states = constant_speed_states(space, path, TINY.step_mm, body.reach)
+    assert np.allclose(display_qpos(space, states)[-1], body.qpos(space, path[-1:])[0])
 
 
 def test_without_a_camera_name_the_first_camera_or_a_free_one_films(slot: Assembly, tmp_path: Path) -> None:
@@ -445,7 +482,7 @@ def test_without_a_camera_name_the_first_camera_or_a_free_one_films(slot: Assemb
     space = space_for(bare)
     model = build_model(bare)  # the scene adds a camera of its own for an assembly without one
     assert resolve_camera(model, None) == 0 and model.ncam >= 1
-    result = render_video(_se3_path(bare, space), bare, space, tmp_path / "free.mp4", TINY, model=model)
+    result = _render(_se3_path(bare, space), bare, space, tmp_path / "free.mp4", TINY, model=model)
     assert iio.imread(result.still).std() > 10
     # A model without any camera is filmed by a free camera that frames the whole model.
     plain = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom size="0.1"/></worldbody></mujoco>')
@@ -555,7 +592,7 @@ def test_video_settings_are_validated() -> None:
 def test_the_fixed_camera_framing_and_no_closeup_still_render(model: mujoco.MjModel, sm465: Assembly,
                                                               sm465_space: MotionSpace, tmp_path: Path) -> None:
     plain = dataclasses.replace(SMALL, framing="camera", closeup_seconds=0.0, overlay=False, multisamples=0)
-    result = render_video(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "plain.mp4", plain, model=model)
+    result = _render(_path(WAYPOINTS), sm465, sm465_space, tmp_path / "plain.mp4", plain, model=model)
     assert result.closeup is None and result.closeup_index is None
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plain.mp4", "plain_still.png"]
     assert model.vis.global_.offwidth == 1920  # the model handed in is not changed

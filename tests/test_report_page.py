@@ -25,9 +25,11 @@ import numpy as np
 import pytest
 
 from treemission.errors import InputError
-from treemission.io.pathfile import PathFile
+from treemission.model.source import AssemblySource
+from treemission.planning.plan import Plan, PlanStats
+from treemission.sim.replay import Penetration, ReplaySettings, VerificationReport
 from treemission.spaces import R3S2Space, SpaceSettings
-from treemission.viz.report import PAGE_FILE, Page, page_html, run_page, write_page
+from treemission.viz.report import PAGE_FILE, Page, page_html, run_page
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 H = math.pi / 2
@@ -35,9 +37,26 @@ POSES = np.array([(80.0, 0.0, 250.0, H, 0.0), (40.0, 10.0, 332.5, 1.2, 0.1), (0.
 SPACE = R3S2Space(SpaceSettings((-500.0,) * 3, (500.0,) * 3, 20.0, 0.15, 166.0), reach=170.0)
 
 
-def _path() -> PathFile:
-    return PathFile(seed=7, start=tuple(POSES[0]), goal=tuple(POSES[-1]), raw=POSES.copy(), smoothed=POSES.copy(),
-                    stats={"iterations": 12, "plan_seconds": 0.1, "smooth_seconds": 0.05})
+def _path() -> Plan:
+    states = SPACE.from_poses(POSES)
+    return Plan(source=AssemblySource(builtin="sm465"), space="R3xS2", seed=7, raw=states, smoothed=states.copy(),
+                stats=PlanStats(iterations=12, plan_seconds=0.1, smooth_seconds=0.05))
+
+
+def _penetrating_report() -> VerificationReport:
+    """A replay of 100 frames: 3 penetrating contacts, -0.5 mm at frame 40 between peg and
+    block, 10 frames beyond the search cutoff."""
+    clearance = np.full(100, 3.0)
+    clearance[40] = -0.5
+    nearest = np.zeros(100, dtype=np.int64)
+    nearest[90:] = -1
+    clearance[90:] = 25.0
+    hit = Penetration(40, 0.5, "peg_00", "block_00", (0.0, 0.0, 0.0, 0.0, 0.0))
+    return VerificationReport(frames=100, penetrating_contacts=3, penetrating_frames=1, first=hit, deepest=hit,
+                              min_clearance=-0.5, min_clearance_frame=40, min_clearance_geoms=("peg_00", "block_00"),
+                              settings=ReplaySettings(), elapsed=0.2, clearance_profile=clearance,
+                              travel=np.linspace(0, 100, 100), turn=np.zeros(100), nearest=nearest,
+                              nearest_pairs=(("peg_00", "block_00"),), nearest_parts=(("peg", "block"),))
 
 
 class _Links(HTMLParser):
@@ -56,13 +75,11 @@ class _Links(HTMLParser):
 # --- the page on its own (no browser) ----------------------------------------------------------------
 
 
-def test_the_page_links_only_relative_files_of_its_folder_and_escapes_text(tmp_path: Path) -> None:
-    (tmp_path / "a b.png").write_bytes(b"x")
-    (tmp_path / "path.json").write_text("{}")
+def test_the_page_links_only_relative_files_of_its_folder_and_escapes_text() -> None:
     page = Page(title="<part> removal", verdict="verified & fine", verdict_class="ok",
-                numbers=(("min clearance", "1.86 mm <tight>"),), figures=((tmp_path / "a b.png", "fig <1>"),),
-                links=(("path.json", tmp_path / "path.json"),))
-    text = page_html(page, tmp_path)
+                numbers=(("min clearance", "1.86 mm <tight>"),), figures=(("a b.png", "fig <1>"),),
+                links=(("path.json", "path.json"),))
+    text = page_html(page)
     links = _Links()
     links.feed(text)
     assert sorted(links.urls) == ["a%20b.png", "path.json"]
@@ -70,32 +87,26 @@ def test_the_page_links_only_relative_files_of_its_folder_and_escapes_text(tmp_p
     assert "&lt;part&gt; removal" in text and "verified &amp; fine" in text and "<tight>" not in text
 
 
-def test_a_file_outside_the_folder_is_refused(tmp_path: Path) -> None:
-    page = Page(title="t", verdict="v", figures=((tmp_path.parent / "elsewhere.png", "x"),))
+@pytest.mark.parametrize("name", ["../elsewhere.png", "/tmp/elsewhere.png", "a/../../b.png"])
+def test_a_file_outside_the_folder_is_refused(name: str) -> None:
+    page = Page(title="t", verdict="v", figures=((name, "x"),))
     with pytest.raises(InputError, match="own folder"):
-        page_html(page, tmp_path)
+        page_html(page)
 
 
-def test_run_page_states_translation_rotation_and_the_metric_by_name(tmp_path: Path) -> None:
-    doc = {"ok": False, "verdict": "penetration", "penetrating_contacts": 3, "frames": 100,
-           "min_clearance_mm": -0.5, "min_clearance_frame": 40, "min_clearance_parts": ["peg", "block"],
-           "resolution_mm": 0.5, "clearance_cutoff_mm": 25.0, "capped_frames": 10, "collision_pieces_exact": True,
-           "elapsed_s": 0.2}
-    page = run_page(tmp_path, _path(), SPACE, "MuJoCo found penetration", verification=doc, part="peg")
+def test_run_page_states_translation_rotation_and_the_metric_by_name() -> None:
+    report = _penetrating_report()
+    page = run_page(_path(), SPACE, "MuJoCo found penetration", verification=report, part="peg")
     numbers = dict(page.numbers)
     assert page.verdict_class == "bad" and page.title.startswith("peg removal")
     assert "translation" in numbers["smoothed path"] and "rotation" in numbers["smoothed path"]
     assert "not a distance" in numbers["planner's metric (raw -> smoothed)"]
     assert numbers["minimum clearance"].startswith("-0.50 mm between peg and block at frame 40")
-    assert "0.5 mm" in numbers["verification resolution"]
-    skipped = run_page(tmp_path, _path(), SPACE, "MuJoCo check skipped")
+    assert "0.5 mm" in numbers["verification resolution"] and "(10 frames beyond it)" in numbers[
+        "verification resolution"]
+    assert numbers["verdict"] == "penetration: 3 penetrating contacts in 100 frames"
+    skipped = run_page(_path(), SPACE, "MuJoCo check skipped")
     assert skipped.verdict_class == "unknown" and dict(skipped.numbers)["MuJoCo verification"] == "skipped"
-
-
-def test_the_page_is_written_atomically_as_index_html(tmp_path: Path) -> None:
-    target = write_page(Page(title="t", verdict="v"), tmp_path)
-    assert target == tmp_path / PAGE_FILE and target.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
-    assert sorted(p.name for p in tmp_path.iterdir()) == [PAGE_FILE]
 
 
 # --- a real run's page in a real browser -------------------------------------------------------------

@@ -10,19 +10,21 @@ import copy
 import json
 import math
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
-from treemission.assemblies.source import AssemblySource
 from treemission.collision import AssemblyChecker
 from treemission.errors import InputError, ModelError
 from treemission.geometry.rotations import from_matrix
-from treemission.io.pathfile import PathFile
+from treemission.io.verification import write_verification
 from treemission.limits import count_text
 from treemission.model.assembly import Assembly
+from treemission.model.source import AssemblySource
+from treemission.planning.plan import Plan
 from treemission.sim.replay import (
     MovingBody,
     ReplaySettings,
@@ -32,9 +34,9 @@ from treemission.sim.replay import (
     replay_frames,
     verify_path,
     verify_states,
-    write_report,
 )
-from treemission.spaces import MotionSpace, densify, frame_count, space_for
+from treemission.spaces import MotionSpace, R3S2Space, densify, frame_count, space_for
+from treemission.workflow import Problem, check_plan
 
 ROOT = Path(__file__).parents[1]
 COMMITTED_SCENE = ROOT / "models" / "sm465" / "scene.xml"
@@ -51,9 +53,14 @@ ABOVE_MAIN_HOLE = {"case_end_px_main_02", "case_end_px_main_03", "case_end_px_ma
 sides of the 16-gon (normals 67.5, 90 and 112.5 deg) and the box above the ring's square."""
 
 
-def _path(poses: np.ndarray) -> PathFile:
-    return PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses,
-                    space="R3xS2", assembly=AssemblySource(builtin="sm465"))
+def _path(poses: np.ndarray) -> np.ndarray:
+    """The waypoint states of (x, y, z, theta, phi) poses."""
+    return R3S2Space.from_poses(poses)
+
+
+def _plan(poses: np.ndarray) -> Plan:
+    states = _path(poses)
+    return Plan(source=AssemblySource(builtin="sm465"), space="R3xS2", seed=0, raw=states, smoothed=states)
 
 
 @pytest.fixture(scope="module")
@@ -234,8 +241,9 @@ def test_any_space_gives_the_same_replay(model: mujoco.MjModel, sm465: Assembly,
     assert (a.penetrating_contacts, a.penetrating_frames) == (b.penetrating_contacts, b.penetrating_frames)
     np.testing.assert_allclose(a.clearance_profile, b.clearance_profile, atol=1e-9)
     assert b.space == "SE3" and b.first is not None and len(b.first.pose) == 7
-    with pytest.raises(InputError, match="planned in the R3xS2 space, but it is verified in SE3"):
-        verify_path(_path(WIGGLE), se3, model)
+    with pytest.raises(InputError, match="planned in the R3xS2 space, but"):
+        check_plan(Problem(AssemblySource(builtin="sm465"), replace(sm465, moving=replace(sm465.moving, axis=None))),
+                   _plan(WIGGLE))
 
 
 def test_replay_is_kinematic_only(model: mujoco.MjModel, sm465_space: MotionSpace) -> None:
@@ -254,7 +262,7 @@ def test_report_json_and_progress(model: mujoco.MjModel, sm465_space: MotionSpac
                          progress=lambda i, n: calls.append((i, n)))
     assert calls[-1] == (report.frames, report.frames)
     assert [i for i, _ in calls] == sorted({i for i, _ in calls})
-    target = write_report(report, tmp_path / "out" / "verification.json")
+    target = write_verification(report, tmp_path / "out" / "verification.json")
     doc = json.loads(target.read_text())
     assert doc["format"] == "treemission.verification/2" and doc["ok"] is False and doc["verdict"] == "penetration"
     assert doc["space"] == "R3xS2" and doc["pose_layout"] == ["x", "y", "z", "theta", "phi"]
@@ -289,7 +297,7 @@ def test_capped_clearances_are_marked_and_the_cutoff_stated(model: mujoco.MjMode
     assert report.ok and bool(np.all(report.clearance_capped)) and report.min_clearance == 5.0
     assert report.min_clearance_geoms is None
     assert "min clearance over 5 mm (the search cutoff)" in report.summary_line()
-    doc = json.loads(write_report(report, tmp_path / "v.json").read_text())
+    doc = json.loads(write_verification(report, tmp_path / "v.json").read_text())
     assert doc["clearance_cutoff_mm"] == 5.0 and doc["min_clearance_capped"] is True
     assert doc["capped_frames"] == report.frames and all(doc["per_frame"]["clearance_capped"])
     assert set(doc["per_frame"]["nearest_pair"]) == {None} and doc["nearest_pairs"] == []
@@ -317,7 +325,7 @@ def test_clearance_within_the_decomposition_error_is_inconclusive(model: mujoco.
     message = close.failure_message()
     assert "min clearance 2 mm" in message and "decomposition error 2.5 mm" in message
     assert "mainshaft_gear_2nd / countershaft_counter_3rd" in message
-    doc = json.loads(write_report(close, tmp_path / "v.json").read_text())
+    doc = json.loads(write_verification(close, tmp_path / "v.json").read_text())
     assert doc["ok"] is False and doc["verdict"] == "inconclusive" and doc["decomposition_error_mm"] == 2.5
     assert doc["clearance_within_decomposition_error"] is True and doc["collision_pieces_exact"] is False
     # An error below the clearance: verified, and the summary says how faithful the pieces are.
@@ -373,13 +381,14 @@ def test_the_report_names_the_path_file_it_verified(model: mujoco.MjModel, sm465
     from treemission.files import sha256_file
     from treemission.io.pathfile import load_path, save_path
 
-    source = save_path(_path(ABOVE), tmp_path / "paths" / "above.json")
+    source = save_path(_plan(ABOVE), tmp_path / "paths" / "above.json").file
+    assert source is not None
     loaded = load_path(source)
-    report = verify_path(loaded, sm465_space, model)
-    doc = json.loads(write_report(report, tmp_path / "verification.json", loaded).read_text())
+    report = verify_path(loaded.plan.smoothed, sm465_space, model)
+    doc = json.loads(write_verification(report, tmp_path / "verification.json", loaded).read_text())
     assert doc["path"] == {"file": "paths/above.json", "sha256": sha256_file(source), "seed": 0,
                            "assembly": {"builtin": "sm465", "settings": {}}}
-    assert "path" not in json.loads(write_report(report, tmp_path / "bare.json").read_text())
+    assert "path" not in json.loads(write_verification(report, tmp_path / "bare.json").read_text())
 
 
 def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjModel,
@@ -388,7 +397,7 @@ def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjMode
     motion between its frames free: not 'verified'."""
     from treemission.io.pathfile import load_path
 
-    path = load_path(ROOT / "renders" / "sample_path.json")
+    path = load_path(ROOT / "renders" / "sample_path.json").plan.smoothed
     coarse = verify_path(path, sm465_space, model, ReplaySettings(resolution=400.0))
     assert coarse.penetrating_contacts == 0
     assert not coarse.ok and coarse.gap_frame is not None and coarse.verdict == "inconclusive"
@@ -400,8 +409,10 @@ def test_frames_too_far_apart_make_the_verdict_inconclusive(model: mujoco.MjMode
 
 def test_verification_names_no_part_of_any_assembly() -> None:
     """treemission.sim.replay works on whatever model it is handed: no part names in it."""
-    package = ROOT / "src" / "treemission" / "verify"
-    for source in sorted(package.glob("*.py")):
+    package = ROOT / "src" / "treemission" / "sim" / "replay"
+    sources = sorted(package.glob("*.py"))
+    assert len(sources) >= 3
+    for source in sources:
         text = source.read_text()
         for word in ("mainshaft", "countershaft", "shaft", r"\bcase\b"):
             assert not re.search(word, text, flags=re.IGNORECASE), f"{source.name} names {word}"

@@ -29,18 +29,32 @@ class InputError(TreemissionError):
     exit_code = 2
 
 
+class WorkBudgetError(InputError):
+    """A command would take more work than its budget allows (``budget``: ``"replay"``
+    frames, ``"video"`` frames), known before the work starts."""
+
+    def __init__(self, message: str, budget: str) -> None:
+        super().__init__(message)
+        self.budget = budget
+
+
 class PoseInCollisionError(InputError):
     """A start or goal pose handed in by the user is in collision."""
 
 
 class PathFileError(TreemissionError):
-    """A path file is missing, unreadable or does not follow ``treemission.path/1``."""
+    """A path file is missing, unreadable or does not follow its format."""
 
     exit_code = 2
 
 
 class PlanningFailedError(TreemissionError):
-    """The planner used its whole budget without connecting start and goal."""
+    """The planner used its whole budget without connecting start and goal; ``stats``
+    is the work it did (a :class:`~treemission.planning.plan.PlanStats`), when known."""
+
+    def __init__(self, message: str, stats: object = None) -> None:
+        super().__init__(message)
+        self.stats = stats
 
 
 class VerificationFailedError(TreemissionError):

@@ -23,9 +23,9 @@ import json
 import os
 import tempfile
 from collections.abc import Iterable, Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from .errors import InputError
 
@@ -195,6 +195,43 @@ def write_json_atomic(doc: Any, target: Path) -> Path:
     return write_bytes_atomic(json_bytes(doc), target)
 
 
+class Sink(Protocol):
+    """Where a stage writes its files, by name (``"path.json"``, ``"clearance.png"``):
+    :meth:`open` yields a temporary path to write the file to; when the block ends
+    normally it becomes the named file (atomically) and the sink records it."""
+
+    folder: Path
+    """The folder the names are relative to (for links between the files)."""
+
+    def open(self, name: str) -> AbstractContextManager[Path]:
+        """A temporary path (with the name's extension) that becomes ``name``."""
+        ...
+
+
+class FolderSink:
+    """A :class:`Sink` into ``folder``: every file written atomically, the names kept
+    (:attr:`written`) in the order they were finished."""
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = Path(folder)
+        self.written: list[Path] = []
+
+    def open(self, name: str) -> AbstractContextManager[Path]:
+        """See :class:`Sink`."""
+        return self._open(name)
+
+    @contextmanager
+    def _open(self, name: str) -> Iterator[Path]:
+        target = self.folder / name
+        with atomic_file(target) as tmp:
+            yield tmp
+        self.written.append(target)
+        self.finished(target)
+
+    def finished(self, target: Path) -> None:
+        """Called with each file once it is in place (subclasses record it)."""
+
+
 def sha256_file(path: Path) -> str:
     """Hex SHA-256 of the bytes of ``path``."""
     digest = hashlib.sha256()
@@ -204,5 +241,5 @@ def sha256_file(path: Path) -> str:
     return digest.hexdigest()
 
 
-__all__ = ["FILE_MODE", "atomic_file", "check_file", "check_folder", "check_not_inputs", "json_bytes", "same_file",
-           "sha256_file", "shown", "write_bytes_atomic", "write_json_atomic"]
+__all__ = ["FILE_MODE", "FolderSink", "Sink", "atomic_file", "check_file", "check_folder", "check_not_inputs",
+           "json_bytes", "same_file", "sha256_file", "shown", "write_bytes_atomic", "write_json_atomic"]

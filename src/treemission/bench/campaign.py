@@ -9,8 +9,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..assemblies.source import AssemblySource
 from ..errors import InputError
+from ..model.source import AssemblySource
 from .rows import BenchJob, PlannerSpec
 
 PEERS = ("ompl",)

@@ -274,7 +274,7 @@ def run_ompl(world: World, job: BenchJob) -> BenchRow:
     finally:
         ou.setLogLevel(level)
     if smoothed is not None and job.verify:
-        verdict, clearance, seconds = world.verify(space, smoothed, job.seed)
+        verdict, clearance, seconds = world.verify(space, smoothed)
         row = replace(row, verdict=verdict, min_clearance_mm=clearance, verify_seconds=seconds)
     return row
 

@@ -10,7 +10,7 @@ import math
 from dataclasses import asdict, dataclass, fields
 from typing import Any
 
-from ..assemblies.source import AssemblySource
+from ..model.source import AssemblySource
 
 
 @dataclass(frozen=True)

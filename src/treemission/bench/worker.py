@@ -10,70 +10,42 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING, Any
+from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
-from ..assemblies.source import AssemblySource, load_assembly
 from ..collision import AssemblyChecker, CollisionSettings
 from ..errors import PlanningFailedError
-from ..model.assembly import Assembly
-from ..spaces import MotionSpace, arc_lengths, path_length, space_for
+from ..model.source import AssemblySource
+from ..planning.plan import PlanStats
+from ..spaces import MotionSpace, arc_lengths, path_length
+from ..workflow.problem import Problem, load_problem
 from .rows import BenchJob, BenchRow
 
-if TYPE_CHECKING:
-    import mujoco
 
-
-@dataclass
 class World:
-    """What runs on one assembly share, read only: the assembly, and (made when first
-    needed) its MuJoCo model and the error of its collision pieces (mm)."""
+    """What runs on one problem share, read only: the :class:`Problem` (its assembly,
+    checkers' prepared geometry, MuJoCo model and piece error, each made when first
+    needed)."""
 
-    source: AssemblySource
-    assembly: Assembly
-    _model: Any = field(default=None, repr=False)
-    _error: float | None = field(default=None, repr=False)
-    _checkers: dict[tuple[str, CollisionSettings], AssemblyChecker] = field(default_factory=dict, repr=False)
-
-    @property
-    def model(self) -> mujoco.MjModel:
-        """The scene model verification replays in."""
-        if self._model is None:
-            from ..sim.mjcf import build_model
-
-            self._model = build_model(self.assembly)
-        return self._model
-
-    @property
-    def decomposition_error(self) -> float:
-        """How far MuJoCo's collision pieces may lie from the planning meshes, mm."""
-        if self._error is None:
-            from ..geometry.pieces import decomposition_error
-
-            self._error = decomposition_error(self.assembly)
-        return self._error
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+        self.source = problem.source
+        self.assembly = problem.assembly
 
     def checker(self, space: MotionSpace, settings: CollisionSettings) -> AssemblyChecker:
-        """A checker of this assembly in ``space`` with fresh counters; its geometry (FCL
-        models, pre-check pieces, containment grids) is prepared once per space and
-        settings and shared (see :meth:`AssemblyChecker.fresh`)."""
-        key = (space.name, settings)
-        if key not in self._checkers:
-            self._checkers[key] = AssemblyChecker(self.assembly, space, settings)
-        return self._checkers[key].fresh()
+        """A checker of this problem in ``space`` with fresh counters; its geometry is
+        prepared once per space and settings and shared (:meth:`AssemblyChecker.fresh`)."""
+        return self.problem.checker(settings, space)
 
-    def verify(self, space: MotionSpace, states: np.ndarray, seed: int) -> tuple[str, float, float]:
-        """Replay states (k, dim) of ``space`` in MuJoCo: (verdict, min clearance mm, s)."""
-        from ..io.pathfile import PathFile
+    def verify(self, space: MotionSpace, states: np.ndarray) -> tuple[str, float, float]:
+        """Replay waypoints (k, dim) of ``space`` in MuJoCo: (verdict, min clearance mm, s)."""
         from ..sim.replay import verify_path
 
         t0 = time.perf_counter()
-        poses = space.to_poses(states)
-        path = PathFile(seed=seed, start=tuple(float(v) for v in poses[0]), goal=tuple(float(v) for v in poses[-1]),
-                        raw=poses, smoothed=poses, space=space.name, assembly=self.source)
-        report = verify_path(path, space, self.model, decomposition_error_mm=self.decomposition_error)
+        report = verify_path(states, space, self.problem.model,
+                             decomposition_error_mm=self.problem.decomposition_error)
         return report.verdict, float(report.min_clearance), time.perf_counter() - t0
 
 
@@ -94,7 +66,7 @@ class BenchWorker:
     def world(self, source: AssemblySource) -> World:
         """The world of ``source``, loaded on first use."""
         if source not in self._worlds:
-            self._worlds[source] = World(source, load_assembly(source))
+            self._worlds[source] = World(load_problem(source))
         return self._worlds[source]
 
     def run(self, job: BenchJob) -> BenchRow:
@@ -114,35 +86,31 @@ class BenchWorker:
 
 
 def _run_treemission(world: World, job: BenchJob) -> BenchRow:
-    from ..planning import PlannerSettings
-    from ..workflow.plan import PlanSettings, plan_removal
+    from ..planning import Budget
+    from ..workflow import PlanSettings, plan
 
-    assembly = world.assembly
-    res = job.resolution
-    iterations = 10**12 if job.iterations is None else job.iterations
-    settings = PlanSettings(planner=PlannerSettings(max_iterations=iterations, max_seconds=job.budget),
-                            collision=CollisionSettings(resolution=res, fine_margin=min(1.0, res / 2)))
-    space = space_for(assembly)
-    checker = world.checker(space, settings.collision)
+    problem = world.problem
+    settings = PlanSettings(budget=Budget(iterations=job.iterations, seconds=job.budget),
+                            collision=problem.collision_settings(job.resolution))
     label = job.planner.label
     t0 = time.perf_counter()
     try:
-        outcome = plan_removal(assembly, space, job.seed, world.source, settings, checker=checker)
-    except PlanningFailedError:
-        c = checker.counters
+        planned = plan(problem, job.seed, settings)
+    except PlanningFailedError as exc:
         spent = time.perf_counter() - t0
-        return BenchRow(label, job.seed, False, spent, pose_checks=c.poses, motion_checks=c.segments,
-                        fcl_queries=c.fcl, error="budget" if spent >= job.budget else "iterations")
-    s = outcome.path.stats
-    smoothed = space.from_poses(outcome.path.smoothed)
+        done = exc.stats if isinstance(exc.stats, PlanStats) else PlanStats()
+        return BenchRow(label, job.seed, False, spent, pose_checks=done.plan_collision_checks,
+                        motion_checks=done.plan_motion_checks, fcl_queries=done.plan_fcl_queries,
+                        error="budget" if spent >= job.budget else "iterations")
+    s = planned.stats
     row = BenchRow(
-        label, job.seed, True, s["plan_seconds"], s["smooth_seconds"],
-        pose_checks=s["plan_collision_checks"], motion_checks=s["plan_motion_checks"],
-        fcl_queries=s["plan_fcl_queries"], start_tree_nodes=s["start_tree_nodes"],
-        goal_tree_nodes=s["goal_tree_nodes"],
-        **path_figures(space, space.from_poses(outcome.path.raw), smoothed))
+        label, job.seed, True, s.plan_seconds, s.smooth_seconds,
+        pose_checks=s.plan_collision_checks, motion_checks=s.plan_motion_checks,
+        fcl_queries=s.plan_fcl_queries, start_tree_nodes=int(s.extra.get("start_tree_nodes", 0)),
+        goal_tree_nodes=int(s.extra.get("goal_tree_nodes", 0)),
+        **path_figures(problem.space, planned.raw, planned.smoothed))
     if job.verify:
-        verdict, clearance, seconds = world.verify(space, smoothed, job.seed)
+        verdict, clearance, seconds = world.verify(problem.space, planned.smoothed)
         row = replace(row, verdict=verdict, min_clearance_mm=clearance, verify_seconds=seconds)
     return row
 

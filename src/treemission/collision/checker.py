@@ -69,6 +69,11 @@ class CollisionSettings:
         if self.min_samples < 1:
             raise InputError(f"min_samples must be at least 1, got {self.min_samples}")
 
+    @classmethod
+    def for_resolution(cls, resolution: float) -> CollisionSettings:
+        """The settings at ``resolution`` (mm): the fine margin min(1 mm, half of it)."""
+        return cls(resolution=resolution, fine_margin=min(1.0, resolution / 2.0))
+
 
 def max_resolution(part: MovingPart) -> float:
     """The largest collision resolution (mm) the checker accepts for this part: half its

@@ -24,17 +24,19 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..assemblies.source import AssemblySource
 from ..errors import InputError, PathFileError
-from ..files import shown, write_json_atomic
+from ..files import json_bytes, shown, write_bytes_atomic
 from ..geometry.sphere import Array
 from ..limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM
+from ..model.source import AssemblySource
+from ..planning.plan import Plan, PlanStats
+from ..spaces import SPACES
 
 FORMAT = "treemission.path/2"
 FORMAT_V1 = "treemission.path/1"
@@ -59,47 +61,72 @@ SM465 = AssemblySource(builtin="sm465")
 
 @dataclass(frozen=True)
 class PathFile:
-    """Contents of a path file: ``raw`` and ``smoothed`` are (k, n) pose arrays in the
-    layout of ``space``; ``start`` and ``goal`` are poses (n,)."""
+    """A plan as a path file holds it: the :class:`~treemission.planning.plan.Plan`, and
+    for a file read from (or written to) disk its name and the SHA-256 of its bytes."""
 
-    seed: int
-    start: tuple[float, ...]
-    goal: tuple[float, ...]
-    raw: Array
-    smoothed: Array
-    stats: dict[str, Any] = field(default_factory=dict)
-    space: str = "R3xS2"
-    assembly: AssemblySource = SM465
-    source: Path | None = field(default=None, compare=False)
-    """The file this was read from (None when made in memory)."""
-    sha256: str | None = field(default=None, compare=False, repr=False)
-    """Hex SHA-256 of the bytes it was read from (None when made in memory)."""
-
-    @property
-    def pose_layout(self) -> tuple[str, ...]:
-        """Names of a pose's numbers."""
-        return LAYOUTS[self.space]
-
-    def to_json(self) -> dict[str, Any]:
-        """The JSON document as a dict."""
-        return {
-            "format": FORMAT,
-            "units": dict(UNITS),
-            "space": self.space,
-            "pose_layout": list(self.pose_layout),
-            "assembly": self.assembly.to_json(),
-            "seed": int(self.seed),
-            "start": [float(v) for v in self.start],
-            "goal": [float(v) for v in self.goal],
-            "raw": np.asarray(self.raw, dtype=float).tolist(),
-            "smoothed": np.asarray(self.smoothed, dtype=float).tolist(),
-            "stats": self.stats,
-        }
+    plan: Plan
+    file: Path | None = None
+    sha256: str | None = field(default=None, repr=False)
 
 
-def save_path(path: PathFile, target: Path) -> Path:
-    """Write ``path`` to ``target`` (atomically)."""
-    return write_json_atomic(path.to_json(), target)
+def stats_document(plan: Plan) -> dict[str, Any]:
+    """The ``stats`` object of a path file: every figure of the plan, its waypoint counts
+    and its settings (a figure not measured, such as the time of a plan made in code, is
+    null)."""
+    s = plan.stats
+    doc: dict[str, Any] = {"planner": s.planner, "iterations": s.iterations, **dict(s.extra),
+                           "plan_collision_checks": s.plan_collision_checks, "plan_fcl_queries": s.plan_fcl_queries,
+                           "plan_motion_checks": s.plan_motion_checks,
+                           "smooth_collision_checks": s.smooth_collision_checks,
+                           "smooth_fcl_queries": s.smooth_fcl_queries, "plan_seconds": s.plan_seconds,
+                           "smooth_seconds": s.smooth_seconds, "shortcuts": s.shortcuts,
+                           "raw_waypoints": len(plan.raw), "smoothed_waypoints": len(plan.smoothed),
+                           "raw_length_mm": s.raw_length_mm, "smoothed_length_mm": s.smoothed_length_mm,
+                           "settings": dict(plan.settings)}
+    return {key: None if isinstance(value, float) and not math.isfinite(value) else value for key, value in doc.items()}
+
+
+def _stats(doc: dict[str, Any]) -> tuple[PlanStats, dict[str, Any]]:
+    """A path file's ``stats`` object as typed stats and the recorded settings; missing
+    figures keep their defaults (files of older versions carry fewer)."""
+    names = {f.name: f.type for f in fields(PlanStats) if f.name != "extra"}
+    values: dict[str, Any] = {}
+    extra: dict[str, float] = {}
+    for key, value in doc.items():
+        if key == "planner" and isinstance(value, str):
+            values[key] = value
+        elif key in names and _number(value):
+            values[key] = int(value) if names[key] in ("int", int) else float(value)
+        elif key not in ("settings", "raw_waypoints", "smoothed_waypoints") and _number(value):
+            extra[key] = float(value)
+    settings = doc.get("settings")
+    return PlanStats(**values, extra=extra), dict(settings) if isinstance(settings, dict) else {}
+
+
+def plan_document(plan: Plan) -> dict[str, Any]:
+    """The JSON document of ``plan`` as a path file (see the module docstring)."""
+    space = SPACES[plan.space]
+    raw, smoothed = space.to_poses(plan.raw), space.to_poses(plan.smoothed)
+    return {
+        "format": FORMAT,
+        "units": dict(UNITS),
+        "space": plan.space,
+        "pose_layout": list(LAYOUTS[plan.space]),
+        "assembly": plan.source.to_json(),
+        "seed": int(plan.seed),
+        "start": [float(v) for v in smoothed[0]],
+        "goal": [float(v) for v in smoothed[-1]],
+        "raw": np.asarray(raw, dtype=float).tolist(),
+        "smoothed": np.asarray(smoothed, dtype=float).tolist(),
+        "stats": stats_document(plan),
+    }
+
+
+def save_path(plan: Plan, target: Path) -> PathFile:
+    """Write ``plan`` to ``target`` (atomically); the path file as written."""
+    data = json_bytes(plan_document(plan))
+    target = write_bytes_atomic(data, target)
+    return PathFile(plan, target, hashlib.sha256(data).hexdigest())
 
 
 def _number(value: object) -> bool:
@@ -177,11 +204,11 @@ def _same_pose(a: Array, b: Array) -> bool:
             and float(np.linalg.norm(ra - rb)) <= ENDPOINT_TOLERANCE)
 
 
-def _check_endpoints(path: PathFile, source: Path) -> None:
+def _check_endpoints(path: dict[str, Array], source: Path) -> None:
     """Refuse a file whose ``start``/``goal`` are not the first/last waypoints of ``raw``
     and ``smoothed``: such a file describes two different motions."""
-    start, goal = np.asarray(path.start), np.asarray(path.goal)
-    for key, poses in (("smoothed", path.smoothed), ("raw", path.raw)):
+    start, goal = path["start"][0], path["goal"][0]
+    for key, poses in (("smoothed", path["smoothed"]), ("raw", path["raw"])):
         for end, index, pose in (("start", 0, start), ("goal", -1, goal)):
             if not _same_pose(pose, poses[index]):
                 waypoint = ", ".join(f"{v:g}" for v in poses[index])
@@ -256,21 +283,14 @@ def load_path(source: Path) -> PathFile:
     stats = doc.get("stats", {})
     if not isinstance(stats, dict):
         raise PathFileError(f"{shown(source)}: 'stats' must be an object")
-    path = PathFile(
-        seed=seed,
-        start=tuple(float(v) for v in _poses(doc, "start", source, layout)[0]),
-        goal=tuple(float(v) for v in _poses(doc, "goal", source, layout)[0]),
-        raw=_poses(doc, "raw", source, layout),
-        smoothed=_poses(doc, "smoothed", source, layout),
-        stats=stats,
-        space=space,
-        assembly=assembly,
-        source=source,
-        sha256=hashlib.sha256(data).hexdigest(),
-    )
-    _check_endpoints(path, source)
-    return path
+    poses = {key: _poses(doc, key, source, layout) for key in ("start", "goal", "raw", "smoothed")}
+    _check_endpoints(poses, source)
+    plan_stats, settings = _stats(stats)
+    codec = SPACES[space]
+    plan = Plan(source=assembly, space=space, seed=seed, raw=codec.from_poses(poses["raw"]),
+                smoothed=codec.from_poses(poses["smoothed"]), stats=plan_stats, settings=settings)
+    return PathFile(plan, source, hashlib.sha256(data).hexdigest())
 
 
 __all__ = ["FORMAT", "FORMAT_V1", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile", "load_path",
-           "save_path"]
+           "plan_document", "save_path", "stats_document"]

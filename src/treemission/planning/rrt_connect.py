@@ -7,77 +7,79 @@ iterations the roles swap. The path is assembled start to goal.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InputError
-from .protocol import Array, StateSpace, ValidityChecker
+from .protocol import (
+    Array,
+    Budget,
+    PlannerGraph,
+    ProgressFn,
+    Solution,
+    SolveStats,
+    StateSpace,
+    ValidityChecker,
+)
 from .tree import Tree
 
 
 @dataclass(frozen=True)
-class PlannerSettings:
-    """``max_iterations``: EXTEND attempts at most; ``connect_radius``: distance (in the
-    space's metric) within which CONNECT tries a direct edge; ``max_seconds``: a budget
-    of wall-clock time (s) the search gives up after, None for none. Without a time
-    budget the result depends on the seed alone. ``lazy``: see below."""
+class RRTConnectSettings:
+    """``connect_radius``: distance (in the space's metric) within which CONNECT tries a
+    direct edge; ``lazy``: see below."""
 
-    max_iterations: int = 30_000
     connect_radius: float = 30.0
-    max_seconds: float | None = None
     lazy: bool = False
     """Check the motions of tree edges only when they lie on a path that joins the trees
     (each new node's own state is checked at once); an edge found blocked takes its
     subtree with it and the search goes on. The path returned is checked edge by edge
-    either way. Off by default: on the built-in SM-465 it plans 1.3 times faster, but
-    with a 26 mm bearing it solved 2 of 6 seeds within 30 s where the eager search
-    solved 4."""
+    either way. Off by default: on the built-in SM-465 it plans faster, but in narrow
+    passages (a 26 mm bearing) it solved fewer seeds within a time budget."""
 
     def __post_init__(self) -> None:
-        if self.max_iterations < 1:
-            raise InputError(f"max_iterations must be >= 1, got {self.max_iterations}")
         if not self.connect_radius >= 0:
             raise InputError(f"connect_radius must be >= 0, got {self.connect_radius}")
-        if self.max_seconds is not None and not self.max_seconds > 0:
-            raise InputError(f"a planning time budget must be more than 0 s, got {self.max_seconds}")
 
 
-@dataclass(frozen=True)
-class PlanResult:
-    """The outcome of one search.
-
-    ``path`` is (k, dim) from start to goal, or None when the budget ran out.
-    ``start_tree`` / ``goal_tree`` are (nodes (n, dim), parents (n,)) for figures.
-    """
-
-    path: Array | None
-    iterations: int
-    start_tree: tuple[Array, np.ndarray]
-    goal_tree: tuple[Array, np.ndarray]
-    seconds: float
-
-    @property
-    def success(self) -> bool:
-        """True when start and goal were connected."""
-        return self.path is not None
+TREES = ("start tree", "goal tree")
+"""The graph components of an RRT-Connect search."""
 
 
-ProgressFn = Callable[[int, int, int], None]
-"""Called as progress(iteration, start_tree_size, goal_tree_size)."""
+def tree_graph(start_tree: Tree, goal_tree: Tree) -> PlannerGraph:
+    """Both trees as one graph: the start tree's nodes first, then the goal tree's."""
+    n = start_tree.size
+    vertices = np.vstack([start_tree.nodes, goal_tree.nodes])
+    edges = [np.column_stack([tree.parents[1:] + offset, np.arange(1, tree.size) + offset])
+             for tree, offset in ((start_tree, 0), (goal_tree, n))]
+    component = np.concatenate([np.zeros(n, dtype=np.int64), np.ones(goal_tree.size, dtype=np.int64)])
+    return PlannerGraph(vertices, np.vstack(edges).astype(np.int64), component, TREES)
 
 
 class RRTConnect:
-    """RRT-Connect over any :class:`StateSpace` and :class:`ValidityChecker`."""
+    """RRT-Connect (:class:`~treemission.planning.protocol.Planner`) over any state space
+    and validity check."""
 
-    def __init__(self, space: StateSpace, checker: ValidityChecker,
-                 settings: PlannerSettings | None = None) -> None:
+    def __init__(self, settings: RRTConnectSettings | None = None) -> None:
+        self.settings = settings or RRTConnectSettings()
+
+    def solve(self, space: StateSpace, checker: ValidityChecker, start: Array, goal: Array,
+              rng: np.random.Generator, budget: Budget, progress: ProgressFn | None = None) -> Solution:
+        """Search for a free path from ``start`` to ``goal`` (both must be valid)."""
+        return _Search(space, checker, self.settings).plan(start, goal, rng, budget, progress)
+
+
+class _Search:
+    """One RRT-Connect query over ``space`` and ``checker``."""
+
+    def __init__(self, space: StateSpace, checker: ValidityChecker, settings: RRTConnectSettings) -> None:
         self.space = space
         self.checker = checker
-        self.settings = settings or PlannerSettings()
+        self.settings = settings
 
     def _extend_from(self, tree: Tree, i: int, target: Array) -> int:
         """One step from node ``i`` of ``tree`` towards ``target``: the new node's index,
@@ -132,15 +134,16 @@ class RRTConnect:
             return False
         return self.checker.is_motion_valid(active.nodes[new], other.nodes[joint])
 
-    def plan(self, start: Array, goal: Array, rng: np.random.Generator,
-             progress: ProgressFn | None = None, progress_every: int = 250) -> PlanResult:
-        """Search for a free path from ``start`` to ``goal`` (both must be valid)."""
+    def plan(self, start: Array, goal: Array, rng: np.random.Generator, budget: Budget,
+             progress: ProgressFn | None = None, progress_every: int = 250) -> Solution:
+        """Search for a free path from ``start`` to ``goal`` within ``budget``."""
         t0 = time.perf_counter()
         start_tree, goal_tree = Tree(np.asarray(start)), Tree(np.asarray(goal))
         path = None
         k = 0
-        deadline = math.inf if self.settings.max_seconds is None else t0 + self.settings.max_seconds
-        for k in range(1, self.settings.max_iterations + 1):
+        deadline = math.inf if budget.seconds is None else t0 + budget.seconds
+        iterations = itertools.count(1) if budget.iterations is None else range(1, budget.iterations + 1)
+        for k in iterations:
             if k % 16 == 0 and time.perf_counter() > deadline:
                 break
             active, other = (start_tree, goal_tree) if k % 2 == 0 else (goal_tree, start_tree)
@@ -153,16 +156,12 @@ class RRTConnect:
                     path = self._assemble(active, new, other, joint, start_tree)
                     break
             if progress is not None and k % progress_every == 0:
-                progress(k, start_tree.size, goal_tree.size)
+                progress(k, start_tree.size + goal_tree.size)
         if progress is not None:
-            progress(k, start_tree.size, goal_tree.size)
-        return PlanResult(
-            path=path,
-            iterations=k,
-            start_tree=(start_tree.nodes.copy(), start_tree.parents.copy()),
-            goal_tree=(goal_tree.nodes.copy(), goal_tree.parents.copy()),
-            seconds=time.perf_counter() - t0,
-        )
+            progress(k, start_tree.size + goal_tree.size)
+        stats = SolveStats(iterations=k, seconds=time.perf_counter() - t0,
+                           extra={"start_tree_nodes": start_tree.size, "goal_tree_nodes": goal_tree.size})
+        return Solution(path=path, graph=tree_graph(start_tree, goal_tree), stats=stats)
 
     @staticmethod
     def _assemble(active: Tree, new: int, other: Tree, joint: int, start_tree: Tree) -> Array:

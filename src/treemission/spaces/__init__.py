@@ -17,7 +17,7 @@ from .base import (
 from .r3s2 import R3S2Space
 from .se3 import SE3Space
 
-SPACES = {"R3xS2": R3S2Space, "SE3": SE3Space}
+SPACES: dict[str, type[R3S2Space] | type[SE3Space]] = {"R3xS2": R3S2Space, "SE3": SE3Space}
 """The spaces by the name a path file stores."""
 
 

@@ -121,11 +121,13 @@ class R3S2Space(BoxSampledSpace):
         axes = states[:, 3:6] / np.linalg.norm(states[:, 3:6], axis=1, keepdims=True)
         return transported_rotations(axes)
 
-    def to_poses(self, states: Array) -> Array:
+    @staticmethod
+    def to_poses(states: Array) -> Array:
         """(x, y, z, theta, phi) poses (n, 5)."""
         return to_pose(states)
 
-    def from_poses(self, poses: Array) -> Array:
+    @staticmethod
+    def from_poses(poses: Array) -> Array:
         """States (n, 6) of (x, y, z, theta, phi) poses (n, 5)."""
         return to_axis_form(np.asarray(poses, dtype=np.float64))
 

@@ -100,11 +100,13 @@ class SE3Space(BoxSampledSpace):
         """The states' own rotations (n, 3, 3): an SE(3) state fixes the orientation."""
         return self.rotations(states)
 
-    def to_poses(self, states: Array) -> Array:
+    @staticmethod
+    def to_poses(states: Array) -> Array:
         """(x, y, z, qw, qx, qy, qz) poses (n, 7)."""
         return np.array(states, dtype=np.float64)
 
-    def from_poses(self, poses: Array) -> Array:
+    @staticmethod
+    def from_poses(poses: Array) -> Array:
         """States (n, 7): the quaternion normalised and given qw >= 0."""
         p = np.array(poses, dtype=np.float64)
         return np.concatenate([p[:, :3], rotations.canonical(rotations.normalise(p[:, 3:7]))], axis=1)

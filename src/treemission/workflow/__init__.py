@@ -1,1 +1,21 @@
-"""The workflow: a problem built once and the stages over it."""
+"""The workflow: a problem built once (:class:`Problem`) and the stages over it
+(:func:`plan`, :func:`verify`, :func:`draw`, :func:`film`, :func:`run`)."""
+
+from .problem import Problem, load_problem
+from .settings import RUN_RESOLUTION, PlanSettings, RunSettings
+from .stages import (
+    RunObserver,
+    RunResult,
+    RunSink,
+    check_film,
+    check_plan,
+    check_replay,
+    draw,
+    film,
+    plan,
+    run,
+    verify,
+)
+
+__all__ = ["RUN_RESOLUTION", "PlanSettings", "Problem", "RunObserver", "RunResult", "RunSettings", "RunSink",
+           "check_film", "check_plan", "check_replay", "draw", "film", "load_problem", "plan", "run", "verify"]

@@ -5,7 +5,7 @@
 - :mod:`.clearance`: the pruned per-frame clearance search between the moving body's
   collision geoms and every other collision geom.
 - :mod:`.replay`: :func:`verify_path` / :func:`verify_states`, the kinematic replay and
-  its report (``verification.json``).
+  its report.
 """
 
 from __future__ import annotations
@@ -18,13 +18,13 @@ from .kinematic import (
     VerificationReport,
     check_budget,
     decomposition_text,
-    path_identity,
     replay_frames,
+    replay_space,
+    replay_states,
     verify_path,
     verify_states,
-    write_report,
 )
 
 __all__ = ["REPORT_FORMAT", "MovingBody", "Penetration", "ReplaySettings", "VerificationReport", "body_reach_mm",
-           "check_budget", "decomposition_text", "path_identity", "replay_frames", "state_qpos", "verify_path",
-           "verify_states", "write_report"]
+           "check_budget", "decomposition_text", "replay_frames", "replay_space", "replay_states", "state_qpos",
+           "verify_path", "verify_states"]

@@ -26,20 +26,16 @@ from __future__ import annotations
 
 import copy
 import math
-import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ...errors import InputError, ModelError
-from ...files import write_json_atomic
-from ...io.pathfile import PathFile
+from ...errors import InputError, ModelError, WorkBudgetError
 from ...limits import MAX_REPLAY_FRAMES, count_text
 from ...spaces import MotionSpace, arc_lengths, densify, frame_count
 from ...spaces.base import Array
@@ -315,42 +311,7 @@ class VerificationReport:
         }
 
 
-def write_report(report: VerificationReport, target: Path, path: PathFile | None = None) -> Path:
-    """Write ``report.to_json()`` to ``target`` atomically; returns the path.
-
-    With ``path`` (a path file read by :func:`treemission.io.pathfile.load_path`, so it knows its
-    file and hash), the report also records what it verified under ``"path"``: the file
-    (relative to the report's folder when it can be), its SHA-256, its seed and the
-    assembly it was planned for.
-    """
-    doc = report.to_json()
-    if path is not None:
-        doc["path"] = path_identity(path, Path(target).parent)
-    return write_json_atomic(doc, target)
-
-
-def path_identity(path: PathFile, relative_to: Path) -> dict[str, Any]:
-    """``{"file", "sha256", "seed", "assembly"}`` of a path file read from disk; ``file``
-    relative to ``relative_to`` when on the same drive, else absolute; None for what is unknown."""
-    file = None
-    if path.source is not None:
-        src = Path(path.source).absolute()
-        try:
-            file = os.path.relpath(src, Path(relative_to).absolute())
-        except ValueError:  # another drive (Windows)
-            file = str(src)
-    return {"file": file, "sha256": path.sha256, "seed": int(path.seed), "assembly": path.assembly.to_json()}
-
-
-def _path_states(path: PathFile, space: MotionSpace) -> Array:
-    """The smoothed waypoints of ``path`` as states of ``space``; InputError if the path
-    was planned in another space."""
-    if path.space != space.name:
-        raise InputError(f"the path was planned in the {path.space} space, but it is verified in {space.name}")
-    return space.from_poses(np.asarray(path.smoothed, dtype=np.float64))
-
-
-def _sweep_space(space: MotionSpace, body: MovingBody | None) -> MotionSpace:
+def replay_space(space: MotionSpace, body: MovingBody | None) -> MotionSpace:
     """``space``, or a copy of it whose reach covers the body's collision geoms when they
     reach farther than the planning mesh (a decomposition may stick out a little): the
     resolution must bound the travel of every point MuJoCo collides."""
@@ -361,25 +322,26 @@ def _sweep_space(space: MotionSpace, body: MovingBody | None) -> MotionSpace:
     return wider
 
 
-def replay_frames(path: PathFile, space: MotionSpace, settings: ReplaySettings | None = None,
+def replay_frames(waypoints: Array, space: MotionSpace, settings: ReplaySettings | None = None,
                   model: mujoco.MjModel | None = None, body: str | None = None) -> int:
-    """How many frames :func:`verify_path` would check, computed without making them.
+    """How many frames :func:`verify_path` would check for ``waypoints`` (k, dim),
+    computed without making them.
     Without ``model`` the count takes the part's reach from ``space`` alone; the model's
     collision geoms may reach a little farther (the replay itself counts with them)."""
     settings = ReplaySettings() if settings is None else settings
-    sweep = _sweep_space(space, None if model is None else MovingBody.of(model, body))
-    return frame_count(sweep, _path_states(path, space), settings.resolution)
+    sweep = replay_space(space, None if model is None else MovingBody.of(model, body))
+    return frame_count(sweep, np.asarray(waypoints, dtype=np.float64), settings.resolution)
 
 
-def check_budget(path: PathFile, space: MotionSpace, settings: ReplaySettings | None = None,
+def check_budget(waypoints: Array, space: MotionSpace, settings: ReplaySettings | None = None,
                  model: mujoco.MjModel | None = None, body: str | None = None) -> int:
     """The frame count of :func:`replay_frames`; :class:`InputError` with the numbers when
     it exceeds ``settings.max_frames``."""
     settings = ReplaySettings() if settings is None else settings
-    frames = replay_frames(path, space, settings, model, body)
+    frames = replay_frames(waypoints, space, settings, model, body)
     if frames > settings.max_frames:
-        raise InputError(f"replaying this path at a resolution of {settings.resolution:g} mm takes "
-                         f"{count_text(frames)} frames, more than the budget of {settings.max_frames}")
+        raise WorkBudgetError(f"replaying this path at a resolution of {settings.resolution:g} mm takes "
+                              f"{count_text(frames)} frames, more than the budget of {settings.max_frames}", "replay")
     return frames
 
 
@@ -433,14 +395,15 @@ def _check_error(decomposition_error_mm: float) -> float:
     return value
 
 
-def verify_path(path: PathFile, space: MotionSpace, model: mujoco.MjModel,
+def verify_path(waypoints: Array, space: MotionSpace, model: mujoco.MjModel,
                 settings: ReplaySettings | None = None, progress: Progress | None = None,
                 decomposition_error_mm: float = 0.0, body: str | None = None) -> VerificationReport:
-    """Replay ``path.smoothed`` kinematically in MuJoCo and report penetration and clearance.
+    """Replay the waypoint path ``waypoints`` (k, dim; states of ``space``) kinematically
+    in MuJoCo and report penetration and clearance.
 
-    ``path`` must be a path of ``space`` (its poses in the space's layout); ``model`` one
-    :func:`treemission.sim.mjcf.build_model` made for the path's assembly; ``body`` names the
-    moving body (None: the model's only body with a free joint).
+    ``model`` is one :func:`treemission.sim.mjcf.build_model` made for the path's
+    assembly; ``body`` names the moving body (None: the model's only body with a free
+    joint).
     ``decomposition_error_mm``: how far the model's collision pieces may lie from the
     planning meshes (:func:`treemission.geometry.pieces.decomposition_error`; 0 when
     exact); a path whose minimum clearance is not larger is "inconclusive".
@@ -451,9 +414,18 @@ def verify_path(path: PathFile, space: MotionSpace, model: mujoco.MjModel,
     settings = ReplaySettings() if settings is None else settings
     error = _check_error(decomposition_error_mm)
     moving = MovingBody.of(model, body)
-    check_budget(path, space, settings, model, moving.name)
-    states = densify(_sweep_space(space, moving), _path_states(path, space), settings.resolution)
+    waypoints = np.asarray(waypoints, dtype=np.float64)
+    check_budget(waypoints, space, settings, model, moving.name)
+    states = densify(replay_space(space, moving), waypoints, settings.resolution)
     return verify_states(states, space, model, settings, progress, error, moving.name)
+
+
+def replay_states(waypoints: Array, space: MotionSpace, model: mujoco.MjModel, resolution: float,
+                  body: str | None = None) -> Array:
+    """The states (n, dim) :func:`verify_path` replays for ``waypoints`` at ``resolution``:
+    frame i of its report is state i."""
+    moving = MovingBody.of(model, body)
+    return densify(replay_space(space, moving), np.asarray(waypoints, dtype=np.float64), resolution)
 
 
 def verify_states(states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
@@ -526,5 +498,5 @@ def geom_part(model: mujoco.MjModel, geom: int) -> str:
 
 
 __all__ = ["REPORT_FORMAT", "Penetration", "ReplaySettings", "VerificationReport", "check_budget",
-           "decomposition_text", "geom_part", "path_identity", "replay_frames", "verify_path", "verify_states",
-           "write_report"]
+           "decomposition_text", "geom_part", "replay_frames", "replay_space", "replay_states", "verify_path",
+           "verify_states"]

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from ...files import atomic_file
+from ...files import Sink
 from .settings import FigureSettings
 
 Panels = tuple[float, float]
@@ -33,11 +31,9 @@ def new_figure(panels: Panels, settings: FigureSettings) -> Figure:
     return fig
 
 
-def save_png(fig: Figure, target: Path) -> Path:
-    """Write ``fig`` as a PNG to ``target`` through :func:`treemission.files.atomic_file`
-    (a temporary file in the same directory and a rename), so a reader never sees half
-    an image. Returns ``target``."""
-    target = Path(target)
-    with atomic_file(target) as tmp, open(tmp, "wb") as fh:
+def save_png(fig: Figure, sink: Sink, name: str) -> str:
+    """Write ``fig`` as the PNG ``name`` through ``sink`` (a temporary file renamed into
+    place, so a reader never sees half an image). Returns ``name``."""
+    with sink.open(name) as tmp, open(tmp, "wb") as fh:
         fig.savefig(fh, format="png", dpi=fig.dpi)
-    return target
+    return name

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -26,6 +26,9 @@ from ...spaces.base import Array
 from .arc import metric_axis, metric_fraction
 from .canvas import new_figure
 from .settings import FigureSettings
+
+if TYPE_CHECKING:
+    from ...sim.replay import VerificationReport
 
 FILENAME = "clearance.png"
 PANELS = (2.4, 1.1)
@@ -72,6 +75,18 @@ class ClearanceData:
                    cutoff_mm=float(doc["clearance_cutoff_mm"]), resolution_mm=float(doc["resolution_mm"]),
                    decomposition_error_mm=float(doc.get("decomposition_error_mm", 0.0)),
                    verdict=str(doc.get("verdict", "")))
+
+    @classmethod
+    def of(cls, report: VerificationReport) -> ClearanceData:
+        """The data of a replay's report, as it is in memory."""
+        return cls(travel_mm=np.asarray(report.travel, dtype=np.float64),
+                   turn_rad=np.asarray(report.turn, dtype=np.float64),
+                   clearance_mm=np.asarray(report.clearance_profile, dtype=np.float64),
+                   capped=np.asarray(report.clearance_capped, dtype=bool),
+                   nearest=np.asarray(report.nearest, dtype=np.int64), pairs=report.nearest_pairs,
+                   parts=report.nearest_parts, cutoff_mm=report.settings.clearance_cutoff,
+                   resolution_mm=report.settings.resolution, decomposition_error_mm=report.decomposition_error,
+                   verdict=report.verdict)
 
     @property
     def tightest(self) -> int | None:

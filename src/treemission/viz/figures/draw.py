@@ -1,19 +1,19 @@
 """Write the report figures as PNG files: all at once or one at a time.
 
 Every figure is drawn for an assembly, the state space its path was planned in, and
-the path: ``draw_*(assembly, space, path, out_dir, ...)``.
+the plan, and written through a sink: ``draw_*(assembly, space, plan, sink, ...)``.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 
 from ...errors import InputError
-from ...io.pathfile import PathFile
+from ...files import Sink
 from ...model.assembly import Assembly
+from ...planning.plan import Plan
 from ...spaces import MotionSpace
 from . import clearance as clearance_module
 from . import models, overview, path_figure, pose, sequence
@@ -23,21 +23,12 @@ from .clearance import ClearanceData
 from .display import DisplayModels, display_models
 from .settings import FigureSettings
 
-TreePair = tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
-"""((start nodes (n, dim) states of the space, start parents (n,) int, -1 at the root),
-(goal nodes, goal parents))."""
 
-
-def _prepare(out_dir: Path, path: PathFile, space: MotionSpace,
-             settings: FigureSettings | None) -> tuple[Path, FigureSettings]:
-    if path.space != space.name:
-        raise InputError(f"the path is a {path.space} path but the part moves in {space.name}; "
+def _check(plan: Plan, space: MotionSpace, settings: FigureSettings | None) -> FigureSettings:
+    if plan.space != space.name:
+        raise InputError(f"the path is a {plan.space} path but the part moves in {space.name}; "
                          "draw it with the space it was planned in")
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"{out}: exists and is not a directory; pass a directory for the figures")
-    out.mkdir(parents=True, exist_ok=True)
-    return out, FigureSettings() if settings is None else settings
+    return FigureSettings() if settings is None else settings
 
 
 def _models(assembly: Assembly, settings: FigureSettings) -> DisplayModels:
@@ -50,80 +41,70 @@ def _panel_models(assembly: Assembly, settings: FigureSettings) -> DisplayModels
     return display_models(assembly, replace(settings, max_faces=min(settings.panel_faces, settings.max_faces)))
 
 
-def draw_overview(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-                  settings: FigureSettings | None = None) -> Path:
-    """Write ``overview.png`` (start, 33 %, 66 %, goal of the smoothed path) into
-    ``out_dir``; returns its path."""
-    out, s = _prepare(out_dir, path, space, settings)
-    fig = overview.overview_figure(path, space, _models(assembly, s), s)
-    return save_png(fig, out / overview.FILENAME)
+def draw_overview(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+                  settings: FigureSettings | None = None) -> str:
+    """Write ``overview.png`` (start, 33 %, 66 %, goal of the smoothed path); returns its name."""
+    s = _check(plan, space, settings)
+    return save_png(overview.overview_figure(plan, space, _models(assembly, s), s), sink, overview.FILENAME)
 
 
-def draw_models(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-                settings: FigureSettings | None = None) -> Path:
-    """Write ``models.png`` (the moving part's visual versus collision mesh) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    return save_png(models.models_figure(assembly.moving, s), out / models.FILENAME)
+def draw_models(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+                settings: FigureSettings | None = None) -> str:
+    """Write ``models.png`` (the moving part's visual versus collision mesh)."""
+    s = _check(plan, space, settings)
+    return save_png(models.models_figure(assembly.moving, s), sink, models.FILENAME)
 
 
-def draw_path(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-              settings: FigureSettings | None = None) -> Path:
-    """Write ``path.png`` (raw versus smoothed path) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    fig = path_figure.path_figure(path, space, _panel_models(assembly, s), s)
-    return save_png(fig, out / path_figure.FILENAME)
+def draw_path(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+              settings: FigureSettings | None = None) -> str:
+    """Write ``path.png`` (raw versus smoothed path)."""
+    s = _check(plan, space, settings)
+    return save_png(path_figure.path_figure(plan, space, _panel_models(assembly, s), s), sink, path_figure.FILENAME)
 
 
-def draw_trees(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-               trees: TreePair, settings: FigureSettings | None = None) -> Path:
-    """Write ``trees.png`` (both RRT-Connect trees and the raw solution) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    fig = trees_figure.trees_figure(path, space, trees, _models(assembly, s), s)
-    return save_png(fig, out / trees_figure.FILENAME)
+def draw_trees(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+               settings: FigureSettings | None = None) -> str:
+    """Write ``trees.png`` (the planner's graph and the raw solution); the plan must hold
+    its graph (a plan read from a file has none)."""
+    s = _check(plan, space, settings)
+    if plan.graph is None:
+        raise InputError("the plan holds no planner graph (a path read from a file has none)")
+    fig = trees_figure.trees_figure(plan, space, plan.graph, _models(assembly, s), s)
+    return save_png(fig, sink, trees_figure.FILENAME)
 
 
-def draw_sequence(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-                  settings: FigureSettings | None = None) -> Path:
-    """Write ``sequence.png`` (eight frames along the smoothed path) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    fig = sequence.sequence_figure(path, space, _panel_models(assembly, s), s, _start_note(assembly, space, path))
-    return save_png(fig, out / sequence.FILENAME)
+def draw_sequence(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+                  settings: FigureSettings | None = None) -> str:
+    """Write ``sequence.png`` (eight frames along the smoothed path)."""
+    s = _check(plan, space, settings)
+    fig = sequence.sequence_figure(plan, space, _panel_models(assembly, s), s, _start_note(assembly, space, plan))
+    return save_png(fig, sink, sequence.FILENAME)
 
 
-def draw_pose(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-              settings: FigureSettings | None = None) -> Path:
-    """Write ``pose.png`` (position and rotation against the fraction of the path) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    return save_png(pose.pose_figure(path, space, assembly.moving.name, s), out / pose.FILENAME)
+def draw_pose(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+              settings: FigureSettings | None = None) -> str:
+    """Write ``pose.png`` (position and rotation against the fraction of the path)."""
+    s = _check(plan, space, settings)
+    return save_png(pose.pose_figure(plan, space, assembly.moving.name, s), sink, pose.FILENAME)
 
 
-def draw_clearance(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-                   data: ClearanceData, settings: FigureSettings | None = None) -> Path:
+def draw_clearance(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+                   data: ClearanceData, settings: FigureSettings | None = None) -> str:
     """Write ``clearance.png`` (MuJoCo's clearance along the path, from ``data``, the
-    per-frame record of its replay) into ``out_dir``."""
-    out, s = _prepare(out_dir, path, space, settings)
-    fig = clearance_module.clearance_figure(data, space, kept_margin(path), assembly.moving.name, s)
-    return save_png(fig, out / clearance_module.FILENAME)
+    per-frame record of its replay)."""
+    s = _check(plan, space, settings)
+    fig = clearance_module.clearance_figure(data, space, plan.clearance, assembly.moving.name, s)
+    return save_png(fig, sink, clearance_module.FILENAME)
 
 
-def kept_margin(path: PathFile) -> float | None:
-    """The clearance (mm) the planner kept along ``path``: the fine margin of the
-    collision check it was planned with (``stats.settings.collision.fine_margin``), or
-    None when the path file does not record it."""
-    settings = path.stats.get("settings") if isinstance(path.stats, dict) else None
-    collision = settings.get("collision") if isinstance(settings, dict) else None
-    margin = collision.get("fine_margin") if isinstance(collision, dict) else None
-    return float(margin) if isinstance(margin, int | float) and not isinstance(margin, bool) else None
-
-
-def _start_note(assembly: Assembly, space: MotionSpace, path: PathFile) -> str | None:
+def _start_note(assembly: Assembly, space: MotionSpace, plan: Plan) -> str | None:
     """The assembly's note on its start pose, when the path starts there (within 1e-6 mm
     and rad); None otherwise or without a note."""
     note = assembly.note("start")
     if note is None:
         return None
     own = space.to_poses(space.from_placement(assembly.start)[None, :])[0]
-    here = np.asarray(path.start, dtype=np.float64)
+    here = space.to_poses(plan.start[None, :])[0]
     return note if here.shape == own.shape and np.allclose(here, own, atol=1e-6) else None
 
 
@@ -139,29 +120,27 @@ def figure_files(trees: bool, clearance: bool = True) -> list[str]:
     return [*names, pose.FILENAME]
 
 
-def draw_figures(assembly: Assembly, space: MotionSpace, path: PathFile, out_dir: Path,
-                 trees: TreePair | None = None, settings: FigureSettings | None = None,
-                 clearance: ClearanceData | None = None) -> list[Path]:
-    """Write every figure into ``out_dir`` and return their paths, in the order of
+def draw_figures(assembly: Assembly, space: MotionSpace, plan: Plan, sink: Sink,
+                 settings: FigureSettings | None = None, clearance: ClearanceData | None = None) -> list[str]:
+    """Write every figure through ``sink`` and return their names, in the order of
     :func:`figure_files`: overview, models, path, trees, sequence, clearance, pose;
-    ``trees.png`` only when ``trees`` is given, ``clearance.png`` only with the MuJoCo
-    replay's per-frame ``clearance``. Each PNG is written atomically (temporary file and
-    rename). The display meshes are built once for all of them (and once more, coarser,
-    for the many-panel figures)."""
-    out, s = _prepare(out_dir, path, space, settings)
+    ``trees.png`` only when the plan holds its planner's graph, ``clearance.png`` only
+    with the MuJoCo replay's per-frame ``clearance``. The display meshes are built once
+    for all of them (and once more, coarser, for the many-panel figures)."""
+    s = _check(plan, space, settings)
     shown, small = _models(assembly, s), _panel_models(assembly, s)
     written = [
-        save_png(overview.overview_figure(path, space, shown, s), out / overview.FILENAME),
-        save_png(models.models_figure(assembly.moving, s), out / models.FILENAME),
-        save_png(path_figure.path_figure(path, space, small, s), out / path_figure.FILENAME),
+        save_png(overview.overview_figure(plan, space, shown, s), sink, overview.FILENAME),
+        save_png(models.models_figure(assembly.moving, s), sink, models.FILENAME),
+        save_png(path_figure.path_figure(plan, space, small, s), sink, path_figure.FILENAME),
     ]
-    if trees is not None:
-        fig = trees_figure.trees_figure(path, space, trees, shown, s)
-        written.append(save_png(fig, out / trees_figure.FILENAME))
-    fig = sequence.sequence_figure(path, space, small, s, _start_note(assembly, space, path))
-    written.append(save_png(fig, out / sequence.FILENAME))
+    if plan.graph is not None:
+        fig = trees_figure.trees_figure(plan, space, plan.graph, shown, s)
+        written.append(save_png(fig, sink, trees_figure.FILENAME))
+    fig = sequence.sequence_figure(plan, space, small, s, _start_note(assembly, space, plan))
+    written.append(save_png(fig, sink, sequence.FILENAME))
     if clearance is not None:
-        fig = clearance_module.clearance_figure(clearance, space, kept_margin(path), assembly.moving.name, s)
-        written.append(save_png(fig, out / clearance_module.FILENAME))
-    written.append(save_png(pose.pose_figure(path, space, assembly.moving.name, s), out / pose.FILENAME))
+        fig = clearance_module.clearance_figure(clearance, space, plan.clearance, assembly.moving.name, s)
+        written.append(save_png(fig, sink, clearance_module.FILENAME))
+    written.append(save_png(pose.pose_figure(plan, space, assembly.moving.name, s), sink, pose.FILENAME))
     return written

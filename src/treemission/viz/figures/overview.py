@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from ...io.pathfile import PathFile
+from ...planning.plan import Plan
 from ...spaces import MotionSpace
 from .along import states_at_fractions
 from .canvas import new_figure
@@ -25,7 +25,7 @@ GHOST_ALPHA = 0.45
 PATH_RGB = (0.1, 0.1, 0.1)
 
 
-def overview_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
+def overview_figure(plan: Plan, space: MotionSpace, models: DisplayModels,
                     settings: FigureSettings) -> Figure:
     """Start (green) and goal (red) poses of the smoothed path, and see-through poses at
     1/3 and 2/3 of it (by length in the planner's metric) in two colours chosen away from
@@ -37,7 +37,7 @@ def overview_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
     middle = distinct_colours(avoid, 2)
     colours = (rgba(pal.start, 1.0), rgba(middle[0], GHOST_ALPHA), rgba(middle[1], GHOST_ALPHA), rgba(pal.goal, 1.0))
     labels = ("start", "1/3 of the path (see-through)", "2/3 of the path (see-through)", "goal")
-    waypoints = space.from_poses(path.smoothed)
+    waypoints = plan.smoothed
     states = states_at_fractions(space, waypoints, fractions)
     layers = [Layer(tris, c) for tris, c in zip(parts_at(models, space, states), colours, strict=True)]
     line = Lines(polyline(waypoints[:, :3]), rgba(PATH_RGB, 1.0), 1.4)
@@ -48,6 +48,6 @@ def overview_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
     handles.append(Line2D([], [], color=PATH_RGB, lw=1.4, label=f"path of the {models.moving_name} frame's origin"))
     handles += static_handles(models, settings)
     ax.legend(handles=handles, loc="upper left", fontsize=8, frameon=False)
-    ax.set_title(f"{models.moving_name} removal, smoothed path (seed {path.seed})", fontsize=11)
+    ax.set_title(f"{models.moving_name} removal, smoothed path (seed {plan.seed})", fontsize=11)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.96)
     return fig

@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ...io.pathfile import PathFile
+from ...planning.plan import Plan
 from ...spaces import MotionSpace, arc_lengths, path_length
 from ...spaces.base import Array
 from .along import states_at_fractions
@@ -60,7 +60,7 @@ def trajectory_lines(poses: Array, half: float) -> list[Lines]:
             Lines(waypoint_marks(poses[:, :3], half), colour, 1.0)]
 
 
-def path_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
+def path_figure(plan: Plan, space: MotionSpace, models: DisplayModels,
                 settings: FigureSettings) -> Figure:
     """Left: the raw planner path; right: the smoothed one. Each shows the trajectory of
     the part frame's origin (black, waypoints crossed), the part at start (green), goal
@@ -68,7 +68,7 @@ def path_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
     share one frame so that they compare directly. Each title gives the translation (mm)
     and rotation (degrees) along the path and, by its name, the planner's metric
     (translation + w_rot x rotation). The legend sits below the axes' labels."""
-    panels = [("Raw", space.from_poses(path.raw)), ("Smoothed", space.from_poses(path.smoothed))]
+    panels = [("Raw", plan.raw), ("Smoothed", plan.smoothed)]
     layers = [path_layers(space, states, models, settings) for _, states in panels]
     lines = [trajectory_lines(states, mark_size(models)) for _, states in panels]
     frame = content_points([lay for group in layers for lay in group])

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from ...io.pathfile import PathFile
+from ...planning.plan import Plan
 from ...spaces import MotionSpace
 from .along import along_path
 from .arc import metric_axis
@@ -27,10 +27,10 @@ SAMPLES = 600
 XYZ = ((0.85, 0.2, 0.15), (0.15, 0.6, 0.2), (0.15, 0.3, 0.85))
 
 
-def pose_figure(path: PathFile, space: MotionSpace, title: str, settings: FigureSettings) -> Figure:
+def pose_figure(plan: Plan, space: MotionSpace, title: str, settings: FigureSettings) -> Figure:
     """Position and rotation of the part along the smoothed path (see the module docstring)."""
     fractions = np.linspace(0.0, 1.0, SAMPLES)
-    along = along_path(space, space.from_poses(path.smoothed), fractions)
+    along = along_path(space, plan.smoothed, fractions)
     states = along.states
     start = np.repeat(states[:1], states.shape[0], axis=0)
     from_start = np.degrees(space.turns(start, states))

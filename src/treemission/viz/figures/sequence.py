@@ -7,7 +7,7 @@ import math
 import numpy as np
 from matplotlib.figure import Figure
 
-from ...io.pathfile import PathFile
+from ...planning.plan import Plan
 from ...spaces import MotionSpace
 from .along import along_path
 from .canvas import new_figure
@@ -26,7 +26,7 @@ ZOOM = 1.1
 """Enlargement of the scene within each frame's square axes."""
 
 
-def sequence_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
+def sequence_figure(plan: Plan, space: MotionSpace, models: DisplayModels,
                     settings: FigureSettings, start_note: str | None = None) -> Figure:
     """The moving part (its own colour) at ``ROWS * COLS`` points evenly spaced in the
     planner's metric along the smoothed path, first to last, among the see-through
@@ -35,7 +35,7 @@ def sequence_figure(path: PathFile, space: MotionSpace, models: DisplayModels,
     pose is where it is (the assembly's note), written under the figure."""
     frames = ROWS * COLS
     fractions = np.linspace(0.0, 1.0, frames)
-    along = along_path(space, space.from_poses(path.smoothed), fractions)
+    along = along_path(space, plan.smoothed, fractions)
     colour = rgba(models.moving_rgba, 1.0)
     layers = [Layer(tris, colour) for tris in parts_at(models, space, along.states)]
     frame = content_points(layers)

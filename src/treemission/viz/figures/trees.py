@@ -1,4 +1,5 @@
-"""Figure 4, ``trees.png``: both RRT-Connect trees, in 3-D, front view and top view."""
+"""Figure 4, ``trees.png``: the graph the planner grew (RRT-Connect's two trees, or a
+roadmap), in 3-D, front view and top view."""
 
 from __future__ import annotations
 
@@ -10,7 +11,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ...errors import InputError
-from ...io.pathfile import PathFile
+from ...planning import PlannerGraph
+from ...planning.plan import Plan
 from ...spaces import MotionSpace
 from ...spaces.base import Array
 from .canvas import new_figure
@@ -23,35 +25,41 @@ FILENAME = "trees.png"
 PANELS = (3.0, 1.1)
 """Figure size (width, height) in panels."""
 
-Tree = tuple[np.ndarray, np.ndarray]
-"""(nodes (n, dim): states of the space, position first (mm); parents (n,) int with -1
-at the root)."""
 
 VIEWS = (("Front view (y-z)", (1, 2), ("y (mm)", "z (mm)")),
          ("Top view (x-y)", (0, 1), ("x (mm)", "y (mm)")))
 """The 2-D panels: title, the two world axes shown (indices), their labels."""
 
 
-def tree_edges(tree: Tree) -> Array:
-    """Segments (m, 2, 3) from every non-root node's position (the part frame origin)
-    to its parent's."""
-    nodes, parents = np.asarray(tree[0], dtype=np.float64), np.asarray(tree[1])
-    if nodes.ndim != 2 or nodes.shape[1] < 3 or parents.shape != (nodes.shape[0],):
-        raise InputError(f"a tree is (nodes (n, dim), parents (n,)); got shapes {nodes.shape}, "
-                         f"{parents.shape}")
-    child = np.flatnonzero(parents >= 0)
-    if np.any(parents[child] >= nodes.shape[0]):
-        raise InputError("a tree's parent index points past its last node")
-    return np.stack([nodes[child, :3], nodes[parents[child], :3]], axis=1)
+def graph_edges(graph: PlannerGraph, component: int) -> Array:
+    """Segments (m, 2, 3) between the positions (the part frame's origin) of the two ends
+    of every edge whose first end lies in ``component``."""
+    vertices = np.asarray(graph.vertices, dtype=np.float64)
+    edges = np.asarray(graph.edges, dtype=np.int64).reshape(-1, 2)
+    if vertices.ndim != 2 or vertices.shape[1] < 3 or graph.component.shape != (vertices.shape[0],):
+        raise InputError(f"a planner graph is (vertices (n, dim), component (n,)); got shapes {vertices.shape}, "
+                         f"{graph.component.shape}")
+    if edges.size and (edges.min() < 0 or edges.max() >= vertices.shape[0]):
+        raise InputError("a planner graph's edge points past its last vertex")
+    mine = edges[graph.component[edges[:, 0]] == component] if edges.size else edges
+    return np.stack([vertices[mine[:, 0], :3], vertices[mine[:, 1], :3]], axis=1) if mine.size \
+        else np.zeros((0, 2, 3))
 
 
-def _tree_lines(path: PathFile, space: MotionSpace, trees: tuple[Tree, Tree],
-                settings: FigureSettings) -> list[Lines]:
-    """Goal tree (thin), raw solution, then the start tree (thick) last, so on top."""
+def _colour(settings: FigureSettings, k: int) -> RGB:
+    """The first component's colour (the start tree's), then the second's, then alternating."""
     pal = settings.palette
-    return [Lines(tree_edges(trees[1]), rgba(pal.goal_tree, 0.8), 0.8),
-            Lines(polyline(space.from_poses(path.raw)[:, :3]), rgba(pal.solution, 0.9), 1.1),
-            Lines(tree_edges(trees[0]), rgba(pal.start_tree, 1.0), 2.2)]
+    return pal.start_tree if k % 2 == 0 else pal.goal_tree
+
+
+def _tree_lines(plan: Plan, graph: PlannerGraph, settings: FigureSettings) -> list[Lines]:
+    """Later components thin, the raw solution, then the first component (the start
+    tree) thick and last, so on top."""
+    pal = settings.palette
+    rest = [Lines(graph_edges(graph, k), rgba(_colour(settings, k), 0.8), 0.8)
+            for k in range(len(graph.component_names) - 1, 0, -1)]
+    first = [Lines(graph_edges(graph, 0), rgba(_colour(settings, 0), 1.0), 2.2)] if graph.component_names else []
+    return [*rest, Lines(polyline(plan.raw[:, :3]), rgba(pal.solution, 0.9), 1.1), *first]
 
 
 def _flat_panel(ax: Axes, fig: Figure, lines: list[Lines], models: DisplayModels, nodes: Array, colour: RGB,
@@ -96,28 +104,30 @@ PANEL_RECTS = ((0.01, 0.17, 0.3, 0.74), (0.36, 0.17, 0.29, 0.74), (0.69, 0.17, 0
 for its tick labels)."""
 
 
-def trees_figure(path: PathFile, space: MotionSpace, trees: tuple[Tree, Tree], models: DisplayModels,
+def trees_figure(plan: Plan, space: MotionSpace, graph: PlannerGraph, models: DisplayModels,
                  settings: FigureSettings) -> Figure:
-    """Start tree (blue, thick, nodes marked, drawn on top) and goal tree (green) as
-    edges between the nodes' positions (the part frame's origin), with the raw solution
-    path (red): a 3-D view among the faint static parts, then the front (y-z) and top
-    (x-y) projections over the static parts (filled, in their colours)."""
-    lines = _tree_lines(path, space, trees, settings)
+    """The planner's graph, each component in its colour (RRT-Connect: the start tree
+    blue, thick, nodes marked, drawn on top; the goal tree green) as edges between the
+    vertices' positions (the part frame's origin), with the raw solution path (red): a
+    3-D view among the faint static parts, then the front (y-z) and top (x-y)
+    projections over the static parts (filled, in their colours)."""
+    lines = _tree_lines(plan, graph, settings)
     pal = settings.palette
-    start_nodes = np.asarray(trees[0][0], dtype=np.float64)[:, :3].reshape(-1, 3)
+    first = graph.component == 0
+    start_nodes = np.asarray(graph.vertices, dtype=np.float64)[first, :3].reshape(-1, 3)
     fig = new_figure(PANELS, settings)
     ax = scene_panel(fig, PANEL_RECTS[0], models, [], settings, faint=True, overlay=lines)
     ax.scatter(start_nodes[:, 0], start_nodes[:, 1], start_nodes[:, 2], s=8, color=pal.start_tree,
                depthshade=False, zorder=10)
-    ax.set_title("Both trees, 3-D", fontsize=10)
+    ax.set_title("The planner's graph, 3-D", fontsize=10)
     for k, (title, dims, labels) in enumerate(VIEWS):
         _flat_panel(fig.add_axes(PANEL_RECTS[k + 1]), fig, lines, models, start_nodes, pal.start_tree, dims, labels,
                     title)
-    n_start, n_goal = (np.asarray(t[0]).shape[0] for t in trees)
     handles: list[Line2D | Patch] = [
-        Line2D([], [], color=pal.start_tree, lw=2.2, marker="o", ms=4, label=f"start tree ({n_start} nodes)"),
-               Line2D([], [], color=pal.goal_tree, lw=1.0, label=f"goal tree ({n_goal} nodes)"),
-               Line2D([], [], color=pal.solution, lw=1.5, label="solution path (raw)")]
+        Line2D([], [], color=_colour(settings, k), lw=2.2 if k == 0 else 1.0, marker="o" if k == 0 else None,
+               ms=4, label=f"{name} ({graph.count(name)} nodes)")
+        for k, name in enumerate(graph.component_names)]
+    handles.append(Line2D([], [], color=pal.solution, lw=1.5, label="solution path (raw)"))
     handles += [Patch(facecolor=rgba(p.rgba, 0.25), edgecolor=rgba(crease_colour(p), 0.8), label=p.name)
                 for p in models.static]
     fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 5), fontsize=8, frameon=False)

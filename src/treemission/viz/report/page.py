@@ -13,19 +13,20 @@ from __future__ import annotations
 
 import html
 import math
-import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 from urllib.parse import quote
 
 import numpy as np
 
 from ...errors import InputError
-from ...files import write_bytes_atomic
-from ...io.pathfile import PathFile
+from ...planning.plan import Plan
 from ...spaces import MotionSpace, arc_lengths, path_length
+
+if TYPE_CHECKING:
+    from ...sim.replay import VerificationReport
 
 PAGE_FILE = "index.html"
 
@@ -51,29 +52,29 @@ class Page:
     """What the page shows: a ``title``, the ``verdict`` line (``verdict_class`` one of
     ``ok``, ``bad``, ``unknown``), ``numbers`` as (label, value) rows, ``figures`` and
     ``stills`` as (file, caption), the ``video`` file and ``links`` as (label, file).
-    Files are paths to the folder's own files."""
+    Files are names of the folder's own files, relative to it."""
 
     title: str
     verdict: str
     verdict_class: str = "unknown"
     numbers: tuple[tuple[str, str], ...] = ()
-    figures: tuple[tuple[Path, str], ...] = ()
-    video: Path | None = None
-    stills: tuple[tuple[Path, str], ...] = ()
-    links: tuple[tuple[str, Path], ...] = field(default=())
+    figures: tuple[tuple[str, str], ...] = ()
+    video: str | None = None
+    stills: tuple[tuple[str, str], ...] = ()
+    links: tuple[tuple[str, str], ...] = field(default=())
 
 
-def _href(file: Path, folder: Path) -> str:
-    """The relative URL of ``file`` from ``folder`` (percent-encoded, forward slashes);
-    :class:`InputError` for a file outside the folder (the page links only its own)."""
-    rel = os.path.relpath(Path(file).absolute(), Path(folder).absolute())
-    if rel.startswith(".."):
-        raise InputError(f"{file}: the report page links only files in its own folder {folder}")
-    return quote(Path(rel).as_posix())
+def _href(name: str) -> str:
+    """The relative URL of the folder's file ``name`` (percent-encoded, forward slashes);
+    :class:`InputError` for a name that leaves the folder (the page links only its own)."""
+    rel = Path(name)
+    if rel.is_absolute() or ".." in rel.parts:
+        raise InputError(f"{name}: the report page links only files in its own folder")
+    return quote(rel.as_posix())
 
 
-def page_html(page: Page, folder: Path) -> str:
-    """The HTML text of ``page`` for a file in ``folder``."""
+def page_html(page: Page) -> str:
+    """The HTML text of ``page``."""
     esc = html.escape
     rows = "\n".join(f"<tr><th>{esc(k)}</th><td>{esc(v)}</td></tr>" for k, v in page.numbers)
     parts = [
@@ -84,40 +85,34 @@ def page_html(page: Page, folder: Path) -> str:
         f'<p class="verdict {esc(page.verdict_class)}" id="verdict">{esc(page.verdict)}</p>',
     ]
     if page.links:
-        links = " ".join(f'<a href="{_href(f, folder)}">{esc(label)}</a>' for label, f in page.links)
+        links = " ".join(f'<a href="{_href(f)}">{esc(label)}</a>' for label, f in page.links)
         parts.append(f'<p class="links">{links}</p>')
     if rows:
         parts += ["<h2>Numbers</h2>", f'<table id="numbers">{rows}</table>']
     if page.video is not None or page.stills:
         parts.append("<h2>Video</h2>")
     if page.video is not None:
-        poster = f' poster="{_href(page.stills[0][0], folder)}"' if page.stills else ""
+        poster = f' poster="{_href(page.stills[0][0])}"' if page.stills else ""
         parts.append(f'<video controls preload="auto" width="1280"{poster} id="video">'
-                     f'<source src="{_href(page.video, folder)}" type="video/mp4">'
-                     f'<a href="{_href(page.video, folder)}">the video</a></video>')
+                     f'<source src="{_href(page.video)}" type="video/mp4">'
+                     f'<a href="{_href(page.video)}">the video</a></video>')
     for file, caption in page.stills:
-        parts.append(f'<figure><img src="{_href(file, folder)}" alt="{esc(caption)}">'
+        parts.append(f'<figure><img src="{_href(file)}" alt="{esc(caption)}">'
                      f"<figcaption>{esc(caption)}</figcaption></figure>")
     if page.figures:
         parts.append("<h2>Figures</h2>")
     for file, caption in page.figures:
-        parts.append(f'<figure><img src="{_href(file, folder)}" alt="{esc(caption)}">'
+        parts.append(f'<figure><img src="{_href(file)}" alt="{esc(caption)}">'
                      f"<figcaption>{esc(caption)}</figcaption></figure>")
     parts += ["</body>", "</html>", ""]
     return "\n".join(parts)
-
-
-def write_page(page: Page, folder: Path) -> Path:
-    """Write ``page`` as ``folder/index.html`` atomically; returns its path."""
-    target = Path(folder) / PAGE_FILE
-    return write_bytes_atomic(page_html(page, folder).encode("utf-8"), target)
 
 
 FIGURE_CAPTIONS = {
     "overview.png": "The assembly with the part at the start, a third and two thirds of the way, and the goal.",
     "models.png": "The moving part's visual mesh (pictures, video) beside its collision mesh (the planner's).",
     "path.png": "The raw planner path and the smoothed one.",
-    "trees.png": "Both RRT-Connect trees and the raw solution.",
+    "trees.png": "The graph the planner grew (RRT-Connect: both trees) and the raw solution.",
     "sequence.png": "Eight frames of the removal along the smoothed path.",
     "clearance.png": "MuJoCo's clearance along the path, the tightest moment and the planner's kept margin.",
     "pose.png": "Position and rotation of the part along the path.",
@@ -129,15 +124,14 @@ def _seconds(value: object) -> str:
     return f"{float(value):.2f} s" if isinstance(value, int | float) and math.isfinite(float(value)) else "-"
 
 
-def _numbers(path: PathFile, space: MotionSpace, verification: Mapping[str, Any] | None,
+def _numbers(plan: Plan, space: MotionSpace, report: VerificationReport | None,
              timings: Mapping[str, float], tightest: str | None) -> list[tuple[str, str]]:
-    s = path.stats
-    smoothed = space.from_poses(np.asarray(path.smoothed, dtype=np.float64))
-    raw = space.from_poses(np.asarray(path.raw, dtype=np.float64))
+    s = plan.stats
+    smoothed, raw = plan.smoothed, plan.raw
     travel, turn = arc_lengths(space, smoothed)
     raw_travel, raw_turn = arc_lengths(space, raw)
-    rows = [("path found", f"yes: {s.get('iterations', '?')} RRT-Connect iterations, "
-                           f"{s.get('plan_collision_checks', '?')} collision checks (seed {path.seed})"),
+    rows = [("path found", f"yes: {s.iterations} {s.planner or 'planner'} iterations, "
+                           f"{s.plan_collision_checks} collision checks (seed {plan.seed})"),
             ("smoothed path", f"{len(smoothed)} waypoints; translation {travel[-1]:.1f} mm, rotation "
                               f"{math.degrees(turn[-1]):.1f} deg"),
             ("raw path", f"{len(raw)} waypoints; translation {raw_travel[-1]:.1f} mm, rotation "
@@ -145,49 +139,48 @@ def _numbers(path: PathFile, space: MotionSpace, verification: Mapping[str, Any]
             ("planner's metric (raw -> smoothed)",
              f"{path_length(space, raw):.0f} -> {path_length(space, smoothed):.0f} (translation + "
              f"{space.settings.w_rot:.4g} mm/rad x rotation; not a distance)")]
-    times = [("planning", s.get("plan_seconds")), ("smoothing", s.get("smooth_seconds"))]
-    if verification is not None:
-        times.append(("MuJoCo verification", verification.get("elapsed_s")))
+    times: list[tuple[str, object]] = [("planning", s.plan_seconds), ("smoothing", s.smooth_seconds)]
+    if report is not None:
+        times.append(("MuJoCo verification", report.elapsed))
     times += list(timings.items())
     rows.append(("times", ", ".join(f"{name} {_seconds(v)}" for name, v in times)))
-    if verification is None:
+    if report is None:
         rows.append(("MuJoCo verification", "skipped"))
         return rows
-    v = verification
-    parts = v.get("min_clearance_parts") or v.get("min_clearance_geoms")
+    parts = report.min_clearance_parts or report.min_clearance_geoms
     where = f" between {' and '.join(parts)}" if parts else ""
-    capped = " (nothing nearer than the search cutoff)" if v.get("min_clearance_capped") else ""
-    rows += [("verdict", f"{v.get('verdict')}: {v.get('penetrating_contacts')} penetrating contacts in "
-                         f"{v.get('frames')} frames"),
-             ("minimum clearance", f"{float(v.get('min_clearance_mm', math.nan)):.2f} mm{where} at frame "
-                                   f"{v.get('min_clearance_frame')}{capped}"),
-             ("verification resolution", f"{v.get('resolution_mm')} mm of point travel between frames; "
-                                         f"clearance searched up to {v.get('clearance_cutoff_mm')} mm "
-                                         f"({v.get('capped_frames')} frames beyond it)"),
-             ("collision pieces", "exact" if v.get("collision_pieces_exact")
-              else f"within {v.get('decomposition_error_mm')} mm of the meshes")]
+    capped = report.clearance_capped
+    beyond = " (nothing nearer than the search cutoff)" if capped.size and capped[report.min_clearance_frame] else ""
+    rows += [("verdict", f"{report.verdict}: {report.penetrating_contacts} penetrating contacts in "
+                         f"{report.frames} frames"),
+             ("minimum clearance", f"{report.min_clearance:.2f} mm{where} at frame "
+                                   f"{report.min_clearance_frame}{beyond}"),
+             ("verification resolution", f"{report.settings.resolution:g} mm of point travel between frames; "
+                                         f"clearance searched up to {report.settings.clearance_cutoff:g} mm "
+                                         f"({int(np.count_nonzero(capped))} frames beyond it)"),
+             ("collision pieces", "exact" if report.decomposition_error == 0.0
+              else f"within {report.decomposition_error:.3g} mm of the meshes")]
     if tightest:
         rows.append(("video close-up", tightest))
     return rows
 
 
-def run_page(folder: Path, path: PathFile, space: MotionSpace, verdict: str, *,
-             verification: Mapping[str, Any] | None = None, figures: Sequence[Path] = (),
-             video: Path | None = None, stills: Sequence[tuple[Path, str]] = (),
-             links: Sequence[tuple[str, Path]] = (), timings: Mapping[str, float] | None = None,
+def run_page(plan: Plan, space: MotionSpace, verdict: str, *, verification: VerificationReport | None = None,
+             figures: Sequence[str] = (), video: str | None = None, stills: Sequence[tuple[str, str]] = (),
+             links: Sequence[tuple[str, str]] = (), timings: Mapping[str, float] | None = None,
              tightest: str | None = None, part: str | None = None) -> Page:
-    """The page of one run in ``folder``: ``path`` (planned in ``space``), the ``verdict``
-    line, the ``verification`` report (``verification.json``'s document, None when
-    skipped), the figure files, the video and its stills (file, caption), links (label,
-    file), further stage ``timings`` (name -> s), a line on the video's close-up and the
-    moving ``part``'s name for the title."""
-    kind = "unknown" if verification is None else "ok" if verification.get("ok") else "bad"
+    """The page of one run: ``plan`` (planned in ``space``), the ``verdict`` line, the
+    replay's report (None when skipped), the figure files, the video and its stills
+    (file, caption), links (label, file), further stage ``timings`` (name -> s), a line
+    on the video's close-up and the moving ``part``'s name for the title. Files are
+    names in the page's own folder."""
+    kind = "unknown" if verification is None else "ok" if verification.ok else "bad"
     return Page(
-        title=f"{part + ' removal' if part else 'treemission'}: {path.assembly.describe()}",
+        title=f"{part + ' removal' if part else 'treemission'}: {plan.source.describe()}",
         verdict=verdict, verdict_class=kind,
-        numbers=tuple(_numbers(path, space, verification, timings or {}, tightest)),
-        figures=tuple((Path(f), FIGURE_CAPTIONS.get(Path(f).name, Path(f).name)) for f in figures),
-        video=video, stills=tuple((Path(f), c) for f, c in stills), links=tuple((k, Path(f)) for k, f in links))
+        numbers=tuple(_numbers(plan, space, verification, timings or {}, tightest)),
+        figures=tuple((f, FIGURE_CAPTIONS.get(Path(f).name, Path(f).name)) for f in figures),
+        video=video, stills=tuple(stills), links=tuple(links))
 
 
-__all__ = ["FIGURE_CAPTIONS", "PAGE_FILE", "STYLE", "Page", "page_html", "run_page", "write_page"]
+__all__ = ["FIGURE_CAPTIONS", "PAGE_FILE", "STYLE", "Page", "page_html", "run_page"]

@@ -8,6 +8,6 @@ from __future__ import annotations
 
 from .closeup import Tightest
 from .settings import RenderResult, RenderSettings
-from .video import closeup_path, render_video, still_path
+from .video import closeup_name, render_video, still_name
 
-__all__ = ["RenderResult", "RenderSettings", "Tightest", "closeup_path", "render_video", "still_path"]
+__all__ = ["RenderResult", "RenderSettings", "Tightest", "closeup_name", "render_video", "still_name"]

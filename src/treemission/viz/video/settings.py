@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ...errors import InputError
@@ -151,22 +150,23 @@ class RenderResult:
 
     ``seconds``: length of the video; ``wall_seconds``: time the render took;
     ``fps_achieved``: frames rendered and encoded per second of wall time;
-    ``rendered``: pictures drawn (a held picture is drawn once). ``closeup``: the PNG of
+    ``rendered``: pictures drawn (a held picture is drawn once). ``mp4``, ``still``: the
+    names the sink was given; ``closeup``: the PNG of
     the tightest moment seen across its gap, and ``tightest`` that moment (None when
     nothing comes within the clearance search's cutoff, or without a close-up).
     ``still_index``/``closeup_index``: the first video frame showing the still's and the
     close-up's picture.
     """
 
-    mp4: Path
-    still: Path
+    mp4: str
+    still: str
     frames: int
     seconds: float
     wall_seconds: float
     fps_achieved: float
     size_bytes: int
     rendered: int = 0
-    closeup: Path | None = None
+    closeup: str | None = None
     tightest: Tightest | None = None
     still_index: int = 0
     closeup_index: int | None = None

@@ -14,6 +14,7 @@ call :func:`treemission.sim.gl.choose_gl_backend` first thing in the process.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -24,13 +25,13 @@ import mujoco
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from ...errors import InputError, RenderBackendError
-from ...io.pathfile import PathFile
+from ...errors import RenderBackendError, WorkBudgetError
+from ...files import Sink
 from ...limits import MAX_RENDER_FRAMES, count_text
 from ...model.assembly import Assembly
-from ...sim.replay import VerificationReport
+from ...sim.replay import VerificationReport, replay_states
 from ...sim.replay.body import MovingBody
-from ...spaces import MotionSpace, arc_lengths
+from ...spaces import MotionSpace, arc_lengths, segment_lengths
 from ...spaces.base import Array
 from ...units import mm_to_m
 from .closeup import Tightest, clearances, closeup_view, find_tightest, nearest_points
@@ -63,50 +64,41 @@ VISIBLE_GROUPS = (0, 1, 2)
 """Geom groups drawn: the model's visual geoms live in group 2, collision in 3."""
 
 
-def still_path(out_mp4: Path) -> Path:
-    """Where the still of the middle of the motion goes: ``<stem>_still.png`` next to the MP4."""
-    out_mp4 = Path(out_mp4)
-    return out_mp4.with_name(f"{out_mp4.stem}_still.png")
+def still_name(mp4: str) -> str:
+    """The name of the still of the middle of the motion: ``<stem>_still.png`` beside the MP4."""
+    name = Path(mp4)
+    return str(name.with_name(f"{name.stem}_still.png"))
 
 
-def closeup_path(out_mp4: Path) -> Path:
-    """Where the close-up of the tightest moment goes: ``<stem>_closeup.png`` next to the MP4."""
-    out_mp4 = Path(out_mp4)
-    return out_mp4.with_name(f"{out_mp4.stem}_closeup.png")
+def closeup_name(mp4: str) -> str:
+    """The name of the close-up of the tightest moment: ``<stem>_closeup.png`` beside the MP4."""
+    name = Path(mp4)
+    return str(name.with_name(f"{name.stem}_closeup.png"))
 
 
-def path_states(path: PathFile, space: MotionSpace) -> Array:
-    """The smoothed path's waypoints as states (k, dim) of ``space``; InputError if the
-    path was planned in another space."""
-    if path.space != space.name:
-        raise InputError(f"the path is a {path.space} path but the part moves in {space.name}; "
-                         "render it with the space it was planned in")
-    return space.from_poses(np.asarray(path.smoothed, dtype=np.float64))
-
-
-def video_frames(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float | None = None) -> int:
-    """Most frames of the video of ``path``: the motion at ``settings.step_mm`` per frame
-    (of a part that reaches ``reach_mm`` from its frame origin; None: the space's reach,
-    that of the collision mesh), the held frames at both ends and the close-up, computed
-    without making them (``hold_frames`` is an exact Python int for any finite
-    ``hold_seconds``). The video is this long unless nothing comes within the clearance
-    search's cutoff: then it has no close-up."""
-    states = path_states(path, space)
+def video_frames(waypoints: Array, space: MotionSpace, settings: RenderSettings, reach_mm: float | None = None) -> int:
+    """Most frames of the video of the waypoint path ``waypoints`` (k, dim): the motion
+    at ``settings.step_mm`` per frame (of a part that reaches ``reach_mm`` from its frame
+    origin; None: the space's reach, that of the collision mesh), the held frames at both
+    ends and the close-up, computed without making them (``hold_frames`` is an exact
+    Python int for any finite ``hold_seconds``). The video is this long unless nothing
+    comes within the clearance search's cutoff: then it has no close-up."""
+    states = np.asarray(waypoints, dtype=np.float64)
     reach = space.reach if reach_mm is None else reach_mm
     ramp, hold = settings.closeup_frames
     closeup = 2 * ramp + hold if states.shape[0] > 1 else 0
     return motion_frame_count(space, states, settings.step_mm, reach) + 2 * settings.hold_frames + closeup
 
 
-def check_frame_budget(path: PathFile, space: MotionSpace, settings: RenderSettings, reach_mm: float | None = None,
-                       budget: int = MAX_RENDER_FRAMES) -> int:
+def check_frame_budget(waypoints: Array, space: MotionSpace, settings: RenderSettings,
+                       reach_mm: float | None = None, budget: int = MAX_RENDER_FRAMES) -> int:
     """:func:`video_frames`; :class:`InputError` with the numbers when over ``budget``.
     :func:`render_video` checks again with the reach of the model's moving body, which
     may carry a larger visual mesh than the space's collision mesh."""
-    frames = video_frames(path, space, settings, reach_mm)
+    frames = video_frames(waypoints, space, settings, reach_mm)
     if frames > budget:
-        raise InputError(f"the video of this path takes {count_text(frames)} frames at {settings.fps} frames/s and "
-                         f"{settings.speed:g} mm/s, more than the budget of {budget} frames")
+        raise WorkBudgetError(f"the video of this path takes {count_text(frames)} frames at {settings.fps} frames/s "
+                              f"and {settings.speed:g} mm/s, more than the budget of {budget} frames", "video")
     return frames
 
 
@@ -297,14 +289,50 @@ class _Motion:
 
 
 def _motion(space: MotionSpace, waypoints: Array, model: mujoco.MjModel, body: MovingBody,
-            settings: RenderSettings) -> _Motion:
+            settings: RenderSettings, verification: VerificationReport | None) -> tuple[_Motion, Tightest | None]:
+    """The video's frames, their clearances and the tightest moment: read off
+    ``verification`` (the replay of the same waypoints) where it is given, else replayed
+    at the video's frames and refined (:func:`find_tightest`)."""
     states = constant_speed_states(space, waypoints, settings.step_mm, body.reach)
     positions, rotations = display_frames(space, states)
     qpos = display_qpos(space, states)
     travel, turn = arc_lengths(space, states)
     length = sweep_length(space, waypoints, body.reach)
     sweep = np.linspace(0.0, length, states.shape[0]) if states.shape[0] > 1 else np.zeros(1)
-    return _Motion(states, qpos, positions, rotations, sweep, travel, turn, clearances(space, states, model, body))
+    read = None if verification is None else _read_off(verification, space, waypoints, model, body, sweep)
+    if read is not None:
+        report, tight = read
+        return _Motion(states, qpos, positions, rotations, sweep, travel, turn, report), tight
+    motion = _Motion(states, qpos, positions, rotations, sweep, travel, turn, clearances(space, states, model, body))
+    tight = None
+    if settings.closeup_seconds > 0 and waypoints.shape[0] > 1:
+        tight = find_tightest(space, waypoints, model, body, motion.sweep, motion.report)
+    return motion, tight
+
+
+def _read_off(verification: VerificationReport, space: MotionSpace, waypoints: Array, model: mujoco.MjModel,
+              body: MovingBody, sweep: Array) -> tuple[VerificationReport, Tightest | None] | None:
+    """The clearance report at the video's frames (at point travel ``sweep`` (n,) mm),
+    each taking the replay frame nearest to it, and the replay's tightest frame; None
+    when ``verification`` is not the replay of ``waypoints``."""
+    frames = replay_states(waypoints, space, model, verification.settings.resolution, body.name)
+    if frames.shape[0] != verification.frames:
+        return None
+    at = np.concatenate([[0.0], np.cumsum(segment_lengths(space, frames, body.reach))]) if len(frames) > 1 \
+        else np.zeros(1)
+    right = np.clip(np.searchsorted(at, sweep), 0, len(at) - 1)
+    left = np.clip(right - 1, 0, len(at) - 1)
+    pick = np.where(np.abs(at[left] - sweep) <= np.abs(at[right] - sweep), left, right)
+    v = verification
+    report = dataclasses.replace(v, frames=len(pick), clearance_profile=v.clearance_profile[pick],
+                                 nearest=v.nearest[pick], travel=v.travel[pick], turn=v.turn[pick])
+    k = v.min_clearance_frame
+    if v.clearance_capped[k] or v.nearest[k] < 0:
+        return report, None
+    pair = int(v.nearest[k])
+    tight = Tightest(sweep_mm=float(at[k]), state=frames[k].copy(), clearance_mm=float(v.clearance_profile[k]),
+                     geoms=v.nearest_pairs[pair], parts=v.nearest_parts[pair])
+    return report, tight
 
 
 def _clearance_line(c: float, capped: bool, part: str | None, cutoff: float) -> str:
@@ -403,16 +431,18 @@ def _cameras(model: mujoco.MjModel, assembly: Assembly, body: MovingBody, motion
 
 
 def render_video(
-    path: PathFile,
+    waypoints: Array,
     assembly: Assembly,
     space: MotionSpace,
-    out_mp4: Path,
+    sink: Sink,
+    name: str = "removal.mp4",
     settings: RenderSettings | None = None,
     model: mujoco.MjModel | None = None,
     progress: Progress | None = None,
+    verification: VerificationReport | None = None,
 ) -> RenderResult:
-    """Render the smoothed path of ``path`` (planned in ``space`` for ``assembly``) to an
-    H.264 MP4 at ``out_mp4``.
+    """Render the waypoint path ``waypoints`` (k, dim; states of ``space``, planned for
+    ``assembly``) to an H.264 MP4 written through ``sink`` as ``name``.
 
     The moving part's body moves along the path at ``settings.speed`` (mm/s of its
     fastest point, with the reach of the body's geoms in the model), held still for
@@ -420,21 +450,24 @@ def render_video(
     as a line. The camera looks the way of ``settings.camera`` (the model's first camera
     by default) and, with the ``track`` framing, moves so that the assembly fills the
     picture and the whole moving part stays in it. When the motion passes its tightest
-    moment (:func:`treemission.viz.video.closeup.find_tightest`) the video cuts to a slow
-    close-up seen across the gap, the nearest points marked and the clearance written,
-    for ``settings.closeup_seconds``. Orientations are ``space.display_rotations``.
-    ``model`` defaults to :func:`treemission.sim.mjcf.build_model` of ``assembly`` and is
-    not changed (the video is filmed with :func:`film_model` of it). Also writes a still
-    of the middle of the motion (:func:`still_path`) and the close-up's held picture
-    (:func:`closeup_path`, when there is a tightest moment within the clearance search's
-    cutoff). Raises InputError for a path of another space, a camera the model lacks, a
-    size beyond its offscreen buffer or a video of more than ``MAX_RENDER_FRAMES``
-    frames (checked before anything is allocated), RenderBackendError if no GL context
-    can be made. The path line is drawn from at most ``PATH_LINE_SEGMENTS`` segments, so
-    a path of any number of waypoints renders.
+    moment the video cuts to a slow close-up seen across the gap, the nearest points
+    marked and the clearance written, for ``settings.closeup_seconds``. With
+    ``verification`` (the MuJoCo replay of these waypoints) the captions' clearances and
+    the tightest moment are read off its frames; without, the video's frames are
+    replayed (:func:`treemission.viz.video.closeup.find_tightest`). Orientations are
+    ``space.display_rotations``. ``model`` defaults to
+    :func:`treemission.sim.mjcf.build_model` of ``assembly`` and is not changed (the
+    video is filmed with :func:`film_model` of it). Also writes a still of the middle of
+    the motion (:func:`still_name`) and the close-up's held picture (:func:`closeup_name`,
+    when there is a tightest moment within the clearance search's cutoff). Raises
+    InputError for a camera the model lacks, a size beyond its offscreen buffer or a
+    video of more than ``MAX_RENDER_FRAMES`` frames (checked before anything is
+    allocated), RenderBackendError if no GL context can be made. The path line is drawn
+    from at most ``PATH_LINE_SEGMENTS`` segments, so a path of any number of waypoints
+    renders.
     """
     settings = RenderSettings() if settings is None else settings
-    waypoints = path_states(path, space)
+    waypoints = np.asarray(waypoints, dtype=np.float64)
     if model is None:
         from ...sim.mjcf import build_model
 
@@ -442,14 +475,13 @@ def render_video(
     check_image_size(model, settings.width, settings.height)
     camera = resolve_camera(model, settings.camera)
     body = MovingBody.of(model, assembly.moving.name)
-    check_frame_budget(path, space, settings, body.reach)
+    check_frame_budget(waypoints, space, settings, body.reach)
     started = time.perf_counter()
     view = _main_view(model, camera, settings.width / settings.height)
-    motion = _motion(space, waypoints, model, body, settings)
+    motion, tight = _motion(space, waypoints, model, body, settings, verification)
+    if settings.closeup_seconds <= 0 or waypoints.shape[0] < 2:
+        tight = None
     ramp, _ = settings.closeup_frames
-    tight = None
-    if settings.closeup_seconds > 0 and waypoints.shape[0] > 1:
-        tight = find_tightest(space, waypoints, model, body, motion.sweep, motion.report)
     film = film_model(model, settings, view.fovy_deg)
     cameras = _cameras(film, assembly, body, motion, settings, camera, view)
     captions = _captions(motion, assembly.moving.name, None if tight is None else tight.clearance_mm)
@@ -468,26 +500,29 @@ def render_video(
         if still_shot > at:
             still_shot += len(extra)
     line = decimate_polyline(waypoints[:, :3], PATH_LINE_SEGMENTS)
-    out_mp4, still = Path(out_mp4), still_path(out_mp4)
-    closeup = closeup_path(out_mp4) if closeup_shot is not None else None
+    still = still_name(name)
+    closeup = closeup_name(name) if closeup_shot is not None else None
     frames = sum(s.repeat for s in shots)
     keep = [still_shot] if closeup_shot is None else [still_shot, closeup_shot]
     renderer = _open_renderer(film, settings)
     try:
         source = _FrameSource(renderer, settings, body.qpos_adr, line, mark_radius)
-        with mp4_writer(out_mp4, settings.fps, settings.crf, keyint=frames + 1, preset=settings.preset) as append:
-            pictures = _encode(source, shots, keep, append, progress)
-            write_png(pictures[0], still)  # before the MP4 appears under its name
+        with sink.open(name) as tmp:
+            with mp4_writer(tmp, settings.fps, settings.crf, keyint=frames + 1, preset=settings.preset) as append:
+                pictures = _encode(source, shots, keep, append, progress)
+            size = tmp.stat().st_size
+            with sink.open(still) as png:  # before the MP4 appears under its name
+                write_png(pictures[0], png)
             if closeup is not None:
-                write_png(pictures[1], closeup)
+                with sink.open(closeup) as png:
+                    write_png(pictures[1], png)
     finally:
         renderer.close()
     wall = time.perf_counter() - started
     return RenderResult(
-        mp4=out_mp4, still=still, frames=frames, seconds=frames / settings.fps,
-        wall_seconds=wall, fps_achieved=frames / wall, size_bytes=out_mp4.stat().st_size,
+        mp4=name, still=still, frames=frames, seconds=frames / settings.fps,
+        wall_seconds=wall, fps_achieved=frames / wall, size_bytes=size,
         rendered=len(shots), closeup=closeup, tightest=tight,
         still_index=sum(s.repeat for s in shots[:still_shot]),
         closeup_index=None if closeup_shot is None else sum(s.repeat for s in shots[:closeup_shot]),
     )
-

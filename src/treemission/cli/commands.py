@@ -1,0 +1,508 @@
+"""The commands of ``treemission``: each turns its arguments into a problem and settings,
+checks every output location and budget it can before any work, calls the workflow
+(:mod:`treemission.workflow`) and prints what it made. The library says what went
+wrong; these functions add which option to change."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, TypeVar
+
+from ..errors import InputError, TreemissionError, VerificationFailedError
+from ..limits import MAX_ANGLE_RAD
+
+if TYPE_CHECKING:  # the stages are imported when used, so the parser stays light
+    from ..io.pathfile import PathFile
+    from ..model.assembly import Placement
+    from ..model.source import AssemblySource
+    from ..planning.plan import Plan
+    from ..sim.replay import VerificationReport
+    from ..viz.video import RenderResult, RenderSettings
+    from ..workflow import PlanSettings, Problem
+
+T = TypeVar("T")
+
+PATH_FILE = "path.json"
+VERIFICATION_FILE = "verification.json"
+VIDEO_FILE = "removal.mp4"
+PAGE_FILE = "index.html"
+MANIFEST_NAME = "manifest.json"
+"""File names of a run's set (spelled here so that this module stays light to import)."""
+
+
+def say(args: argparse.Namespace, text: str) -> None:
+    """Print ``text`` unless ``-q``."""
+    if not getattr(args, "quiet", False):
+        print(text, flush=True)
+
+
+def advised(work: Callable[[], T], advice: str) -> T:
+    """Run a library call and return its result; an :class:`InputError` it raises gets
+    ``advice`` appended."""
+    try:
+        return work()
+    except InputError as exc:
+        raise InputError(f"{exc}; {advice}") from None
+
+
+def check_outputs(option: str, folder: Path | None = None, files: Sequence[Path] = (),
+                  inputs: Sequence[Path] = ()) -> None:
+    """Every output location of a command, before its work starts
+    (:mod:`treemission.files`): the library says what is wrong, this adds the option."""
+    from ..files import check_file, check_folder
+
+    def check() -> None:
+        if folder is not None:
+            check_folder(folder)
+        for file in files:
+            check_file(file, inputs)
+
+    advised(check, f"choose another {option}")
+
+
+def check_manifest_slot(folder: Path) -> None:
+    """:func:`treemission.io.manifest.check_manifest_slot`, imported when used."""
+    from ..io.manifest import check_manifest_slot as check
+
+    advised(lambda: check(folder), "choose another --out-dir")
+
+
+def problem_source(args: argparse.Namespace) -> AssemblySource:
+    """Where the arguments' problem comes from: a problem file, or a built-in assembly
+    with its ``--set`` values."""
+    from ..assemblies import parse_settings
+    from ..assemblies.source import problem_source as file_source
+    from ..model.source import AssemblySource
+
+    if args.problem is not None:
+        if args.settings or args.assembly != "sm465":
+            raise InputError("--problem takes the whole problem from its file; drop --assembly and --set")
+        return file_source(args.problem)
+    settings = advised(lambda: parse_settings(args.settings), "write each --set as KEY=VALUE")
+    return AssemblySource(builtin=args.assembly, settings=tuple(sorted(settings.items())))
+
+
+def load(args: argparse.Namespace) -> Problem:
+    """The problem the arguments name, with ``--start``/``--goal`` put in place."""
+    from ..workflow import load_problem
+
+    problem = load_problem(problem_source(args))
+    start = _pose(args, problem, "--start")
+    goal = _pose(args, problem, "--goal")
+    return problem.with_endpoints(start, goal)
+
+
+def _pose(args: argparse.Namespace, problem: Problem, option: str) -> Placement | None:
+    """The placement ``--start``/``--goal`` gives in the layout of the problem's space."""
+    values = getattr(args, option[2:], None)
+    if not values:
+        return None
+    import numpy as np
+
+    from ..model.assembly import Placement
+
+    space = problem.space
+    layout = " ".join(name.upper() for name in space.pose_layout)
+    if len(values) != len(space.pose_layout):
+        raise InputError(f"{option} needs {len(space.pose_layout)} numbers for the {space.name} space of "
+                         f"{problem.assembly.moving.name} ({layout}), got {len(values)}")
+    if space.name == "R3xS2" and max(abs(values[3]), abs(values[4])) > MAX_ANGLE_RAD:
+        raise InputError(f"{option} has an angle beyond +-{MAX_ANGLE_RAD:g} rad")
+    if space.name == "SE3" and not np.linalg.norm(values[3:7]) > 0:
+        raise InputError(f"{option} has a zero quaternion")
+    state = space.from_poses(np.asarray([values], dtype=np.float64))[0]
+    quat = space.quaternions(state[None, :])[0]
+    return Placement((float(state[0]), float(state[1]), float(state[2])),
+                     (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])))
+
+
+def plan_settings(args: argparse.Namespace, problem: Problem) -> PlanSettings:
+    """The planning settings of ``plan``/``run``; a resolution the part cannot certify
+    is refused with the range that it can."""
+    from ..collision import MIN_RESOLUTION, max_resolution
+    from ..planning import Budget
+    from ..planning.smoothing import SmoothingSettings
+    from ..workflow import PlanSettings
+
+    advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(problem.assembly.moving):g} mm"
+    collision = advised(lambda: problem.collision_settings(args.resolution), advice)
+    return PlanSettings(budget=Budget(iterations=args.iterations), collision=collision,
+                        smoothing=SmoothingSettings(attempts=args.smooth_attempts))
+
+
+def seed_of(args: argparse.Namespace) -> int:
+    """``--seed``, or a random one."""
+    import numpy as np
+
+    return args.seed if args.seed is not None else int(np.random.SeedSequence().generate_state(1)[0])
+
+
+def explain(args: argparse.Namespace, problem: Problem) -> None:
+    """With ``-v``: why the start is where it is, and what the problem holds."""
+    if not args.verbose:
+        return
+    note = problem.assembly.note("start")
+    if note and not args.start:
+        print(note)
+    print(f"assembly {problem.assembly.name}: {len(problem.assembly.static)} static parts, moving part "
+          f"{problem.assembly.moving.name} in {problem.space.name}")
+
+
+def plan_line(plan: Plan) -> str:
+    """What ``plan``/``run`` say when a path is found."""
+    s = plan.stats
+    return (f"path found: {s.iterations} iterations, {s.plan_collision_checks} collision checks, "
+            f"{s.plan_seconds * 1e3:.0f} ms; smoothed {len(plan.raw)} -> {len(plan.smoothed)} waypoints, "
+            f"{s.raw_length_mm:.0f} -> {s.smoothed_length_mm:.0f} mm (planner metric) in "
+            f"{s.smooth_seconds * 1e3:.0f} ms")
+
+
+def planning_progress(args: argparse.Namespace) -> tuple[Callable[[int, int], None], Callable[[], None]]:
+    """A progress callback for the search and the function that ends its line."""
+    from .progress import ProgressLine
+
+    line = ProgressLine(enabled=None if not args.quiet else False)
+    limit = args.iterations
+
+    def progress(k: int, vertices: int) -> None:
+        line.update(f"planning: iteration {k}/{limit}, {vertices} nodes")
+
+    return progress, line.done
+
+
+def render_settings(args: argparse.Namespace) -> RenderSettings:
+    """The video's settings from ``--width`` and the rest."""
+    from ..viz.video import RenderSettings
+
+    return RenderSettings(width=args.width, height=args.height, fps=args.fps, camera=args.camera,
+                          multisamples=args.antialias)
+
+
+def _check_video(problem: Problem, settings: RenderSettings) -> None:
+    from ..viz.video.scene import check_image_size, resolve_camera
+
+    advised(lambda: resolve_camera(problem.model, settings.camera), "choose one with --camera")
+    advised(lambda: check_image_size(problem.model, settings.width, settings.height), "lower --width/--height")
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    """``plan``: plan and smooth; write ``path.json``."""
+    from ..io.runfolder import RunFolder
+    from ..workflow import plan
+
+    out_dir: Path = args.out_dir
+    check_outputs("--out-dir", out_dir, [out_dir / PATH_FILE, out_dir / MANIFEST_NAME])
+    check_manifest_slot(out_dir)
+    problem = load(args)
+    settings = plan_settings(args, problem)
+    seed = seed_of(args)
+    explain(args, problem)
+    say(args, f"seed {seed}")
+    progress, done = planning_progress(args)
+    try:
+        planned = plan(problem, seed, settings, progress=progress)
+    finally:
+        done()
+    say(args, plan_line(planned))
+    folder = RunFolder(out_dir, seed)
+    folder.plan(planned)
+    folder.finish()
+    s = planned.stats
+    print(f"path: {out_dir / PATH_FILE} (seed {seed}, {len(planned.smoothed)} waypoints, "
+          f"{s.smoothed_length_mm:.0f} mm)", flush=True)  # the final summary, also with -q
+    return 0
+
+
+class _RunLines:
+    """What ``run`` prints as the workflow goes (a :class:`RunObserver`)."""
+
+    def __init__(self, args: argparse.Namespace, folder: Path) -> None:
+        from .progress import ProgressLine
+
+        self.args, self.folder = args, folder
+        self.line = ProgressLine(enabled=None if not args.quiet else False)
+
+    def planning(self, iteration: int, vertices: int) -> None:
+        self.line.update(f"planning: iteration {iteration}/{self.args.iterations}, {vertices} nodes")
+
+    def planned(self, plan: Plan, name: str) -> None:
+        self.line.done()
+        say(self.args, plan_line(plan))
+        say(self.args, f"path: {self.folder / name}")
+
+    def replaying(self, done: int, total: int) -> None:
+        from .progress import bar
+
+        self.line.update(f"verifying {bar(done, total)} frame {done}/{total}")
+
+    def verified(self, report: VerificationReport, name: str) -> None:
+        self.line.done()
+        say(self.args, f"verification: {self.folder / name}")
+
+    def drawn(self, names: list[str]) -> None:
+        for name in names:
+            say(self.args, f"figure: {self.folder / name}")
+
+    def rendering(self, done: int, total: int) -> None:
+        from .progress import bar
+
+        self.line.update(f"rendering {bar(done, total)} frame {done}/{total}")
+
+    def filmed(self, video: RenderResult) -> None:
+        self.line.done()
+        closeup = f"; close-up: {self.folder / video.closeup}" if video.closeup is not None else ""
+        say(self.args, f"video: {self.folder / video.mp4} ({video.frames} frames, {video.size_bytes / 1e6:.1f} MB); "
+                       f"still: {self.folder / video.still}{closeup}")
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """``run``: plan, verify, draw, film, write the page."""
+    from ..io.runfolder import RunFolder
+    from ..sim.replay import ReplaySettings
+    from ..workflow import RUN_RESOLUTION, RunObserver, RunSettings, run
+
+    t0 = time.perf_counter()
+    out_dir: Path = args.out_dir
+    files = [PATH_FILE, MANIFEST_NAME]
+    render = None
+    if not args.no_verify:
+        files.append(VERIFICATION_FILE)
+    if not args.no_viz:
+        from ..viz.figures import figure_files
+        from ..viz.video import closeup_name, still_name
+
+        render = render_settings(args)  # bad video settings fail now, not after planning
+        files += [*figure_files(trees=True, clearance=not args.no_verify), VIDEO_FILE, still_name(VIDEO_FILE),
+                  closeup_name(VIDEO_FILE)]
+    files.append(PAGE_FILE)
+    check_outputs("--out-dir", out_dir, [out_dir / name for name in files])
+    check_manifest_slot(out_dir)
+    problem = load(args)
+    settings = RunSettings(plan=plan_settings(args, problem), verify=not args.no_verify,
+                           replay=ReplaySettings(resolution=RUN_RESOLUTION), viz=not args.no_viz)
+    if render is not None:
+        _check_video(problem, render)
+    seed = seed_of(args)
+    explain(args, problem)
+    say(args, f"seed {seed}")
+    folder = RunFolder(out_dir, seed)
+    lines = _RunLines(args, out_dir)
+    observer: RunObserver = lines  # type: ignore[assignment]
+    try:
+        result = run(problem, seed, folder, settings, render, observer)
+    finally:
+        lines.line.done()
+    say(args, f"page: {out_dir / (result.page or PAGE_FILE)}")
+    say(args, f"manifest: {folder.finish()}")
+    print(f"{result.verdict} ({time.perf_counter() - t0:.1f} s in all)")
+    if result.verification is not None and not result.verification.ok:
+        raise VerificationFailedError(result.verification.failure_message())
+    return 0
+
+
+def _path_problem(path: PathFile) -> Problem:
+    """The problem a path file was planned for (its bytes checked), in the file's space."""
+    from ..workflow import check_plan, load_problem
+
+    problem = load_problem(path.plan.source)
+    check_plan(problem, path.plan)
+    return problem
+
+
+def cmd_verify(args: argparse.Namespace) -> int:
+    """``verify PATH``: replay in MuJoCo; write ``verification.json``."""
+    from ..io.manifest import update_manifest
+    from ..io.pathfile import load_path
+    from ..io.verification import write_verification
+    from ..sim.replay import ReplaySettings
+    from ..workflow import check_replay, verify
+    from .progress import ProgressLine, bar
+
+    path = load_path(args.path_json)
+    out = args.out or args.path_json.with_name(VERIFICATION_FILE)
+    check_outputs("--out", files=[out], inputs=[args.path_json])
+    problem = _path_problem(path)
+    settings = ReplaySettings(resolution=args.resolution)
+    check_replay(problem, path.plan, settings)
+    line = ProgressLine()
+    try:
+        report = verify(problem, path.plan, settings,
+                        progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"))
+    finally:
+        line.done()
+    write_verification(report, out, path)
+    update_manifest([out], path.sha256 or "")
+    print(f"{report.summary_line()}; report: {out}")
+    if not report.ok:
+        raise VerificationFailedError(report.failure_message())
+    return 0
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    """``render PATH``: the MP4, its still and close-up."""
+    from ..files import FolderSink
+    from ..io.manifest import update_manifest
+    from ..io.pathfile import load_path
+    from ..sim.gl import choose_gl_backend
+    from ..workflow import check_film, film
+    from .progress import ProgressLine, bar
+
+    choose_gl_backend()
+    from ..viz.video import closeup_name, still_name
+
+    settings = render_settings(args)
+    path = load_path(args.path_json)
+    out = args.out or args.path_json.with_name(VIDEO_FILE)
+    check_outputs("--out", files=[out, out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))],
+                  inputs=[args.path_json])
+    problem = _path_problem(path)
+    _check_video(problem, settings)
+    check_film(problem, path.plan, settings)
+    sink = FolderSink(out.parent)
+    line = ProgressLine()
+    try:
+        video = film(problem, path.plan, sink, settings, name=out.name,
+                     progress=lambda i, n: line.update(f"rendering {bar(i, n)} frame {i}/{n}"))
+    finally:
+        line.done()
+    update_manifest(sink.written, path.sha256 or "")
+    closeup = f"; close-up: {out.parent / video.closeup}" if video.closeup is not None else ""
+    print(f"video: {out} ({video.frames} frames, {video.seconds:.1f} s long, {video.size_bytes / 1e6:.2f} MB; "
+          f"rendered in {video.wall_seconds:.1f} s, {video.rendered} pictures); still: "
+          f"{out.parent / video.still}{closeup}")
+    return 0
+
+
+def cmd_figures(args: argparse.Namespace) -> int:
+    """``figures PATH``: the figures; the clearance from ``verification.json`` when it
+    verified these very bytes, else from a replay now."""
+    from ..files import FolderSink
+    from ..io.manifest import update_manifest
+    from ..io.pathfile import load_path
+    from ..io.verification import matching_verification
+    from ..viz.figures import ClearanceData, figure_files
+    from ..workflow import RUN_RESOLUTION, check_replay, draw, verify
+
+    path = load_path(args.path_json)
+    out_dir = args.out_dir or args.path_json.parent
+    check_outputs("--out-dir", out_dir, [out_dir / name for name in figure_files(trees=False)],
+                  inputs=[args.path_json])
+    problem = _path_problem(path)
+    doc = matching_verification(path)
+    sink = FolderSink(out_dir)
+    if doc is not None:
+        draw(problem, path.plan, sink, clearance=ClearanceData.from_json(doc))
+    else:
+        from ..sim.replay import ReplaySettings
+
+        replay = ReplaySettings(resolution=RUN_RESOLUTION)
+        check_replay(problem, path.plan, replay)
+        draw(problem, path.plan, sink, verification=verify(problem, path.plan, replay))
+    update_manifest(sink.written, path.sha256 or "")
+    for f in sink.written:
+        print(f"figure: {f}")
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    """``export``: the MJCF model folder."""
+    from ..sim.mjcf.export import check_export_folder
+    from ..workflow import load_problem
+
+    problem = load_problem(problem_source(args))
+    out_dir = args.out_dir or Path("models") / problem.assembly.name
+    advised(lambda: check_export_folder(out_dir, problem.assembly), "choose another --out-dir")
+    from ..sim.mjcf import export_model
+
+    t0 = time.perf_counter()
+    files = export_model(out_dir, problem.assembly, problem.keyframes, thumbnail=not args.no_thumbnail)
+    print(f"model: {len(files)} files in {out_dir} ({time.perf_counter() - t0:.1f} s)")
+    return 0
+
+
+def seed_list(seeds: list[int], shown: int = 10) -> str:
+    """E.g. '3, 7, 12' or '1, 2, ..., 10 and 5 more'."""
+    text = ", ".join(str(s) for s in seeds[:shown])
+    return text + (f" and {len(seeds) - shown} more" if len(seeds) > shown else "")
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """``bench``: exit 0 when every treemission run found a path (in a sweep: whatever
+    was found) and no path penetrates in MuJoCo; otherwise 1, after the summary, naming
+    the seeds."""
+    from functools import partial
+
+    from ..assemblies.source import load_assembly
+    from ..bench.campaign import BenchSettings, Variant, bench_jobs, parse_sweep, sweep_sources
+    from ..bench.executors import executor_from_spec
+    from ..bench.plots import write_plots
+    from ..bench.report import OURS, summarize, sweep_table, table, write_csv
+    from ..files import check_folder, write_json_atomic
+    from .progress import bench_progress
+
+    source = problem_source(args)
+    assembly = load_assembly(source)
+    settings = BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
+                             iterations=args.iterations,
+                             peers=tuple(dict.fromkeys(args.peer)),
+                             **({} if args.ompl_range is None else {"ompl_ranges": args.ompl_range}),
+                             **({} if args.ompl_checker is None else {"ompl_checkers": args.ompl_checker}))
+    if settings.peers:
+        from ..bench.ompl_peer import ompl_available
+
+        if not ompl_available():
+            raise InputError("the OMPL peer needs the optional extra 'ompl' (PyPI ompl 2.x), which is not "
+                             "installed")
+    variants = [Variant(source, assembly.resolution)]
+    if args.sweep is not None:
+        name, values = parse_sweep(args.sweep)
+        variants = []
+        for variant_source, value in advised(lambda: sweep_sources(source, name, values),
+                                             "sweep a --set parameter of a built-in assembly"):
+            variant = advised(partial(load_assembly, variant_source), f"check the values given to --sweep {name}")
+            variants.append(Variant(variant_source, variant.resolution, (name, value)))
+    out_dir = advised(lambda: check_folder(args.out_dir), "choose another --out-dir")
+    executor = executor_from_spec(args.executor)
+    check = getattr(executor, "check", None)
+    if callable(check):
+        check()  # a cluster that cannot be reached is refused before any work
+    jobs = bench_jobs(variants, settings)
+    planners = len(settings.planners())
+    print(f"bench: {source.describe()}, {len(variants)} problem{'s' if len(variants) > 1 else ''} x "
+          f"{settings.seeds} seeds x {planners} planner{'s' if planners > 1 else ''} = {len(jobs)} runs on "
+          f"{executor.describe()}", flush=True)
+    rows = executor.run(jobs, on_row=bench_progress(len(jobs)))
+    summary = summarize(rows, settings.budget)
+    written = [write_csv(rows, out_dir / "runs.csv"), write_json_atomic(summary, out_dir / "summary.json")]
+    print(table(summary), flush=True)
+    if args.sweep is not None:
+        print(sweep_table(summary), flush=True)
+    title = f"{source.describe()}, seeds 1-{settings.seeds}"
+    written += write_plots(rows, out_dir, settings.budget, title=title)
+    for f in written:
+        print(f"wrote {f}")
+    ours = [r for r in rows if r.planner == OURS]
+    failed = [r.seed for r in ours if not r.success]
+    penetrating = sorted({r.seed for r in ours if r.verdict == "penetration"})
+    problems = []
+    if failed and args.sweep is None:
+        limit = f"{settings.budget:g} s" + ("" if args.iterations is None else f" or {args.iterations} iterations")
+        problems.append(f"{len(failed)} of {len(ours)} treemission runs found no path within {limit} "
+                        f"(seeds {seed_list(failed)}; a larger --budget or more --iterations may help)")
+    if penetrating:
+        problems.append(f"treemission paths penetrate in MuJoCo (seeds {seed_list(penetrating)})")
+    if problems:
+        raise TreemissionError("bench: " + "; ".join(problems))
+    return 0
+
+
+COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
+    "run": cmd_run, "plan": cmd_plan, "verify": cmd_verify, "render": cmd_render, "figures": cmd_figures,
+    "export": cmd_export, "bench": cmd_bench}
+"""The command functions by subcommand."""
+
+__all__ = ["COMMANDS", "advised", "check_outputs", "load", "plan_settings", "problem_source", "say"]
+

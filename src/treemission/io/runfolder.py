@@ -1,0 +1,71 @@
+"""A run's output folder as the workflow's sink: the path file first, the report, the
+figures, the video and the page, each written atomically and entered in the folder's
+manifest as soon as it is in place (:mod:`.manifest`)."""
+
+from __future__ import annotations
+
+from contextlib import AbstractContextManager
+from pathlib import Path
+
+from ..files import FolderSink
+from ..planning.plan import Plan
+from ..sim.replay import VerificationReport
+from .manifest import RunManifest
+from .pathfile import PathFile, plan_document
+from .verification import VERIFICATION_FILE, verification_document
+
+PATH_FILE = "path.json"
+
+
+class RunFolder(FolderSink):
+    """The folder of one ``run``/``plan`` (one instance per command). The previous run's
+    set is removed (:meth:`RunManifest.begin`) just before the first file is written, so
+    a command that fails before writing leaves the folder as it was; :meth:`finish`
+    marks the new set complete. ``path`` is the written path file, once there is one."""
+
+    def __init__(self, folder: Path, seed: int) -> None:
+        super().__init__(folder)
+        self.manifest = RunManifest(folder, PATH_FILE, seed)
+        self.path: PathFile | None = None
+        self._begun = False
+
+    def open(self, name: str) -> AbstractContextManager[Path]:
+        """See :class:`~treemission.files.Sink`; the first call removes the previous set."""
+        if not self._begun:
+            self.manifest.begin()
+            self._begun = True
+        return super().open(name)
+
+    def finished(self, target: Path) -> None:
+        """Record ``target`` in the manifest."""
+        self.manifest.add(target)
+
+    def plan(self, plan: Plan) -> str:
+        """Write ``path.json``."""
+        from ..files import json_bytes, sha256_file
+
+        data = json_bytes(plan_document(plan))
+        with self.open(PATH_FILE) as tmp:
+            tmp.write_bytes(data)
+        target = self.folder / PATH_FILE
+        self.path = PathFile(plan, target, sha256_file(target))
+        return PATH_FILE
+
+    def verification(self, report: VerificationReport) -> str:
+        """Write ``verification.json`` for the path written last."""
+        from ..files import json_bytes
+
+        data = json_bytes(verification_document(report, self.path, self.folder))
+        with self.open(VERIFICATION_FILE) as tmp:
+            tmp.write_bytes(data)
+        return VERIFICATION_FILE
+
+    def finish(self) -> Path:
+        """Mark the set complete; returns the manifest's path."""
+        if not self._begun:
+            self.manifest.begin()
+            self._begun = True
+        return self.manifest.finish()
+
+
+__all__ = ["PATH_FILE", "RunFolder"]

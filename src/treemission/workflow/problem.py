@@ -1,0 +1,96 @@
+"""A removal problem prepared once: the assembly, its state space, its collision checker,
+its MuJoCo model and its collision pieces' error, each made when first asked for and
+kept. Every stage takes a :class:`Problem`; nothing rebuilds what it holds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
+
+from ..assemblies.source import load_assembly
+from ..collision import AssemblyChecker, CollisionSettings, check_resolution
+from ..model.assembly import Assembly, Placement
+from ..model.source import AssemblySource
+from ..spaces import MotionSpace, space_for
+
+if TYPE_CHECKING:
+    import mujoco
+
+
+class Problem:
+    """``assembly`` (from ``source``) with everything the stages need of it, prepared
+    lazily and cached: :attr:`space`, :meth:`checker` (geometry built once per collision
+    settings; each call hands out a checker with counters of its own), :attr:`model`
+    (the MuJoCo scene the replay and the video use) and :attr:`decomposition_error`.
+    Not for use from two threads at once."""
+
+    def __init__(self, source: AssemblySource, assembly: Assembly) -> None:
+        self.source = source
+        self.assembly = assembly
+        self._checkers: dict[tuple[str, CollisionSettings], AssemblyChecker] = {}
+
+    @cached_property
+    def space(self) -> MotionSpace:
+        """The moving part's state space."""
+        return space_for(self.assembly)
+
+    def collision_settings(self, resolution: float | None = None) -> CollisionSettings:
+        """The collision settings at ``resolution`` (mm; None: the problem's own default),
+        checked against what the part's geometry can certify (:class:`InputError`)."""
+        settings = CollisionSettings.for_resolution(self.assembly.resolution if resolution is None else resolution)
+        check_resolution(settings.resolution, self.assembly.moving)
+        return settings
+
+    def checker(self, settings: CollisionSettings | None = None, space: MotionSpace | None = None) -> AssemblyChecker:
+        """A collision checker with fresh counters (None: the default settings; the
+        problem's own space, or ``space``, e.g. SE3 for a peer planner that has no
+        other)."""
+        settings = settings or self.collision_settings()
+        space = space or self.space
+        key = (space.name, settings)
+        if key not in self._checkers:
+            check_resolution(settings.resolution, self.assembly.moving)
+            self._checkers[key] = AssemblyChecker(self.assembly, space, settings)
+        return self._checkers[key].fresh()
+
+    @cached_property
+    def keyframes(self) -> dict[str, Any]:
+        """The MuJoCo model's keyframes: the start, and the goal when it is one placement."""
+        frames: dict[str, Any] = {"start": self.assembly.start}
+        if isinstance(self.assembly.goal, Placement):
+            frames["goal"] = self.assembly.goal
+        return frames
+
+    @cached_property
+    def model(self) -> mujoco.MjModel:
+        """The MuJoCo scene of the assembly (built once; the replay and the video share it)."""
+        from ..sim.mjcf import build_model
+
+        return build_model(self.assembly, self.keyframes)
+
+    @cached_property
+    def decomposition_error(self) -> float:
+        """How far MuJoCo's collision pieces may lie from the planning meshes, mm (0: exact)."""
+        from ..geometry.pieces import decomposition_error
+
+        return decomposition_error(self.assembly)
+
+    def with_endpoints(self, start: Placement | None = None, goal: Placement | None = None) -> Problem:
+        """The same problem with another start and/or goal (the source is unchanged: a
+        path file records its own endpoints)."""
+        if start is None and goal is None:
+            return self
+        assembly = dataclasses.replace(self.assembly, start=start or self.assembly.start,
+                                       goal=goal or self.assembly.goal)
+        return Problem(self.source, assembly)
+
+
+def load_problem(source: AssemblySource) -> Problem:
+    """The problem ``source`` names (a built-in assembly with its settings, or a problem
+    file whose bytes must match a recorded hash); :class:`InputError` otherwise."""
+    return Problem(source, load_assembly(source))
+
+
+__all__ = ["Problem", "load_problem"]

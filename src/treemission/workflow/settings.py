@@ -1,0 +1,39 @@
+"""The settings of the workflow's stages, frozen: what a ``plan`` and a ``run`` do."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..collision import CollisionSettings
+from ..planning import DEFAULT_PLANNER, Budget
+from ..planning.smoothing import SmoothingSettings
+from ..sim.replay import ReplaySettings
+
+RUN_RESOLUTION = 0.5
+"""mm: how far any point of the part moves between the frames of ``run``'s replay."""
+
+
+@dataclass(frozen=True)
+class PlanSettings:
+    """One planning run: the planner (``"name"`` or ``"name:key=value,..."``, see
+    :data:`treemission.planning.PLANNERS`), its budget, the collision check (None: the
+    problem's own default, :meth:`Problem.collision_settings`) and the smoothing."""
+
+    planner: str = DEFAULT_PLANNER
+    budget: Budget = field(default_factory=Budget)
+    collision: CollisionSettings | None = None
+    smoothing: SmoothingSettings = field(default_factory=SmoothingSettings)
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """``run``: plan, then (``verify``) replay in MuJoCo, then (``viz``) figures, video
+    and page."""
+
+    plan: PlanSettings = field(default_factory=PlanSettings)
+    verify: bool = True
+    replay: ReplaySettings = field(default_factory=lambda: ReplaySettings(resolution=RUN_RESOLUTION))
+    viz: bool = True
+
+
+__all__ = ["RUN_RESOLUTION", "PlanSettings", "RunSettings"]
