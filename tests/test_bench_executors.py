@@ -93,6 +93,7 @@ def test_serial_rows_are_the_jobs_in_order(serial_rows: list[BenchRow]) -> None:
     assert all(r.pose_checks > 0 and r.smoothed_waypoints >= 2 for r in serial_rows)
 
 
+@pytest.mark.slow
 def test_local_pool_gives_the_serial_rows_in_job_order(serial_rows: list[BenchRow],
                                                        monkeypatch: pytest.MonkeyPatch) -> None:
     # The workers inherit this environment; bench renders nothing, so they import MuJoCo
@@ -104,12 +105,14 @@ def test_local_pool_gives_the_serial_rows_in_job_order(serial_rows: list[BenchRo
     assert not bench_children()
 
 
+@pytest.mark.slow
 def test_dask_gives_the_serial_rows_in_job_order(serial_rows: list[BenchRow], dask_address: str) -> None:
     rows, calls = run_recording(DaskExecutor(dask_address), JOBS)
     check_same_rows(rows, calls, serial_rows)
     assert rows[4].verdict == "verified"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("where", ["serial", "local", "dask"])
 def test_a_job_that_raises_reaches_the_caller_with_its_traceback(where: str, request: pytest.FixtureRequest) -> None:
     executor: Executor = {"serial": SerialExecutor, "local": lambda: LocalPool(2),

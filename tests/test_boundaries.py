@@ -640,6 +640,7 @@ def _path_file_examples(test: Any) -> Any:
     return example(case=(SAMPLE_PATH.read_bytes(), True))(test)
 
 
+@pytest.mark.slow
 @_settings(40)
 @_path_file_examples
 @given(case=path_files)
@@ -647,6 +648,7 @@ def test_verify_reads_any_path_file(bases: None, capfd: pytest.CaptureFixture[st
     _check_path_file(["verify", "in.json"], *case, capfd)
 
 
+@pytest.mark.slow
 @_settings(20)
 @_path_file_examples
 @given(case=path_files)
@@ -654,6 +656,7 @@ def test_render_reads_any_path_file(bases: None, capfd: pytest.CaptureFixture[st
     _check_path_file(["render", "in.json", *TINY_VIDEO], *case, capfd)
 
 
+@pytest.mark.slow
 @_settings(15)
 @_path_file_examples
 @given(case=path_files)
@@ -869,6 +872,7 @@ def _check_arguments(command: str, case: tuple[list[str], list[str]], base: dict
     return o
 
 
+@pytest.mark.slow
 @_settings(15)
 @_known_arguments("run")
 @given(case=argument_lists("run"))
@@ -876,6 +880,7 @@ def test_run_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[str],
     _check_arguments("run", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(30)
 @_known_arguments("plan")
 @given(case=argument_lists("plan"))
@@ -883,6 +888,7 @@ def test_plan_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[str]
     _check_arguments("plan", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(25)
 @_known_arguments("verify")
 @given(case=argument_lists("verify"))
@@ -890,6 +896,7 @@ def test_verify_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[st
     _check_arguments("verify", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(15)
 @_known_arguments("render")
 @given(case=argument_lists("render"))
@@ -897,6 +904,7 @@ def test_render_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[st
     _check_arguments("render", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(12)
 @_known_arguments("figures")
 @given(case=argument_lists("figures"))
@@ -904,6 +912,7 @@ def test_figures_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[s
     _check_arguments("figures", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(15)
 @_known_arguments("export")
 @given(case=argument_lists("export"))
@@ -911,6 +920,7 @@ def test_export_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[st
     _check_arguments("export", case, _BASES["short"], capfd)
 
 
+@pytest.mark.slow
 @_settings(15)
 @_known_arguments("bench")
 @given(case=argument_lists("bench"))
@@ -981,6 +991,7 @@ def _subprocess_cases() -> list[tuple[str, list[str], dict[str, str | None], set
     ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("argv", "env", "codes"), [c[1:] for c in _subprocess_cases()],
                          ids=[c[0] for c in _subprocess_cases()])
 def test_a_real_process_shows_no_traceback(bases: None, argv: list[str], env: dict[str, str | None],

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from treemission.cli import main
-from treemission.workflow.plan import TIMING_KEYS
+from treemission.workflow.stages import TIMING_KEYS
 
 
 def run(*args: str) -> subprocess.CompletedProcess[str]:
@@ -103,6 +103,7 @@ def test_help_lists_subcommands() -> None:
         assert cmd in r.stdout
 
 
+@pytest.mark.slow
 def test_full_run_writes_everything_and_reports_the_verdict(tmp_path: Path) -> None:
     r = run("--seed", "1", "--out-dir", str(tmp_path), "--width", "320", "--height", "240")
     assert r.returncode == 0, r.stderr
@@ -115,6 +116,7 @@ def test_full_run_writes_everything_and_reports_the_verdict(tmp_path: Path) -> N
     assert report["penetrating_contacts"] == 0
 
 
+@pytest.mark.slow
 def test_verify_exits_1_on_a_penetrating_path(tmp_path: Path) -> None:
     assert main(["plan", "--seed", "2", "--out-dir", str(tmp_path), "-q"]) == 0
     good = tmp_path / "path.json"
@@ -263,6 +265,7 @@ def test_the_width_message_states_the_true_bound(width: str) -> None:
     assert r.returncode == 2 and f"must be an even whole number from 2 to 1920, got {width}" in r.stderr
 
 
+@pytest.mark.slow
 def test_a_run_leaves_one_identifiable_set(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                            monkeypatch: pytest.MonkeyPatch) -> None:
     from treemission.files import sha256_file
@@ -298,11 +301,14 @@ def test_a_run_leaves_one_identifiable_set(tmp_path: Path, capsys: pytest.Captur
 def _zigzag(folder: Path, corners: int) -> Path:
     import numpy as np
 
-    from treemission.io.pathfile import PathFile, save_path
+    from treemission.io.pathfile import save_path
+    from treemission.model.source import AssemblySource
+    from treemission.planning.plan import Plan
+    from treemission.spaces import R3S2Space
 
-    poses = np.array([[(-1) ** i * 9000.0, 0.0, 9000.0, 0.0, 0.0] for i in range(corners)])
-    return save_path(PathFile(seed=0, start=tuple(poses[0]), goal=tuple(poses[-1]), raw=poses, smoothed=poses),
-                     folder / "zigzag.json")
+    states = R3S2Space.from_poses(np.array([[(-1) ** i * 9000.0, 0.0, 9000.0, 0.0, 0.0] for i in range(corners)]))
+    save_path(Plan(AssemblySource(builtin="sm465"), "R3xS2", 0, states, states), folder / "zigzag.json")
+    return folder / "zigzag.json"
 
 
 def test_work_beyond_the_budgets_is_refused_with_the_numbers(planned: Path, tmp_path: Path,
@@ -335,6 +341,7 @@ def test_start_equal_to_goal_smooths_to_one_motion(tmp_path: Path, capsys: pytes
     assert doc["smoothed"] == [[0.0, 0.0, 512.5, 0.0, 0.0]] * 2
 
 
+@pytest.mark.slow
 def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor",
                            "serial", "--out-dir", str(tmp_path))
@@ -404,6 +411,7 @@ def test_a_v2_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixtu
     assert doc["assembly"] == {"builtin": "sm465", "settings": {}}
 
 
+@pytest.mark.slow
 def test_bench_plans_a_problem_at_its_own_resolution(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The peg's 1 mm of play needs its file's finer resolution: bench must use it."""
     problem = Path(__file__).parents[1] / "problems" / "peg_in_hole" / "peg.toml"

@@ -17,7 +17,6 @@ from treemission.cli import app as cli
 from treemission.cli import commands
 from treemission.collision import CollisionSettings
 from treemission.errors import InputError, PlanningFailedError, RenderBackendError
-from treemission.model.source import AssemblySource
 from treemission.planning import Budget, RRTConnectSettings
 from treemission.planning.smoothing import SmoothingSettings
 from treemission.sim.replay import ReplaySettings

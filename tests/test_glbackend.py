@@ -45,6 +45,7 @@ def path_json(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out / "path.json"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", list(BROKEN_GL))
 def test_verify_needs_no_opengl(case: str, path_json: Path, tmp_path: Path) -> None:
     before = path_json.read_bytes()
@@ -90,6 +91,7 @@ def test_render_refuses_an_unusable_backend_in_one_line(case: str, path_json: Pa
         assert "display" in done.stderr
 
 
+@pytest.mark.slow
 def test_run_refuses_before_planning_and_run_without_video_needs_no_opengl(tmp_path: Path) -> None:
     done = run_cli("run", "--seed", "1", "--out-dir", str(tmp_path / "a"), env={"MUJOCO_GL": "nosuch"})
     _assert_one_line_install_message(done, EGL_PACKAGES, OSMESA_PACKAGES, "--no-viz")
@@ -100,6 +102,7 @@ def test_run_refuses_before_planning_and_run_without_video_needs_no_opengl(tmp_p
     load_path(tmp_path / "b" / "path.json")
 
 
+@pytest.mark.slow
 def test_export_needs_opengl_only_for_the_thumbnail(tmp_path: Path) -> None:
     done = run_cli("export", "--out-dir", str(tmp_path / "a"), env={"MUJOCO_GL": "nosuch"})
     _assert_one_line_install_message(done, EGL_PACKAGES, OSMESA_PACKAGES, "--no-thumbnail")

@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from treemission.cli import app as cli
+from treemission.cli import commands
 from treemission.cli.interrupt import EXIT_CODE, InterruptGuard
 from treemission.io.pathfile import load_path
 
@@ -32,6 +33,7 @@ def _plan_interrupted_after(delay: float, out: Path, sig: int = signal.SIGINT) -
     return subprocess.CompletedProcess(proc.args, proc.returncode, stdout, stderr)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("delay", DELAYS_S)
 def test_sigint_at_any_moment_ends_plan_with_130(delay: float, tmp_path: Path) -> None:
     out = tmp_path / "out"
@@ -75,7 +77,7 @@ def _swallowing_command(args: argparse.Namespace) -> int:
 def test_a_swallowed_interrupt_still_ends_the_command(monkeypatch: pytest.MonkeyPatch,
                                                       capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     before = signal.getsignal(signal.SIGINT)
-    monkeypatch.setitem(cli._COMMANDS, "plan", _swallowing_command)
+    monkeypatch.setitem(commands.COMMANDS, "plan", _swallowing_command)
     assert cli.main(["plan", "--out-dir", str(tmp_path)]) == EXIT_CODE
     assert capsys.readouterr().err.strip() == "treemission: interrupted"
     assert signal.getsignal(signal.SIGINT) is before  # main() put the caller's handler back
@@ -87,9 +89,10 @@ def test_an_interrupt_caught_in_a_string_exec_still_exits_130_under_python_m(tmp
     (tmp_path / "interrupted_cli.py").write_text(textwrap.dedent("""
         import sys
         from treemission import cli
+        from treemission.cli import commands
         def command(args):
             exec("raise KeyboardInterrupt", {})
-        cli._COMMANDS["plan"] = command
+        commands.COMMANDS["plan"] = command
         sys.exit(cli.main(sys.argv[1:]))
     """))
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}

@@ -16,7 +16,6 @@ from treemission.collision.cylinders import CylinderStack, enclosing_stack
 from treemission.collision.separation import APART, MAY, SURE, PieceSet
 from treemission.geometry.containment import SolidInterior
 from treemission.geometry.sphere import rotation_from_axis
-from treemission.model.source import AssemblySource
 from treemission.workflow import Problem, plan
 
 

@@ -1,4 +1,4 @@
-"""Seeds 1..20 succeed on the built-in SM-465, and each smoothed path is free when
+"""Seeds 1..20 succeed on the built-in SM-465 (1..3 in the default suite, all with ``-m slow``), and each smoothed path is free when
 replayed at 0.25 mm, and MuJoCo's own contact detection finds no penetration along it
 at 0.5 mm.
 
@@ -17,7 +17,7 @@ from treemission.spaces import MotionSpace, densify
 from treemission.workflow import Problem, plan, verify
 
 
-@pytest.mark.parametrize("seed", range(1, 21))
+@pytest.mark.parametrize("seed", [*range(1, 4), *(pytest.param(s, marks=pytest.mark.slow) for s in range(4, 21))])
 def test_seed_plans_a_free_smoothed_path(seed: int, sm465_problem: Problem, sm465: Assembly,
                                          sm465_space: MotionSpace, sm465_checker: AssemblyChecker) -> None:
     space, checker = sm465_space, sm465_checker

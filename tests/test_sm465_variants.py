@@ -95,7 +95,6 @@ def test_the_bearing_holes_have_the_radius_asked_for(variants: dict, radius: flo
     ({"bearing_radius": "inf"}, "sm465 setting bearing_radius must be finite"),
     ({"bearing_radius": "18"}, "bearing_radius must be above the 18 mm shaft core and at most 55 mm, got 18"),
     ({"bearing_radius": "60"}, "bearing_radius must be above the 18 mm shaft core and at most 55 mm, got 60"),
-    ({"bearing_radius": "20"}, "derived start (mainshaft at 82, 0, 241 mm) keeps less than 1 mm of clearance"),
     ({"lid": "yes please"}, "sm465 setting lid must be true or false, got 'yes please'"),
     ({"lid_opening_x": "180"}, "sm465 setting lid_opening_x needs lid=true"),
     ({"lid": "true", "lid_thickness": "0.5"}, "lid_thickness must be from 1 to 100 mm, got 0.5"),
@@ -108,6 +107,16 @@ def test_bad_settings_are_refused_in_one_line(values: dict[str, str], message: s
         builtin("sm465", values)
     assert message in str(info.value)
     assert "\n" not in str(info.value)
+
+
+def test_a_bearing_too_tight_for_the_derived_start_is_refused_before_the_search() -> None:
+    from treemission.errors import PoseInCollisionError
+    from treemission.model.source import AssemblySource
+    from treemission.workflow import load_problem, plan
+
+    problem = load_problem(AssemblySource(builtin="sm465", settings=(("bearing_radius", "20"),)))
+    with pytest.raises(PoseInCollisionError, match=r"start pose \(82, 0, 241, .*closer than 1 mm"):
+        plan(problem, 1)
 
 
 def test_the_default_assembly_is_unchanged(sm465: Assembly, sm465_space: MotionSpace) -> None:

@@ -356,7 +356,8 @@ def cmd_render(args: argparse.Namespace) -> int:
     settings = render_settings(args)
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VIDEO_FILE)
-    check_outputs("--out", files=[out, out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))],
+    check_outputs("--out", files=[out], inputs=[args.path_json])
+    check_outputs("--out", files=[out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))],
                   inputs=[args.path_json])
     problem = _path_problem(path)
     _check_video(problem, settings)

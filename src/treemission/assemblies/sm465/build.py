@@ -289,28 +289,13 @@ def check_options(options: Sm465Options, spec: TransmissionSpec | None = None) -
                              f"{outer:g} mm lid), got {value:g}")
 
 
-def check_start(assembly: Assembly) -> None:
-    """Raise :class:`InputError` when the assembly's start is not valid for the collision
-    checker at its default settings (1 mm of clearance to every obstacle)."""
-    from ...collision import AssemblyChecker
-    from ...spaces import space_for
-
-    space = space_for(assembly)
-    checker = AssemblyChecker(assembly, space)
-    if checker.is_valid(space.from_placement(assembly.start)):
-        return
-    margin = checker.settings.fine_margin
-    shown = ", ".join(f"{v:g}" for v in assembly.start.position)
-    raise InputError(f"with this sm465 bearing_radius the derived start (mainshaft at {shown} mm) keeps less "
-                     f"than {margin:g} mm of clearance; choose a larger bearing_radius")
-
-
 def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
     """The SM-465 with parameters given as text, e.g. ``{"bearing_radius": "26"}`` or
     ``{"lid": "true", "lid_opening_x": "180"}``. Raises :class:`InputError` for an unknown
     key (listing the known ones), a value that is not a number (or true/false for
-    ``lid``), a value out of range, lid settings without ``lid=true``, and a bearing
-    radius whose derived start keeps less than 1 mm of clearance."""
+    ``lid``), a value out of range, lid settings without ``lid=true``. (A bearing radius
+    whose derived start keeps too little clearance is refused when a plan checks its
+    start, like any start.)"""
     unknown = sorted(set(values) - set(PARAMETERS))
     if unknown:
         raise InputError(f"unknown sm465 setting {unknown[0]!r}; settings: {', '.join(sorted(PARAMETERS))}")
@@ -321,7 +306,4 @@ def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
     base = TransmissionSpec()
     check_options(options, base)
     spec = dataclasses.replace(base, case=options.case(base.case))
-    assembly = sm465_assembly(spec)
-    if spec.case.bearing_radius - spec.mainshaft.core_radius < FULL_LIFT_PLAY:
-        check_start(assembly)
-    return assembly
+    return sm465_assembly(spec)

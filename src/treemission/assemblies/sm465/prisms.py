@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import trimesh
 
-from ...sim.mjcf.meshes import prism_mesh
+from ...geometry.prisms import prism_mesh
 from .geometry import ShaftSpec, Tessellation
 from .geometry.polygons import circumscribed_polygon
 

@@ -1,4 +1,4 @@
-"""Mesh helpers for the MJCF writer: closed convex prisms and deterministic STL bytes."""
+"""Mesh helpers for the MJCF writer: deterministic STL bytes."""
 
 from __future__ import annotations
 
@@ -11,23 +11,6 @@ from ...units import mm_to_m
 Array = NDArray[np.float64]
 
 
-def prism_mesh(polygon: Array, z0: float, z1: float) -> trimesh.Trimesh:
-    """Closed prism over a convex CCW polygon (n, 2) from z0 to z1 (mm), outward faces.
-
-    Vertices 0..n-1 are the bottom ring, n..2n-1 the top ring; caps are fans.
-    """
-    n = polygon.shape[0]
-    ring = np.arange(n)
-    nxt = (ring + 1) % n
-    verts = np.vstack([np.column_stack([polygon, np.full(n, z0)]),
-                       np.column_stack([polygon, np.full(n, z1)])])
-    fan = ring[1:-1]
-    bottom = np.column_stack([np.zeros(n - 2, dtype=np.int64), fan + 1, fan])
-    top = np.column_stack([np.full(n - 2, n), n + fan, n + fan + 1])
-    sides = np.vstack([np.column_stack([ring, nxt, n + nxt]), np.column_stack([ring, n + nxt, n + ring])])
-    return trimesh.Trimesh(vertices=verts, faces=np.vstack([bottom, top, sides]), process=False)
-
-
 def stl_bytes(mesh_mm: trimesh.Trimesh) -> bytes:
     """Binary STL of a mesh given in mm, written in metres (deterministic bytes)."""
     metres = trimesh.Trimesh(vertices=mm_to_m(mesh_mm.vertices), faces=mesh_mm.faces, process=False)
@@ -37,4 +20,4 @@ def stl_bytes(mesh_mm: trimesh.Trimesh) -> bytes:
     return data
 
 
-__all__ = ["prism_mesh", "stl_bytes"]
+__all__ = ["stl_bytes"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from importlib import resources
 
 import mujoco
 import numpy as np
@@ -26,73 +27,25 @@ from .spec import (
 )
 from .thumbnail import THUMBNAIL_KEY, thumbnail_file
 
-MUJOCO_NEEDED = "3.2"
+MUJOCO_NEEDED = "3.3.6"
 """The oldest MuJoCo the folder is written for (the project's own lower bound; the tests
 load it with the installed one)."""
 
-LICENSE = """MIT License
 
-Copyright (c) the treemission authors
 
-Permission is hereby granted, free of charge, to any person obtaining a copy
-of this software and associated documentation files (the "Software"), to deal
-in the Software without restriction, including without limitation the rights
-to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
-copies of the Software, and to permit persons to whom the Software is
-furnished to do so, subject to the following conditions:
-
-The above copyright notice and this permission notice shall be included in all
-copies or substantial portions of the Software.
-
-THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
-IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
-FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
-AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
-LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
-OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
-SOFTWARE.
-"""
-
-CHANGELOG = """# Changelog
-
-Changes to the layout of the model folders `treemission export` writes, newest first.
-The models themselves follow from their assembly; regenerate a folder to update it.
-
-## Folder format 3
-
-- A box collision piece in any orientation is a box geom (turned by a `quat`); a part
-  made only of boxes keeps them in the MJX variant, where MJX compiles one collision
-  function for every box against a given mesh (distinct meshes each need their own).
-- The built-in SM-465 stands on the floor z = 0 (it stood on z = -12.5 mm: every z
-  moved up 12.5 mm), and its case collides as 83 exact boxes (273, then 199 convex
-  pieces before): bearing holes are 16-gons, not 64-gons.
-
-## Folder format 2
-
-- Default classes nested under one class named after the model (`NAME` >
-  `NAME_visual`, `NAME_collision`), so they clash with no other model's classes.
-- Mesh files named `assets/MESH.stl`, with no compiler `meshdir`: the model loads when
-  included from any folder and when attached through MjSpec.
-- No `<size nkey>` element (it warned on every MjSpec attach).
-- MJX variant: `mjx_NAME.xml` and `mjx_scene.xml` (merged collision pieces, explicit
-  contact pairs, fewer solver iterations).
-- Stiffer contacts in the collision class (solref), with a measured drop in the README.
-- `LICENSE` and this changelog; the thumbnail is named after the model (`NAME.png`).
-
-## Folder format 1
-
-- `NAME.xml`, `scene.xml`, `assets/`, `README.md`, `thumbnail.png`.
-"""
+def _data(name: str) -> str:
+    """A text file of the package's ``data`` folder."""
+    return (resources.files(__package__) / "data" / name).read_text(encoding="utf-8")
 
 
 def license_text() -> str:
-    """The folder's LICENSE: MIT, as the treemission project."""
-    return LICENSE
+    """The folder's LICENSE: MIT, as the treemission project (``data/LICENSE``)."""
+    return _data("LICENSE")
 
 
 def changelog_text() -> str:
-    """The folder's CHANGELOG.md: the folder format's changes."""
-    return CHANGELOG
+    """The folder's CHANGELOG.md: the folder format's changes (``data/CHANGELOG.md``)."""
+    return _data("CHANGELOG.md")
 
 
 def _g(value: float, digits: int = 6) -> str:
