@@ -185,7 +185,7 @@ def test_problem_file_with_a_goal_region(worker: BenchWorker) -> None:
     assert isinstance(assembly.goal, OutsideBox)
     space = space_for(assembly, kind="SE3")
     assert isinstance(space, SE3Space)
-    settings = CollisionSettings(resolution=assembly.resolution, fine_margin=min(1.0, assembly.resolution / 2))
+    settings = CollisionSettings(resolution=assembly.resolution, clearance=min(1.0, assembly.resolution / 2))
     own = AssemblyChecker(assembly, space, settings)
     _, with_own = _problem_states(assembly, space, 4, settings, own)
     _, without = _problem_states(assembly, space, 4, settings, None)

@@ -85,7 +85,7 @@ def test_motion_check_catches_a_graze_between_its_samples() -> None:
     yet the margin-grown check finds it."""
     z = 325.0 + 65.0 - 0.1
     a, b = q(134.0, 0.0, z, np.pi / 2, np.pi / 2), q(170.0, 0.0, z, np.pi / 2, np.pi / 2)
-    coarse = Checker(CollisionSettings(resolution=36.0, fine_margin=1.0, min_samples=1))
+    coarse = Checker(CollisionSettings(resolution=36.0, clearance=1.0, min_samples=1))
     assert coarse.sample_count(a, b) == 1
     plain = [coarse.is_free(s) for s in (a, b)]
     assert plain == [True, True]  # plain sampling at the same spacing misses it
@@ -133,7 +133,7 @@ def test_settings_are_validated() -> None:
     with pytest.raises(InputError):
         CollisionSettings(resolution=float("inf"))
     with pytest.raises(InputError):
-        CollisionSettings(resolution=5, fine_margin=3)
+        CollisionSettings(resolution=5, clearance=3)
 
 
 def test_resolution_is_bounded_by_the_geometry() -> None:

@@ -439,7 +439,7 @@ def test_without_anything_measured_there_is_no_tightest_moment(sm465_space: Moti
 
 
 def test_the_kept_margin_is_the_paths_fine_margin(sample: Plan) -> None:
-    assert sample.clearance == sample.settings["collision"]["fine_margin"]
+    assert sample.clearance == sample.settings["collision"]["fine_margin"] == 1.0  # a file of format 2, old key
     assert _path().clearance is None
 
 

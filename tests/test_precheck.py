@@ -14,7 +14,7 @@ import trimesh
 from treemission.collision import AssemblyChecker, CollisionSettings
 from treemission.collision.cylinders import CylinderStack, enclosing_stack
 from treemission.collision.separation import APART, MAY, SURE, PieceSet
-from treemission.geometry.containment import SolidInterior
+from treemission.geometry.solids import MeshSolid
 from treemission.geometry.sphere import rotation_from_axis
 from treemission.workflow import Problem, plan
 
@@ -38,7 +38,7 @@ def test_the_stack_encloses_the_mesh_and_its_inner_cylinders_lie_inside(sm465):
             inside |= (z >= z0 - 1e-9) & (z <= z1 + 1e-9) & (r <= rad + 1e-9)
         assert inside.all(), f"{(~inside).sum()} points of the mesh (margin {margin}) outside the stack"
         # Points drawn inside the inner cylinders lie inside the solid.
-        interior = SolidInterior(mesh)
+        interior = MeshSolid.from_mesh(mesh)
         checked = 0
         for z0, z1, ri in zip(stack.z0, stack.z1, stack.inner, strict=True):
             if ri <= 0:
@@ -48,7 +48,7 @@ def test_the_stack_encloses_the_mesh_and_its_inner_cylinders_lie_inside(sm465):
                 a = rng.uniform(0, 2 * np.pi)
                 rr = ri * np.sqrt(rng.uniform(0, 0.998))
                 p = np.array([rr * np.cos(a), rr * np.sin(a), h])
-                assert interior.contains(p), (z0, z1, ri, p)
+                assert interior.contains(p[None, :])[0], (z0, z1, ri, p)
                 checked += 1
         assert checked > 300
 

@@ -34,7 +34,7 @@ EXAMPLES = {
     "ring_on_hook": (PROBLEMS / "ring_on_hook" / "ring_on_hook.toml", "SE3"),
     "bent_rod": (PROBLEMS / "bent_rod" / "bent_rod.cfg", "SE3"),
 }
-CLEARANCE = CollisionSettings(resolution=3.0, fine_margin=1.5)
+CLEARANCE = CollisionSettings(resolution=3.0, clearance=1.5)
 """Valid under these settings = at least 1.5 mm from every obstacle."""
 
 
@@ -80,11 +80,11 @@ def _motions_valid(a: Assembly, placements: list[Placement], settings: Collision
 
 def test_the_peg_comes_out_straight_through_its_1mm_mouth(loaded: dict[str, Assembly]) -> None:
     a = loaded["peg_in_hole"]
-    assert _motions_valid(a, [a.start, a.goal], CollisionSettings(resolution=1.0, fine_margin=0.5)) == [True]
+    assert _motions_valid(a, [a.start, a.goal], CollisionSettings(resolution=1.0, clearance=0.5)) == [True]
     # 1 mm of radial play: shifted 0.6 mm sideways, the peg keeps less than the 0.5 mm margin in the mouth.
     assert isinstance(a.goal, Placement)
     beside = [Placement((0.6, 0.0, a.start.position[2])), Placement((0.6, 0.0, a.goal.position[2]))]
-    assert _motions_valid(a, beside, CollisionSettings(resolution=1.0, fine_margin=0.5)) == [False]
+    assert _motions_valid(a, beside, CollisionSettings(resolution=1.0, clearance=0.5)) == [False]
 
 
 def test_the_ring_must_be_lifted_over_the_tip(loaded: dict[str, Assembly]) -> None:

@@ -10,7 +10,7 @@ MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemissio
            "treemission.assemblies.source", "treemission.assemblies.toml_problem",
            "treemission.assemblies.ompl_cfg", "treemission.assemblies.meshes",
            "treemission.spaces", "treemission.geometry.rotations", "treemission.collision",
-           "treemission.geometry.containment", "treemission.planning", "treemission.io.pathfile",
+           "treemission.planning", "treemission.io.pathfile",
            "treemission.sim.mjcf", "treemission.viz.video", "treemission.viz.figures", "treemission.sim.replay",
            "treemission.files", "treemission.io.manifest", "treemission.limits", "treemission.workflow.endpoints"]
 

@@ -337,11 +337,14 @@ def test_clearance_within_the_decomposition_error_is_inconclusive(model: mujoco.
     # (0.5 mm along the axis into the 3rd counter gear, whose face the 2nd gear's shares.)
     shallow = np.array([LIFTED + np.array([-0.5, 0.0, -3.0, 0.0, 0.0])] * 2)
     grazing = verify_path(_path(shallow), sm465_space, model, decomposition_error_mm=2.5)
-    assert grazing.verdict == "penetration" and grazing.deepest is not None
-    assert grazing.deepest.depth == pytest.approx(0.5, abs=1e-3)
-    assert "meshes themselves may be clear" in grazing.failure_message()
+    # Penetration no deeper than the pieces' error is no proof of penetration either.
+    assert grazing.verdict == "inconclusive" and not grazing.ok and grazing.deepest is not None
+    assert grazing.deepest.depth == pytest.approx(0.5, abs=1e-3) and grazing.within_piece_error
+    assert grazing.summary_line().startswith("MuJoCo inconclusive:") and "none deeper" in grazing.summary_line()
+    assert "within the 2.5 mm the collision pieces may lie" in grazing.failure_message()
     deeper = verify_path(_path(shallow), sm465_space, model, decomposition_error_mm=0.3)
-    assert "may be clear" not in deeper.failure_message()
+    assert deeper.verdict == "penetration" and not deeper.within_piece_error
+    assert "cannot tell" not in deeper.failure_message()
     with pytest.raises(InputError, match="decomposition error"):
         verify_path(_path(WIGGLE), sm465_space, model, decomposition_error_mm=-1.0)
 

@@ -5,7 +5,7 @@ short: ``[problem]`` (name, description, the file's ``unit``), one ``[[static]]`
 per fixed part, ``[moving]`` (the part to take out, with its density or mass and
 optionally its axis of symmetry), ``[start]``, ``[goal]`` (a placement, or
 ``outside = {lower, upper}``), ``[volume]``, optionally ``[floor]``, ``[[camera]]`` and
-``[planning]`` (the problem's default collision ``resolution``). A part may list
+``[planning]`` (the problem's default collision ``resolution`` and ``clearance``). A part may list
 ``pieces``: convex mesh files that together make up its solid, MuJoCo's collision
 pieces for it; their fidelity is measured (:func:`.decompose.hausdorff_mm`), and they
 count as exact only when the measurement says so.
@@ -63,7 +63,7 @@ KEYS = {
     "volume": ("lower", "upper"),
     "floor": ("height",),
     "camera": ("name", "position", "target", "fovy"),
-    "planning": ("resolution",),
+    "planning": ("resolution", "clearance"),
     "rotation": ("axis", "angle"),
     "outside": ("lower", "upper"),
 }
@@ -330,14 +330,20 @@ class _Reader:
                             _vec3(t.vector("target"), self.scale), t.number("fovy", 45.0, positive=True))
                      for t in self._tables("camera"))
 
-    def resolution(self) -> float:
-        """``[planning] resolution`` (the file's unit) in mm; the record's default without it."""
+    def planning(self, key: str) -> float | None:
+        """``[planning] resolution`` or ``clearance`` (the file's unit) in mm; None
+        without it (the record's default, a fraction of the part's reach)."""
         if "planning" not in self.doc:
-            return float(Assembly.resolution)
+            return None
         table = self._table("planning")
-        if not table.has("resolution"):
-            return float(Assembly.resolution)
-        return table.number("resolution", positive=True) * self.scale
+        if not table.has(key):
+            return None
+        if key == "clearance":
+            value = table.number(key)
+            if value < 0:
+                raise InputError(f"{table.where}: 'clearance' must be at least 0, got {table.data[key]!r}")
+            return value * self.scale
+        return table.number(key, positive=True) * self.scale
 
     def floor(self) -> Floor | None:
         if "floor" not in self.doc:
@@ -381,7 +387,7 @@ def read_toml_problem(path: Path) -> Assembly:
     start, start_note = reader.placement("start", align)
     goal, goal_note = reader.goal(align)
     volume = _box(reader._table("volume"), reader.scale)
-    resolution = reader.resolution()
+    resolution, clearance = reader.planning("resolution"), reader.planning("clearance")
     _inside(volume, start, "start", path.name)
     if isinstance(goal, Placement):
         _inside(volume, goal, "goal", path.name)
@@ -389,7 +395,8 @@ def read_toml_problem(path: Path) -> Assembly:
     try:
         return Assembly(name=reader.name, static=static, moving=moving, start=start, goal=goal, volume=volume,
                         floor=reader.floor(), cameras=reader.cameras(), notes=notes,
-                        description=reader.description.strip(), resolution=resolution)
+                        description=reader.description.strip(), resolution=resolution,
+                        clearance=clearance)
     except InputError as exc:
         raise InputError(f"{path.name}: {exc}") from None
 

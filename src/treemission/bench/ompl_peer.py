@@ -256,7 +256,7 @@ def run_ompl(world: World, job: BenchJob) -> BenchRow:
         raise InputError(f"the time budget must be a positive number of seconds, got {job.budget}")
     assembly = world.assembly
     res = job.resolution
-    settings = CollisionSettings(resolution=res, fine_margin=min(1.0, res / 2))
+    settings = CollisionSettings.for_resolution(res)
     space = space_for(assembly, kind="SE3")
     assert isinstance(space, SE3Space)
     own = world.checker(space, settings) if spec.checker == "own" else None

@@ -122,13 +122,18 @@ def _pose(args: argparse.Namespace, problem: Problem, option: str) -> Placement 
 def plan_settings(args: argparse.Namespace, problem: Problem) -> PlanSettings:
     """The planning settings of ``plan``/``run``; a resolution the part cannot certify
     is refused with the range that it can."""
-    from ..collision import MIN_RESOLUTION, max_resolution
+    from ..collision import max_resolution, min_resolution
     from ..planning import Budget
     from ..planning.smoothing import SmoothingSettings
     from ..workflow import PlanSettings
 
-    advice = f"pass a --resolution from {MIN_RESOLUTION:g} to {max_resolution(problem.assembly.moving):g} mm"
-    collision = advised(lambda: problem.collision_settings(args.resolution), advice)
+    part = problem.assembly.moving
+    advice = f"pass a --resolution from {min_resolution(part):.3g} to {max_resolution(part):g} mm"
+    resolution = problem.assembly.default_resolution if args.resolution is None else args.resolution
+    if args.clearance is not None and args.clearance > resolution / 2:
+        raise InputError(f"a clearance of {args.clearance:g} mm is more than half the resolution ({resolution:g} mm); "
+                         f"pass a larger --resolution or a smaller --clearance")
+    collision = advised(lambda: problem.collision_settings(args.resolution, args.clearance), advice)
     return PlanSettings(budget=Budget(iterations=args.iterations), collision=collision,
                         smoothing=SmoothingSettings(attempts=args.smooth_attempts))
 
@@ -154,7 +159,8 @@ def explain(args: argparse.Namespace, problem: Problem) -> None:
 def plan_line(plan: Plan) -> str:
     """What ``plan``/``run`` say when a path is found."""
     s = plan.stats
-    return (f"path found: {s.iterations} iterations, {s.plan_collision_checks} collision checks, "
+    kept = "" if plan.clearance is None else f", keeping {plan.clearance:.3g} mm of clearance"
+    return (f"path found{kept}: {s.iterations} iterations, {s.plan_collision_checks} collision checks, "
             f"{s.plan_seconds * 1e3:.0f} ms; smoothed {len(plan.raw)} -> {len(plan.smoothed)} waypoints, "
             f"{s.raw_length_mm:.0f} -> {s.smoothed_length_mm:.0f} mm (planner metric) in "
             f"{s.smooth_seconds * 1e3:.0f} ms")
@@ -457,14 +463,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if not ompl_available():
             raise InputError("the OMPL peer needs the optional extra 'ompl' (PyPI ompl 2.x), which is not "
                              "installed")
-    variants = [Variant(source, assembly.resolution)]
+    variants = [Variant(source, assembly.default_resolution)]
     if args.sweep is not None:
         name, values = parse_sweep(args.sweep)
         variants = []
         for variant_source, value in advised(lambda: sweep_sources(source, name, values),
                                              "sweep a --set parameter of a built-in assembly"):
             variant = advised(partial(load_assembly, variant_source), f"check the values given to --sweep {name}")
-            variants.append(Variant(variant_source, variant.resolution, (name, value)))
+            variants.append(Variant(variant_source, variant.default_resolution, (name, value)))
     out_dir = advised(lambda: check_folder(args.out_dir), "choose another --out-dir")
     executor = executor_from_spec(args.executor)
     check = getattr(executor, "check", None)

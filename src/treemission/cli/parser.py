@@ -122,6 +122,7 @@ _count = _number(int, 1)
 _non_negative = _number(int, 0)
 _seed = _number(int, 0, upper=2**63)
 _positive_float = _number(float, 0.0, strict=True)
+_non_negative_float = _number(float, 0.0)
 _finite = _number(float)
 
 
@@ -149,8 +150,11 @@ def _add_plan_args(p: argparse.ArgumentParser) -> None:
     g.add_argument("--smooth-attempts", type=_non_negative, default=40,
                    help="random shortcut attempts after vertex reduction (default 40; 0 leaves only the reduction)")
     g.add_argument("--resolution", type=_positive_float, default=None,
-                   help="mm any point of the part may move between collision samples; the planner keeps "
-                        "min(1, half of it) mm of clearance (default: the problem's, 5 for the SM-465)")
+                   help="mm any point of the part may move between the first collision samples of a motion "
+                        "(default: the problem's, 5 for the SM-465)")
+    g.add_argument("--clearance", type=_non_negative_float, default=None,
+                   help="mm the path keeps from every obstacle at every state its proof rests on, 0 allowed, at "
+                        "most half the resolution (default: the problem's, 1 for the SM-465)")
 
 
 def _add_output_args(p: argparse.ArgumentParser, default_dir: str = "renders") -> None:

@@ -1,20 +1,27 @@
 """Certified collision checks of an assembly's moving part against its obstacles.
 
-FCL BVH models are built once; a query only moves the part's collision objects. States
-are the state space's; the space turns them into rigid transforms. Lengths in mm.
+FCL BVH models are built once, from the meshes as they are; a query only moves the
+part's collision objects. States are the state space's; the space turns them into rigid
+transforms. Lengths in mm.
 
-Motions are checked by samples, and samples alone can miss a graze between them. So the
-checker tests copies of the part grown by a margin: if the copy grown by ``m`` is free
-at two samples between which no point of the part moves more than ``2 m``, the part is
-free all along (each point stays within ``m`` of where it was at one of the two).
-Coarse samples (``resolution`` apart) are tested with the margin ``resolution / 2``;
-where that touches, the stretch is resampled ``2 * fine_margin`` apart with the margin
-``fine_margin``. A state counts as valid when the part keeps ``fine_margin`` of
-clearance. The bound on point travel comes from the space (:func:`sweep_bound`).
+A state is valid when the part keeps ``clearance`` from every obstacle (0 allowed: then
+it must only touch nothing). Motions are checked by samples, and samples alone can miss
+a graze between them, so each sample is tested with a margin: if the part keeps ``m``
+at two samples between which no point of it moves more than ``2 m``, it is free all
+along (each point stays within ``m`` of where it was at one of the two). The bound on
+point travel comes from the space (:func:`sweep_bound`). The margins form levels
+(:meth:`CollisionSettings.levels`): samples ``resolution`` apart are tested at
+``resolution / 2``; next to a sample that comes nearer than that, the stretch is
+sampled again twice as densely at half the margin, and so on down to the last level,
+the clearance (at clearance 0 a smallest margin), where a sample that comes nearer
+rejects the motion. So a motion is accepted only with a proof, and every sample the
+proof rests on keeps the clearance.
 
 "Free" means disjoint as solids, not only as surfaces: FCL's mesh collide reports
 crossing surfaces only, so each query also asks whether a piece of one solid lies
-wholly inside the other (:mod:`.containment`). A margin is tested either on a grown
+wholly inside the other (:mod:`treemission.geometry.solids`: a closed component of a
+mesh is a solid, by winding number, so overlapping shells are one solid; an open surface
+is only a surface). A margin is tested either on a grown
 copy of the part (exact, from the part's own grower, when it has one) or, for any other
 mesh, as FCL's exact mesh-to-mesh distance.
 """
@@ -31,7 +38,7 @@ import trimesh
 from numpy.typing import NDArray
 
 from ..errors import InputError
-from ..geometry.containment import NestingTest, Solid
+from ..geometry.solids import MeshSolid, Nesting
 from ..model.assembly import Assembly, MovingPart, Region
 from ..spaces import MotionSpace, sweep_bound
 from .cylinders import CylinderStack, enclosing_stack
@@ -41,51 +48,87 @@ from .world import FLOOR, obstacle_meshes, placed
 Array = np.ndarray
 
 
-MIN_RESOLUTION = 1.0
-"""mm: the finest collision resolution accepted. Finer sampling makes the check no
-sounder (the margins certify any spacing) and the work grows without bound."""
+MIN_RESOLUTION_FRACTION = 1e-3
+"""The finest collision resolution accepted, as a fraction of the part's reach. Finer
+sampling makes the check no sounder (the margins certify any spacing) and the work
+grows without bound."""
+
+FLOOR_FRACTION = 1.0 / 128.0
+"""At clearance 0 the levels of margins end at this fraction of the resolution: a motion
+that passes nearer to an obstacle than that is rejected (sound, if less complete)."""
 
 
 @dataclass(frozen=True)
 class CollisionSettings:
     """Motion checking, lengths in mm.
 
-    ``resolution`` bounds how far any point of the part moves between coarse samples;
-    ``fine_margin`` is the clearance a valid state keeps (fine samples are twice that
-    apart); ``min_samples`` is a floor on coarse samples per motion.
+    ``resolution`` bounds how far any point of the part moves between the first
+    samples of a motion; ``clearance`` is what every valid state and every sample a
+    motion's proof rests on keep from every obstacle (0: touching nothing is enough);
+    ``min_samples`` is a floor on the first samples per motion.
     """
 
     resolution: float = 5.0
-    fine_margin: float = 1.0
+    clearance: float = 1.0
     min_samples: int = 2
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.resolution) and self.resolution >= MIN_RESOLUTION):
-            raise InputError(f"collision resolution must be a finite number of at least {MIN_RESOLUTION:g} mm, "
-                             f"got {self.resolution}")
-        if not 0 < self.fine_margin <= self.resolution / 2:
-            raise InputError(f"fine margin must be above 0 and at most half the resolution "
-                             f"({self.resolution / 2:g} mm), got {self.fine_margin}")
+        if not (math.isfinite(self.resolution) and self.resolution > 0):
+            raise InputError(f"collision resolution must be a finite number above 0 mm, got {self.resolution}")
+        if not (math.isfinite(self.clearance) and 0 <= self.clearance <= self.resolution / 2):
+            raise InputError(f"the clearance must be at least 0 and at most half the resolution "
+                             f"({self.resolution / 2:g} mm), got {self.clearance}")
         if self.min_samples < 1:
             raise InputError(f"min_samples must be at least 1, got {self.min_samples}")
 
     @classmethod
-    def for_resolution(cls, resolution: float) -> CollisionSettings:
-        """The settings at ``resolution`` (mm): the fine margin min(1 mm, half of it)."""
-        return cls(resolution=resolution, fine_margin=min(1.0, resolution / 2.0))
+    def for_resolution(cls, resolution: float, clearance: float | None = None) -> CollisionSettings:
+        """The settings at ``resolution`` (mm) and ``clearance`` (default min(1 mm, half
+        the resolution))."""
+        return cls(resolution=resolution, clearance=min(1.0, resolution / 2.0) if clearance is None else clearance)
+
+    def describe(self) -> str:
+        """E.g. ``"resolution 5 mm, clearance 1 mm"``."""
+        return f"resolution {self.resolution:g} mm, clearance {self.clearance:g} mm"
+
+    @property
+    def floor(self) -> float:
+        """mm: the last level's margin: the clearance, or at clearance 0 a small
+        fraction of the resolution (:data:`FLOOR_FRACTION`)."""
+        return self.clearance if self.clearance > 0 else self.resolution * FLOOR_FRACTION
+
+    def levels(self) -> tuple[float, ...]:
+        """The margins (mm) motion samples are tested at, level by level: half the
+        resolution, halved while half of it is still twice the floor, then the floor.
+        Samples of a level are twice its margin apart."""
+        margins = [self.resolution / 2.0]
+        while margins[-1] / 2.0 >= 2.0 * self.floor:
+            margins.append(margins[-1] / 2.0)
+        return (*margins, self.floor) if margins[-1] > self.floor else tuple(margins)
 
 
 def max_resolution(part: MovingPart) -> float:
     """The largest collision resolution (mm) the checker accepts for this part: half its
-    reach, rounded down to a whole mm (at least 1 mm). Coarse samples test the part grown
-    by half the resolution; beyond this the margin approaches the part's own size and
-    nearly every coarse sample falls back to fine sampling. Soundness does not depend on
-    it: containment is tested at any margin."""
-    return float(max(1, math.floor(part.reach / 2.0)))
+    reach (rounded down to a whole mm for a part that reaches 2 mm or more). The first
+    samples of a motion test the part at a margin of half the resolution; beyond this
+    the margin approaches the part's own size and nearly every sample needs the next
+    level. Soundness does not depend on it: containment is tested at any margin."""
+    half = part.reach / 2.0
+    return float(math.floor(half)) if half >= 1.0 else half
+
+
+def min_resolution(part: MovingPart) -> float:
+    """The smallest collision resolution (mm) the checker accepts for this part:
+    :data:`MIN_RESOLUTION_FRACTION` of its reach."""
+    return MIN_RESOLUTION_FRACTION * part.reach
 
 
 def check_resolution(resolution: float, part: MovingPart) -> None:
-    """Raise :class:`InputError` when ``resolution`` (mm) exceeds :func:`max_resolution`."""
+    """Raise :class:`InputError` when ``resolution`` (mm) lies outside
+    :func:`min_resolution` .. :func:`max_resolution`."""
+    if resolution < min_resolution(part) * (1 - 1e-12):
+        raise InputError(f"a collision resolution of {resolution:g} mm is finer than the {part.name} needs: at "
+                         f"least {min_resolution(part):.3g} mm (a thousandth of its reach)")
     limit = max_resolution(part)
     if resolution > limit + 1e-9:
         raise InputError(f"a collision resolution of {resolution:g} mm is more than the {part.name}'s geometry can "
@@ -104,18 +147,10 @@ class CheckCounters:
     """Queries the cylinder pre-check could not settle, judged by FCL."""
 
 
-EDGE_FRACTION = 1.0 / 16.0
-"""FCL models are built from meshes whose triangles are split (in their own planes, so
-the surface is the same) until no edge is longer than this times the moving part's
-reach: long thin triangles (the fans of a plate with a hole, the sides of a cylinder)
-make poor bounding volumes, and a query against them visits far more of them. For the
-SM-465 (reach 166 mm) that is 10 mm; its case query then takes 18 instead of 41 us."""
-
-
-def _bvh(mesh: trimesh.Trimesh, max_edge: float | None = None) -> fcl.BVHModel:
+def _bvh(mesh: trimesh.Trimesh) -> fcl.BVHModel:
+    """The FCL BVH of a mesh as it is (triangles not split: splitting to a fixed edge
+    length made large scenes slow to build and distance queries slower)."""
     vertices, faces = np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
-    if max_edge is not None and len(faces):
-        vertices, faces = trimesh.remesh.subdivide_to_size(vertices, faces, max_edge=max_edge)
     model = fcl.BVHModel()
     model.beginModel(len(vertices), len(faces))
     model.addSubModel(np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int32))
@@ -126,21 +161,31 @@ def _bvh(mesh: trimesh.Trimesh, max_edge: float | None = None) -> fcl.BVHModel:
 class _Probe:
     """One copy of the moving part that answers "does it hit anything here?".
 
-    With ``margin`` > 0 and no grown mesh, a hit is a distance below ``margin``."""
+    With ``margin`` > 0 and no grown mesh, a hit is a distance below ``margin``. A copy
+    at a margin of the part's own mesh shares the part's BVH, solid, stack and hull
+    (``like``)."""
 
-    def __init__(self, mesh: trimesh.Trimesh, solids: dict[str, Solid], margin: float = 0.0,
-                 max_edge: float | None = None, axis: Array | None = None) -> None:
-        self.obj = fcl.CollisionObject(_bvh(mesh, max_edge), fcl.Transform())
+    def __init__(self, mesh: trimesh.Trimesh, obstacles: dict[str, MeshSolid], margin: float = 0.0,
+                 axis: Array | None = None, like: _Probe | None = None) -> None:
+        self.margin = margin
+        self.bvh: fcl.BVHModel = like.bvh if like is not None else _bvh(mesh)
+        self.obj = fcl.CollisionObject(self.bvh, fcl.Transform())
+        self.solid: MeshSolid = like.solid if like is not None else MeshSolid.from_mesh(mesh)
         self.stack: CylinderStack | None = None
         """For a part with an axis: cylinders enclosing this copy (grown by ``margin``)."""
         if axis is not None:
-            self.stack = enclosing_stack(mesh, np.asarray(axis, dtype=np.float64)).grown(margin)
-        solid = Solid(mesh)
-        tests = {name: NestingTest(solid, ob) for name, ob in solids.items()}
-        self.nesting = {name: t for name, t in tests.items() if t.possible}
-        self.margin = margin
-        self.hull = hull_vertices(np.asarray(mesh.vertices))
+            own = like.stack if like is not None and like.stack is not None else enclosing_stack(
+                mesh, np.asarray(axis, dtype=np.float64), self.solid)
+            self.stack = own.grown(margin)
+        self.nesting: dict[str, Nesting]
+        self.hull: Array
         """Vertices (k, 3) of the mesh's convex hull, part frame: its lowest point."""
+        if like is not None:
+            self.nesting, self.hull = like.nesting, like.hull
+        else:
+            tests = {name: Nesting(self.solid, ob) for name, ob in obstacles.items()}
+            self.nesting = {name: test for name, test in tests.items() if test.possible}
+            self.hull = hull_vertices(np.asarray(mesh.vertices))
 
     def lowest(self, rotation: Array, z: float) -> float:
         """World height (mm) of the copy's lowest point, placed at (rotation, z of the origin)."""
@@ -173,16 +218,13 @@ class AssemblyChecker:
         check_resolution(s.resolution, part)
         self.counters = CheckCounters()
         meshes = obstacle_meshes(assembly)
-        self._max_edge = EDGE_FRACTION * part.reach
-        self._obstacles = {name: fcl.CollisionObject(_bvh(m, None if name == FLOOR else self._max_edge),
-                                                     fcl.Transform())
-                           for name, m in meshes.items()}
+        self._obstacles = {name: fcl.CollisionObject(_bvh(m), fcl.Transform()) for name, m in meshes.items()}
         # The floor slab reaches farther to every side and below than the part can go
         # in the working volume, so the part meets it exactly when its lowest point is
         # at or below the floor's top: tested from the part's convex hull, not by FCL.
         self._floor_top = None if assembly.floor is None else float(assembly.floor.height)
         self._queried = {name: o for name, o in self._obstacles.items() if name != FLOOR}
-        solids = {name: Solid(m) for name, m in meshes.items() if name != FLOOR}
+        solids = {name: MeshSolid.from_mesh(m) for name, m in meshes.items() if name != FLOOR}
         self._axis = None if part.axis is None else np.asarray(part.axis, dtype=np.float64)
         # Obstacles with exact convex pieces get the cylinder pre-check (a part with an
         # axis only); FCL judges what it cannot settle, and every other obstacle.
@@ -191,9 +233,11 @@ class AssemblyChecker:
         self._pieces = PieceSet(exact) if self._axis is not None and exact else None
         covered = set(self._pieces.names) if self._pieces is not None else set()
         self._always = tuple(name for name in self._queried if name not in covered)
-        self._true = _Probe(part.collision, solids, max_edge=self._max_edge, axis=self._axis)
-        self._fine = self._grown(part, solids, s.fine_margin)
-        self._coarse = self._grown(part, solids, s.resolution / 2.0)
+        self._true = _Probe(part.collision, solids, axis=self._axis)
+        self._solids = solids
+        self._levels = s.levels()
+        self._probes: dict[float, _Probe] = {}
+        """Copies of the part grown by each margin in use, made when first needed."""
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
         self._orders: dict[int, NDArray[np.int64]] = {}
@@ -209,10 +253,21 @@ class AssemblyChecker:
         twin.counters = CheckCounters()
         return twin
 
-    def _grown(self, part: MovingPart, solids: dict[str, Solid], margin: float) -> _Probe:
-        if part.grow is not None:
-            return _Probe(part.grow(margin), solids, max_edge=self._max_edge, axis=self._axis)
-        return _Probe(part.collision, solids, margin=margin, max_edge=self._max_edge, axis=self._axis)
+    def _probe(self, margin: float) -> _Probe:
+        """The copy of the part that answers "does the part come within ``margin``?": the
+        part itself at 0; an exact grown copy where the part has a grower; else the part
+        with a distance test. Made when first asked for and kept."""
+        if margin <= 0.0:
+            return self._true
+        probe = self._probes.get(margin)
+        if probe is None:
+            part = self.assembly.moving
+            if part.grow is not None:
+                probe = _Probe(part.grow(margin), self._solids, axis=self._axis)
+            else:
+                probe = _Probe(part.collision, self._solids, margin=margin, axis=self._axis, like=self._true)
+            self._probes[margin] = probe
+        return probe
 
     @property
     def obstacle_names(self) -> tuple[str, ...]:
@@ -296,9 +351,9 @@ class AssemblyChecker:
         return not self._hits(self._true, np.asarray(q, dtype=np.float64))
 
     def is_valid(self, q: Array) -> bool:
-        """True when the part at ``q`` keeps ``fine_margin`` of clearance."""
+        """True when the part at ``q`` keeps ``clearance`` from every obstacle."""
         self.counters.poses += 1
-        return not self._hits(self._fine, np.asarray(q, dtype=np.float64))
+        return not self._hits(self._probe(self.settings.clearance), np.asarray(q, dtype=np.float64))
 
     def colliding_parts(self, q: Array) -> list[str]:
         """Readable names of what the part (no margin) at ``q`` touches, lies inside or
@@ -349,12 +404,13 @@ class AssemblyChecker:
         return max(self.settings.min_samples, math.ceil(sweep / self.settings.resolution))
 
     def is_motion_valid(self, a: Array, b: Array) -> bool:
-        """True when the whole motion a -> b, both ends included, is free with
-        ``fine_margin`` of clearance at every sample.
+        """True when the whole motion a -> b, both ends included, is proven free, every
+        sample the proof rests on keeping ``clearance``.
 
-        Coarse samples are checked in bisection order (a blocked motion fails early);
-        stretches next to a coarse sample that touches with the coarse margin are
-        resampled finely.
+        The first samples (``resolution`` apart) are checked in bisection order (a
+        blocked motion fails early); the stretches next to a sample that comes within
+        the first level's margin are sampled again, level by level (see the module
+        docstring).
         """
         c = self.counters
         c.segments += 1
@@ -363,30 +419,71 @@ class AssemblyChecker:
         n = self._coarse_samples(sweep)
         states = space.interpolate(a, b, np.arange(n + 1) / n)
         c.poses += n + 1
-        near = np.zeros(n + 1, dtype=bool)  # the coarse copy touches at this sample
+        levels = self._levels
+        deepest, first = self._probe(levels[-1]), self._probe(levels[0])
+        near = np.zeros(n + 1, dtype=bool)  # the sample comes within the first level's margin
         rest = self._order(n)
         while len(rest):
-            k = self._first_hit(self._coarse, states[rest])
+            k = self._first_hit(first, states[rest])
             if k < 0:
                 break
             i = int(rest[k])
-            if self._hits(self._fine, states[i]):
+            if self._hits(deepest, states[i]):
                 return False
             near[i] = True
             rest = rest[k + 1:]
-        near[0] = self._hits(self._coarse, states[0])
-        if near[0] and self._hits(self._fine, states[0]):
+        near[0] = self._hits(first, states[0])
+        if near[0] and self._hits(deepest, states[0]):
             # ``a`` need not be a checked state (smoothing cuts segments anywhere), and
-            # the stretch next to it is certified by its own fine copy only.
+            # the stretch next to it is certified by its own samples only.
             return False
         if not near.any():
             return True
-        per_interval = math.ceil(sweep / n / (2.0 * self.settings.fine_margin))
+        known = np.where(near, len(levels) - 1, 0)  # the first level each sample is known to pass
         for j in np.flatnonzero(near[:-1] | near[1:]).tolist():
-            fine = space.interpolate(a, b, (j + np.arange(1, per_interval) / per_interval) / n)
-            c.poses += len(fine)
-            if len(fine) and self._first_hit(self._fine, fine) >= 0:
+            ends = (states[j], states[j + 1]), (int(known[j]), int(known[j + 1]))
+            if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends):
                 return False
+        return True
+
+    def _refine(self, a: Array, b: Array, t0: float, t1: float, length: float, level: int,
+                ends: tuple[Array, Array], known: tuple[int, int]) -> bool:
+        """Prove the stretch t0..t1 of the motion a -> b free, its samples tested at the
+        margin of ``level`` (``length``: the stretch's bound on point travel, mm).
+        ``ends``: its end states; ``known``: the first level each end is known to pass
+        (both pass the last). False when a sample comes nearer than the last level's
+        margin."""
+        levels = self._levels
+        last = len(levels) - 1
+        margin = levels[level]
+        per = max(1, math.ceil(length / (2.0 * margin)))
+        inner = self.space.interpolate(a, b, t0 + (t1 - t0) * np.arange(1, per) / per)
+        self.counters.poses += len(inner)
+        probe = self._probe(margin)
+        if level == last:
+            return not (len(inner) and self._first_hit(probe, inner) >= 0)
+        deepest = self._probe(levels[-1])
+        points = [ends[0], *inner, ends[1]]
+        passes = [known[0], *([level] * len(inner)), known[1]]
+        for k in (0, len(points) - 1):
+            if passes[k] > level and not self._hits(probe, points[k]):
+                passes[k] = level
+        rest = np.arange(len(inner), dtype=np.int64)
+        while len(rest):
+            k = self._first_hit(probe, inner[rest])
+            if k < 0:
+                break
+            i = int(rest[k])
+            if self._hits(deepest, inner[i]):
+                return False
+            passes[i + 1] = last
+            rest = rest[k + 1:]
+        for j in range(per):
+            if passes[j] > level or passes[j + 1] > level:
+                span = (t0 + (t1 - t0) * j / per, t0 + (t1 - t0) * (j + 1) / per)
+                if not self._refine(a, b, *span, length / per, level + 1, (points[j], points[j + 1]),
+                                    (passes[j], passes[j + 1])):
+                    return False
         return True
 
 
@@ -398,5 +495,5 @@ def _nearest(regions: tuple[Region, ...], point: Array) -> Region:
     return min(regions, key=gap)
 
 
-__all__ = ["MIN_RESOLUTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order",
-           "check_resolution", "max_resolution"]
+__all__ = ["MIN_RESOLUTION_FRACTION", "AssemblyChecker", "CheckCounters", "CollisionSettings", "bisection_order",
+           "check_resolution", "max_resolution", "min_resolution"]

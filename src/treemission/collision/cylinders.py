@@ -16,6 +16,8 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
+from ..geometry.solids import MeshSolid
+
 Array = NDArray[np.float64]
 
 @dataclass(frozen=True)
@@ -40,7 +42,7 @@ class CylinderStack:
         return CylinderStack(self.axis, self.z0 - margin, self.z1 + margin, self.radius + margin, inner)
 
 
-def enclosing_stack(mesh: trimesh.Trimesh, axis: Array) -> CylinderStack:
+def enclosing_stack(mesh: trimesh.Trimesh, axis: Array, solid: MeshSolid | None = None) -> CylinderStack:
     """The fewest slabs of a stack of coaxial cylinders about ``axis`` (3,) (through the
     origin) that encloses every point of ``mesh`` (see the module docstring). Adjacent
     slabs of the same radius are merged."""
@@ -67,7 +69,7 @@ def enclosing_stack(mesh: trimesh.Trimesh, axis: Array) -> CylinderStack:
         below, above = i - 1, i
         j = below if above >= len(radius) or (below >= 0 and radius[below] >= radius[above]) else above
         radius[j] = max(radius[j], fr[f])
-    inner = _inner_radii(mesh, axis, v, z, faces, lo, hi, levels)
+    inner = _inner_radii(solid or MeshSolid.from_mesh(mesh), axis, v, z, faces, lo, hi, levels)
     keep = [0]
     for i in range(1, len(radius)):
         if radius[i] != radius[keep[-1]] or inner[i] != inner[keep[-1]]:
@@ -77,13 +79,11 @@ def enclosing_stack(mesh: trimesh.Trimesh, axis: Array) -> CylinderStack:
     return CylinderStack(axis, z0, z1, radius[keep], inner[keep])
 
 
-def _inner_radii(mesh: trimesh.Trimesh, axis: Array, v: Array, z: Array, faces: NDArray[np.int64], lo: Array,
+def _inner_radii(solid: MeshSolid, axis: Array, v: Array, z: Array, faces: NDArray[np.int64], lo: Array,
                  hi: Array, levels: Array) -> Array:
     """Per slab between consecutive levels: the least distance from the axis of any
     triangle reaching into the open slab, when the axis there lies inside the solid
     (then the disc of that radius does too); else -1."""
-    from ..geometry.containment import SolidInterior
-
     helper = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     e1 = np.cross(axis, helper)
     e1 /= np.linalg.norm(e1)
@@ -99,11 +99,10 @@ def _inner_radii(mesh: trimesh.Trimesh, axis: Array, v: Array, z: Array, faces: 
     cross = [uv[:, i, 0] * uv[:, (i + 1) % 3, 1] - uv[:, i, 1] * uv[:, (i + 1) % 3, 0] for i in range(3)]
     inside = (np.all(np.stack(cross) >= 0, axis=0) | np.all(np.stack(cross) <= 0, axis=0))
     dist[inside] = 0.0
-    interior = SolidInterior(mesh)
     inner = np.full(len(levels) - 1, -1.0)
     for k in range(len(levels) - 1):
         a, b = levels[k], levels[k + 1]
-        if not b > a or not interior.contains(axis * (0.5 * (a + b))):
+        if not b > a or not solid.contains((axis * (0.5 * (a + b)))[None, :])[0]:
             continue
         reach = (lo < b) & (hi > a)
         inner[k] = float(dist[reach].min()) if reach.any() else -1.0

@@ -80,6 +80,14 @@ class Decomposition:
     error_mm: float = 0.0
 
 
+RESOLUTION_FRACTION = 0.03
+"""A problem's default collision resolution as a fraction of its moving part's reach
+(5 mm for a part that reaches 166 mm, as the SM-465's mainshaft)."""
+
+CLEARANCE_FRACTION = 0.006
+"""A problem's default clearance as a fraction of its moving part's reach (1 mm for a part
+that reaches 166 mm)."""
+
 IDENTITY = Placement((0.0, 0.0, 0.0))
 """The placement that leaves a part where its meshes are."""
 
@@ -210,9 +218,13 @@ class Assembly:
     cameras: tuple[Camera, ...] = ()
     notes: tuple[tuple[str, str], ...] = ()
     description: str = ""
-    resolution: float = 5.0
+    resolution: float | None = None
     """Default collision resolution (mm) for this problem: how far any point of the part
-    may move between coarse samples; the clearance kept is min(1 mm, half of it)."""
+    may move between the first samples of a motion; None: :data:`RESOLUTION_FRACTION` of
+    the part's reach (:attr:`default_resolution`)."""
+    clearance: float | None = None
+    """Default clearance (mm) every accepted state keeps; None: :data:`CLEARANCE_FRACTION`
+    of the part's reach, at most half the resolution (:attr:`default_clearance`)."""
     step_size: float | None = None
     """mm one planner step may move the part, where the problem's tight spots call for
     less than the default (0.12 of the part's reach); None for the default."""
@@ -225,6 +237,19 @@ class Assembly:
         clash = reserved & set(names)
         if clash:
             raise InputError(f"a static part may not be named {sorted(clash)[0]!r}")
+
+    @property
+    def default_resolution(self) -> float:
+        """mm: the problem's own collision resolution, or a fraction of the part's reach."""
+        return self.resolution if self.resolution is not None else RESOLUTION_FRACTION * self.moving.reach
+
+    @property
+    def default_clearance(self) -> float:
+        """mm: the problem's own clearance, or a fraction of the part's reach (at most half
+        the resolution)."""
+        if self.clearance is not None:
+            return self.clearance
+        return min(CLEARANCE_FRACTION * self.moving.reach, self.default_resolution / 2.0)
 
     def note(self, topic: str) -> str | None:
         """The note on ``topic``, or None."""

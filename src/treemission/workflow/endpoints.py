@@ -32,11 +32,11 @@ def check_in_volume(state: Array, volume: Box, what: str) -> None:
 
 def check_free(checker: AssemblyChecker, state: Array, what: str, shown: str) -> None:
     """Raise :class:`PoseInCollisionError` naming the part hit when ``state`` collides or
-    keeps less than the fine margin; ``shown`` is the pose as the user wrote it."""
+    keeps less than the clearance; ``shown`` is the pose as the user wrote it."""
     if checker.is_valid(state):
         return
     if checker.is_free(state):
-        margin = checker.settings.fine_margin
+        margin = checker.settings.clearance
         raise PoseInCollisionError(
             f"{what} pose ({shown}) is free but closer than {margin:g} mm to an obstacle, the clearance the "
             f"planner keeps")

@@ -36,12 +36,17 @@ class Problem:
         """The moving part's state space."""
         return space_for(self.assembly)
 
-    def collision_settings(self, resolution: float | None = None) -> CollisionSettings:
-        """The collision settings at ``resolution`` (mm; None: the problem's own default),
-        checked against what the part's geometry can certify (:class:`InputError`)."""
-        settings = CollisionSettings.for_resolution(self.assembly.resolution if resolution is None else resolution)
-        check_resolution(settings.resolution, self.assembly.moving)
-        return settings
+    def collision_settings(self, resolution: float | None = None, clearance: float | None = None
+                           ) -> CollisionSettings:
+        """The collision settings at ``resolution`` and ``clearance`` (mm; None: the
+        problem's own defaults, the clearance at most half the resolution), checked
+        against what the part's geometry can certify (:class:`InputError`)."""
+        a = self.assembly
+        resolution = a.default_resolution if resolution is None else resolution
+        check_resolution(resolution, a.moving)
+        if clearance is None:
+            clearance = min(a.default_clearance, resolution / 2.0)
+        return CollisionSettings(resolution=resolution, clearance=clearance)
 
     def checker(self, settings: CollisionSettings | None = None, space: MotionSpace | None = None) -> AssemblyChecker:
         """A collision checker with fresh counters (None: the default settings; the

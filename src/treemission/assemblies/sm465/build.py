@@ -43,6 +43,12 @@ from .geometry.spec import CaseSpec
 from .inertia import shaft_inertia
 from .prisms import shaft_collision_prisms
 
+RESOLUTION = 5.0
+"""mm of point travel between the first collision samples of a motion."""
+
+CLEARANCE = 1.0
+"""mm every accepted state keeps from the case, the countershaft and the floor."""
+
 START_LIFT = 10.0
 """mm the default start lifts the mainshaft above its assembled pose in +z."""
 
@@ -236,6 +242,8 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
         cameras=CAMERAS,
         notes=(("start", reason), ("model", _model_note(s))),
         description="SM-465 four-speed manual transmission: take the mainshaft out past the countershaft",
+        resolution=RESOLUTION,
+        clearance=CLEARANCE,
         step_size=step,
     )
 

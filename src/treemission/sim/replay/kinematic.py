@@ -178,9 +178,17 @@ class VerificationReport:
         return self.penetrating_contacts == 0 and self.gap_frame is None and not self.within_decomposition_error
 
     @property
+    def within_piece_error(self) -> bool:
+        """True when MuJoCo found penetration, but none deeper than how far its collision
+        pieces may lie from the meshes: the meshes themselves may be clear."""
+        return (self.penetrating_contacts > 0 and self.deepest is not None and self.decomposition_error > 0.0
+                and self.deepest.depth <= self.decomposition_error)
+
+    @property
     def verdict(self) -> str:
-        """``"verified"``, ``"penetration"`` or ``"inconclusive"``."""
-        if self.penetrating_contacts:
+        """``"verified"``, ``"penetration"`` or ``"inconclusive"`` (no penetration but no
+        proof either, or penetration no deeper than the collision pieces' error)."""
+        if self.penetrating_contacts and not self.within_piece_error:
             return "penetration"
         return "verified" if self.ok else "inconclusive"
 
@@ -215,6 +223,11 @@ class VerificationReport:
         """One line, e.g. 'verified in MuJoCo: 1563 frames, 0 penetrating contacts, min
         clearance 2.00 mm; collision pieces within 0.6 mm of the meshes (13012 frames/s)'."""
         pieces = decomposition_text(self.decomposition_error)
+        if self.within_piece_error:
+            assert self.deepest is not None
+            return (f"MuJoCo inconclusive: {self.frames} frames, {self.penetrating_contacts} penetrating contacts, "
+                    f"none deeper ({self.deepest.depth:.3g} mm) than the {self.decomposition_error:.3g} mm the "
+                    f"collision pieces may lie from the meshes; {pieces}")
         if self.verdict == "inconclusive":
             return (f"MuJoCo inconclusive: {self.frames} frames, 0 penetrating contacts, but "
                     f"{'; '.join(self._doubts())}; {self._clearance_text()}; {pieces}")
@@ -235,10 +248,12 @@ class VerificationReport:
                 advice.append("verify at a finer resolution")
             return (f"no penetration at the {self.frames} frames of the replay, but {'; '.join(self._doubts())}; "
                     f"{' or '.join(advice)}")
+        if self.within_piece_error:
+            return (f"MuJoCo cannot tell: every penetration ({self.penetrating_frames} frames, deepest "
+                    f"{self.deepest.depth:.3f} mm at frame {self.deepest.frame}) is within the "
+                    f"{self.decomposition_error:.3g} mm the collision pieces may lie from the meshes; use collision "
+                    "pieces closer to the meshes or a path with more clearance")
         shallow = ""
-        if self.deepest.depth <= self.decomposition_error:
-            shallow = (f"; every penetration is within the {self.decomposition_error:.3g} mm the collision pieces "
-                       "may lie from the meshes, so the meshes themselves may be clear")
         return (f"the path penetrates in MuJoCo at {self.penetrating_frames} of {self.frames} frames; first at "
                 f"{self.first.describe()}; deepest {self.deepest.depth:.3f} mm at frame {self.deepest.frame} "
                 f"({self.deepest.moving_geom} / {self.deepest.other_geom}){shallow}; re-plan or re-smooth the path")
