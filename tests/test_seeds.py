@@ -1,9 +1,9 @@
-"""Seeds 1..20 succeed on the built-in SM-465 (1..3 in the default suite, all with ``-m slow``), and each smoothed path is free when
-replayed at 0.25 mm, and MuJoCo's own contact detection finds no penetration along it
-at 0.5 mm.
+"""Seeds 1..20 succeed on the built-in SM-465 (1..3 in the default suite, the rest with
+``-m slow``), each smoothed path is free when replayed at 0.25 mm, and MuJoCo's own
+contact detection finds no penetration along it at 0.5 mm.
 
 The FCL replay samples the path densely on its own (independent of the planner's
-coarse and fine samples) and asks about the part itself, without margin.
+samples) and asks about the part itself, without margin.
 """
 
 from __future__ import annotations
