@@ -84,7 +84,7 @@ def test_required_files_are_present(peg_folder: Path) -> None:
             assert (folder / file).is_file(), f"{folder.name} has no {file}"
         assert (folder / "assets").is_dir() and any((folder / "assets").glob("*.stl"))
         readme = (folder / "README.md").read_text()
-        for words in ("MuJoCo 3.2 or newer", "world coordinates", "## MJX variant", "## Contacts", "sinks"):
+        for words in ("MuJoCo 3.3.6 or newer", "world coordinates", "## MJX variant", "## Contacts", "sinks"):
             assert words in readme, f"{folder.name}/README.md does not say {words!r}"
         assert (folder / "LICENSE").read_text().startswith("MIT License")
     assert (COMMITTED / "sm465.png").is_file() and not (COMMITTED / "thumbnail.png").exists()
