@@ -1,6 +1,6 @@
 """Pick OMPL's best RRTConnect range on the built-in SM-465, honestly.
 
-Runs OMPL's RRTConnect + path simplifier (the bench's OMPL peer) over a list of ranges
+Runs OMPL's RRTConnect + path simplifier (the planner ``ompl-rrt-connect``) over a list of ranges
 (mm of the SE3 metric, travel + reach x turn; "default" is OMPL's own, a fifth of the
 space's maximum extent) for seeds 1..N each, and prints per range: how many runs found
 a path, the median planning time (s) over all runs (a failed run counts with the time
@@ -20,19 +20,15 @@ import statistics
 import sys
 import time
 
-from treemission.bench.rows import BenchJob, BenchRow, PlannerSpec
+from treemission.bench.rows import BenchJob, BenchRow
 from treemission.bench.worker import BenchWorker
 from treemission.model.source import AssemblySource
 
 DEFAULT_RANGES = "10,20,30,40,60,80,100,150,default"
 
 
-def _ranges(text: str) -> list[float | None]:
-    out: list[float | None] = []
-    for word in text.split(","):
-        word = word.strip()
-        out.append(None if word == "default" else float(word))
-    return out
+def _ranges(text: str) -> list[str]:
+    return [word.strip() if word.strip() == "default" else f"{float(word):g}" for word in text.split(",")]
 
 
 def _median(values: list[float]) -> float:
@@ -61,9 +57,9 @@ def main(argv: list[str] | None = None) -> int:
     source = AssemblySource(builtin="sm465")
     worker = BenchWorker()
     resolution = worker.world(source).assembly.resolution
-    specs = [PlannerSpec("ompl", args.checker, r) for r in _ranges(args.ranges)]
+    specs = [(r, f"ompl-rrt-connect:checker={args.checker},range={r}") for r in _ranges(args.ranges)]
     if args.treemission:
-        specs.append(PlannerSpec("treemission"))
+        specs.append(("rrt-connect", "rrt-connect"))
     header = f"{'range mm':>14}  {'found':>7}  {'plan s':>9}  {'smooth s':>9}  {'length mm':>9}"
     if args.verify:
         header += "  certified"
@@ -71,10 +67,9 @@ def main(argv: list[str] | None = None) -> int:
           f"resolution {resolution:g} mm; medians")
     print(header, flush=True)
     t0 = time.perf_counter()
-    for spec in specs:
+    for label, spec in specs:
         rows = [worker.run(BenchJob(source, spec, seed, budget=args.budget, resolution=resolution,
                                     verify=args.verify)) for seed in range(1, args.seeds + 1)]
-        label = spec.label if spec.name != "ompl" else ("default" if spec.range is None else f"{spec.range:g}")
         print(_line(label, rows, args.verify), flush=True)
     print(f"({time.perf_counter() - t0:.0f} s in all)")
     return 0

@@ -1,7 +1,8 @@
-"""The bench executors: one small job list on the SM-465 gives the same rows (timings
-aside), in job order, in this process, in a pool of local worker processes and on a real
-Dask cluster; a worker's error reaches the caller with its traceback; bad executor specs
-and an unreachable scheduler are refused at once."""
+"""The bench executors: one small job list on the SM-465 (RRT-Connect and Lazy PRM) gives
+the same rows (timings aside; the planners' own figures included), in job order, in this
+process, in a pool of local worker processes and on a real Dask cluster; a worker's
+error reaches the caller with its traceback; bad executor specs and an unreachable
+scheduler are refused at once."""
 
 from __future__ import annotations
 
@@ -26,21 +27,21 @@ from treemission.bench.executors import (
     executor_from_spec,
     scheduler_address,
 )
-from treemission.bench.rows import TIMING_FIELDS, BenchJob, BenchRow, PlannerSpec
+from treemission.bench.rows import BenchJob, BenchRow, is_timing
 from treemission.errors import InputError
 from treemission.model.source import AssemblySource
 
 SOURCE = AssemblySource(builtin="sm465", settings=())
-JOBS = [BenchJob(SOURCE, PlannerSpec(), seed, verify=False) for seed in (1, 2, 3, 4)] + [
-    BenchJob(SOURCE, PlannerSpec(), 2, verify=True)]
-BAD = BenchJob(SOURCE, PlannerSpec(name="no-such-planner"), 1, verify=False)
+JOBS = [BenchJob(SOURCE, "rrt-connect", seed, verify=False) for seed in (1, 2, 3, 4)] + [
+    BenchJob(SOURCE, "rrt-connect", 2, verify=True), BenchJob(SOURCE, "lazy-prm", 1, verify=False)]
+BAD = BenchJob(SOURCE, "no-such-planner", 1, verify=False)
 
 
 def untimed(row: BenchRow) -> dict[str, object]:
     """A row's fields without the ones that vary from run to run (NaN as text, so that
     two rows with NaN in the same field compare equal)."""
     return {k: "NaN" if isinstance(v, float) and math.isnan(v) else v
-            for k, v in row.to_dict().items() if k not in TIMING_FIELDS}
+            for k, v in row.to_dict().items() if not is_timing(k)}
 
 
 def run_recording(executor: Executor, jobs: list[BenchJob]) -> tuple[list[BenchRow], list[tuple[int, BenchRow]]]:
@@ -87,10 +88,15 @@ def check_same_rows(rows: list[BenchRow], calls: list[tuple[int, BenchRow]], ref
 
 
 def test_serial_rows_are_the_jobs_in_order(serial_rows: list[BenchRow]) -> None:
-    assert [(r.seed, r.success) for r in serial_rows] == [(1, True), (2, True), (3, True), (4, True), (2, True)]
-    assert [r.verdict for r in serial_rows] == ["", "", "", "", "verified"]
+    assert [(r.planner, r.seed, r.success) for r in serial_rows] == [
+        ("rrt-connect", 1, True), ("rrt-connect", 2, True), ("rrt-connect", 3, True), ("rrt-connect", 4, True),
+        ("rrt-connect", 2, True), ("lazy-prm", 1, True)]
+    assert [r.verdict for r in serial_rows] == ["", "", "", "", "verified", ""]
     assert serial_rows[1].pose_checks == serial_rows[4].pose_checks  # the same seed, the same search
+    assert serial_rows[1].figures == serial_rows[4].figures
     assert all(r.pose_checks > 0 and r.smoothed_waypoints >= 2 for r in serial_rows)
+    assert set(serial_rows[0].figures) == {"start_tree_nodes", "goal_tree_nodes"}
+    assert serial_rows[5].figures["roadmap_nodes"] > 2 and serial_rows[5].figures["edges_checked"] >= 1
 
 
 @pytest.mark.slow
@@ -119,10 +125,10 @@ def test_a_job_that_raises_reaches_the_caller_with_its_traceback(where: str, req
                           "dask": lambda: DaskExecutor(request.getfixturevalue("dask_address"))}[where]()
     calls: list[int] = []
     jobs = [BAD, *JOBS[:1]] if where == "local" else [BAD]
-    with pytest.raises(ValueError, match="unknown planner 'no-such-planner'") as caught:
+    with pytest.raises(InputError, match="unknown planner 'no-such-planner'") as caught:
         executor.run(jobs, on_row=lambda index, row: calls.append(index))
     notes = "\n".join(getattr(caught.value, "__notes__", []))
-    assert "job 0 (no-such-planner/own/default range, seed 1)" in notes
+    assert "job 0 (no-such-planner, seed 1)" in notes
     if where != "serial":  # the worker's frames, as text
         assert "Traceback (most recent call last)" in notes and "bench/worker.py" in notes
     assert 0 not in calls

@@ -345,9 +345,9 @@ def test_start_equal_to_goal_smooths_to_one_motion(tmp_path: Path, capsys: pytes
 def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = _main(capsys, "bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor",
                            "serial", "--out-dir", str(tmp_path))
-    assert code == 1 and re.search(r"^treemission +0/2 ", out, re.M), out
+    assert code == 1 and re.search(r"^rrt-connect +0/2 ", out, re.M), out
     assert err.count("\n") == 1
-    assert "2 of 2 treemission runs found no path within 30 s or 1 iterations (seeds 1, 2" in err
+    assert "2 of 2 rrt-connect runs found no path within 30 s or 1 iterations (seeds 1, 2" in err
     assert (tmp_path / "runs.csv").is_file() and (tmp_path / "summary.json").is_file()
 
 
@@ -418,4 +418,4 @@ def test_bench_plans_a_problem_at_its_own_resolution(tmp_path: Path, capsys: pyt
     code, out, err = _main(capsys, "bench", "--problem", str(problem), "--seeds", "1", "--executor", "serial",
                            "--out-dir", str(tmp_path))
     assert code == 0, err
-    assert re.search(r"^treemission +1/1 +1/1 ", out, re.M), out  # solved, and certified by MuJoCo
+    assert re.search(r"^rrt-connect +1/1 +1/1 ", out, re.M), out  # solved, and certified by MuJoCo

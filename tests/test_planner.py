@@ -1,4 +1,4 @@
-"""RRT-Connect and shortcutting on a 2-D toy world, without FCL."""
+"""RRT-Connect, Lazy PRM and shortcutting on a 2-D toy world, without FCL."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from treemission.errors import InputError
-from treemission.planning import Budget, RRTConnect, RRTConnectSettings, Solution, Tree
+from treemission.planning import Budget, LazyPRM, LazyPRMSettings, RRTConnect, RRTConnectSettings, Solution, Tree
 from treemission.planning.smoothing import SmoothingSettings, shortcut
 
 
@@ -237,3 +237,131 @@ def test_removing_a_subtree_takes_its_descendants_only() -> None:
     assert tree.remove_subtree(a) == 1 and tree.live == 2  # b, d were already gone
     with pytest.raises(ValueError):
         tree.remove_subtree(0)
+
+
+# --- Lazy PRM -------------------------------------------------------------------------------
+
+class CountingWall(WallWorld):
+    """The wall world, counting the motions it checks."""
+
+    motions: int = 0
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        self.motions += 1
+        return super().is_motion_valid(a, b)
+
+
+def _lazy(world: Any, seed: int, iterations: int = 5000, space: Any = None, **settings: Any) -> Solution:
+    """Lazy PRM from START to GOAL on the plane (or ``space``) with ``settings``."""
+    return LazyPRM(LazyPRMSettings(**settings)).solve(
+        space or Plane(), world, START, GOAL, np.random.default_rng(seed), Budget(iterations=iterations))
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_lazy_prm_finds_a_free_path_through_the_gap(seed: int) -> None:
+    world = WallWorld()
+    result = _lazy(world, seed)
+    assert result.success
+    path = result.path
+    assert np.array_equal(path[0], START) and np.array_equal(path[-1], GOAL)
+    assert _dense_free(world, path)
+    crossing = path[(path[:, 0] > 0.45) & (path[:, 0] < 0.55)]
+    assert len(crossing) == 0 or np.all((crossing[:, 1] >= 0.8) & (crossing[:, 1] <= 0.9))
+    # the path's states are roadmap nodes of the one component that holds start and goal
+    graph = result.graph
+    assert graph.component_names[0] == "start and goal component"
+    on_path = [int(np.flatnonzero(np.all(graph.vertices == q, axis=1))[0]) for q in path]
+    assert np.all(graph.component[on_path] == 0)
+
+
+def test_lazy_prm_checks_edges_only_on_candidate_paths() -> None:
+    """Every motion checked is a candidate path's edge, passed or removed; far fewer than
+    the roadmap has."""
+    world = CountingWall()
+    result = _lazy(world, 3)
+    extra = result.stats.extra
+    assert result.success and world.motions == extra["edges_checked"] + extra["edges_removed"]
+    assert world.motions < extra["roadmap_edges"] / 4
+    assert extra["roadmap_nodes"] == len(result.graph.vertices) and extra["roadmap_edges"] == len(result.graph.edges)
+
+
+def test_lazy_prm_same_seed_same_path_and_roadmap() -> None:
+    runs = [_lazy(WallWorld(), 7) for _ in range(2)]
+    assert np.array_equal(runs[0].path, runs[1].path)
+    assert np.array_equal(runs[0].graph.vertices, runs[1].graph.vertices)
+    assert np.array_equal(runs[0].graph.edges, runs[1].graph.edges)
+    assert runs[0].stats.extra == runs[1].stats.extra
+    other = _lazy(WallWorld(), 8)
+    assert not np.array_equal(runs[0].graph.vertices, other.graph.vertices)
+
+
+@pytest.mark.parametrize("iterations", [150, 151])
+def test_lazy_prm_closed_wall_fails_within_budget(iterations: int) -> None:
+    """No way through: the budget ends the search; the roadmap's nodes are all valid and
+    its components are consistent with its edges. Start and goal share a component only
+    while an unchecked edge across the wall is left (the search stopped before
+    refuting it)."""
+    world = WallWorld(gap_lo=2.0, gap_hi=2.0)
+    result = _lazy(world, 0, iterations, samples=30)
+    assert not result.success and result.path is None and result.stats.iterations == iterations
+    graph = result.graph
+    assert result.stats.extra["enhancements"] > 0 and result.stats.extra["edges_removed"] > 30
+    assert all(world.is_valid(q) for q in graph.vertices)
+    assert all(graph.component[a] == graph.component[b] for a, b in graph.edges.tolist())
+    if graph.component_names[0] == "start component":
+        assert graph.component_names[1] == "goal component"
+        assert np.all(graph.vertices[graph.component == 0][:, 0] < 0.45)
+        assert np.all(graph.vertices[graph.component == 1][:, 0] > 0.55)
+    else:
+        assert graph.component_names[0] == "start and goal component"
+        across = [(a, b) for a, b in graph.edges.tolist() if graph.component[a] == 0
+                  and min(graph.vertices[a][0], graph.vertices[b][0]) < 0.45 < 0.55
+                  < max(graph.vertices[a][0], graph.vertices[b][0])]
+        assert across and not any(world.is_motion_valid(graph.vertices[a], graph.vertices[b]) for a, b in across)
+
+
+def test_lazy_prm_open_world_connects_at_once() -> None:
+    class Free:
+        def is_valid(self, q: np.ndarray) -> bool:
+            return True
+
+        def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+            return True
+
+    result = _lazy(Free(), 0)
+    assert result.success and result.stats.iterations == 1
+    assert result.stats.extra["edges_removed"] == 0
+
+
+def test_lazy_prm_start_equal_to_goal() -> None:
+    result = LazyPRM().solve(Plane(), WallWorld(), START, START, np.random.default_rng(0), Budget(iterations=10))
+    assert result.success and np.array_equal(result.path, [START, START])
+
+
+def test_lazy_prm_settings_are_validated_and_read_from_text() -> None:
+    from treemission.planning import make_planner
+
+    for bad in ({"samples": 0}, {"neighbours": 0}, {"expand": 1.5}, {"tries": 0}):
+        with pytest.raises(InputError):
+            LazyPRMSettings(**bad)  # type: ignore[arg-type]
+    planner = make_planner("lazy-prm:samples=50,neighbours=8,expand=0.25")
+    assert isinstance(planner, LazyPRM)
+    assert planner.settings == LazyPRMSettings(samples=50, neighbours=8, expand=0.25)
+    with pytest.raises(InputError, match="planner lazy-prm: unknown option 'radius'; options: samples, neighbours"):
+        make_planner("lazy-prm:radius=3")
+
+
+@pytest.mark.slow
+def test_lazy_prm_plans_the_sm465_and_mujoco_certifies_the_path(sm465_problem: Any) -> None:
+    """A real problem end to end: Lazy PRM through the workflow's plan, the smoothed path
+    replayed in MuJoCo; the same seed, the same roadmap."""
+    from treemission.workflow import PlanSettings, plan, verify
+
+    planned = plan(sm465_problem, 1, PlanSettings(planner="lazy-prm"))
+    assert planned.stats.planner == "lazy-prm" and planned.graph is not None
+    assert planned.graph.component_names[0] == "start and goal component"
+    assert planned.stats.extra["roadmap_nodes"] == len(planned.graph.vertices)
+    assert planned.stats.extra["edges_checked"] < planned.stats.extra["roadmap_edges"] / 10
+    assert verify(sm465_problem, planned).verdict == "verified"
+    again = plan(sm465_problem, 1, PlanSettings(planner="lazy-prm"))
+    assert np.array_equal(again.raw, planned.raw) and again.stats.extra == planned.stats.extra

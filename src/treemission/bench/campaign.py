@@ -11,34 +11,31 @@ from dataclasses import dataclass
 
 from ..errors import InputError
 from ..model.source import AssemblySource
-from .rows import BenchJob, PlannerSpec
-
-PEERS = ("ompl",)
-"""Peer planners a benchmark can hold treemission against."""
+from ..planning import DEFAULT_PLANNER, make_planner, planner_traits
+from .rows import BenchJob
 
 OMPL_BEST_RANGE = 100.0
 """mm: OMPL RRTConnect's range that planned the built-in SM-465 fastest on the project's
 checker (``benchmarks/tune_ompl_range.py``: ranges 10 to 150 and the default, 10 seeds;
-80 and 100 were best, 0.52 and 0.51 s median). Its default is 0.2 times the space's
-largest extent (268 mm here)."""
+80 and 100 were best, 0.52 and 0.51 s median), as in ``--planner
+ompl-rrt-connect:range=100``. Its default is 0.2 times the space's largest extent (268 mm
+here)."""
 
 
 @dataclass(frozen=True)
 class BenchSettings:
     """``seeds`` (runs 1..seeds per planner), ``budget`` (s of planning time a run may
-    take), ``verify`` (replay every smoothed path in MuJoCo), ``peers`` (e.g.
-    ``("ompl",)``), ``iterations`` (treemission's RRT-Connect iterations at most; None:
-    the budget alone), ``ompl_ranges`` (None: OMPL's default) and ``ompl_checkers``
-    (``"own"``: the project's certified checks; ``"fcl"``: plain FCL with discrete
-    motion checks)."""
+    take), ``verify`` (replay every smoothed path in MuJoCo), ``iterations`` (a planner's
+    iterations at most; None: the budget alone) and ``planners``: planner specs of
+    :data:`treemission.planning.PLANNERS` (``"name"`` or ``"name:key=value,..."``), each
+    once. Every spec is made into its planner here, so an unknown planner, a bad option
+    or a missing optional extra is an :class:`InputError` before any run."""
 
     seeds: int = 100
     budget: float = 30.0
     verify: bool = True
     iterations: int | None = None
-    peers: tuple[str, ...] = ()
-    ompl_ranges: tuple[float | None, ...] = (None, OMPL_BEST_RANGE)
-    ompl_checkers: tuple[str, ...] = ("own", "fcl")
+    planners: tuple[str, ...] = (DEFAULT_PLANNER,)
 
     def __post_init__(self) -> None:
         if self.iterations is not None and self.iterations < 1:
@@ -47,21 +44,21 @@ class BenchSettings:
             raise InputError(f"a benchmark needs at least 1 seed, got {self.seeds}")
         if not 0 < self.budget < float("inf"):
             raise InputError(f"the time budget must be a positive number of seconds, got {self.budget}")
-        unknown = [p for p in self.peers if p not in PEERS]
-        if unknown:
-            raise InputError(f"unknown peer planner {unknown[0]!r}; peers: {', '.join(PEERS)}")
-        if any(r is not None and not r > 0 for r in self.ompl_ranges):
-            raise InputError(f"OMPL ranges must be above 0 mm, got {self.ompl_ranges}")
-        if any(c not in ("own", "fcl") for c in self.ompl_checkers):
-            raise InputError(f"OMPL checkers are 'own' and 'fcl', got {self.ompl_checkers}")
+        if not self.planners:
+            raise InputError("a benchmark needs at least one planner")
+        labels = [spec.strip() for spec in self.planners]
+        twice = sorted({label for label in labels if labels.count(label) > 1})
+        if twice:
+            raise InputError(f"planner {twice[0]!r} is given twice; give each once")
+        for spec in self.planners:
+            make_planner(spec)
 
-    def planners(self) -> tuple[PlannerSpec, ...]:
-        """treemission first, then every peer configuration."""
-        specs = [PlannerSpec()]
-        if "ompl" in self.peers:
-            specs += [PlannerSpec("ompl", checker, reach) for checker in self.ompl_checkers
-                      for reach in self.ompl_ranges]
-        return tuple(specs)
+    def ordered_planners(self) -> tuple[str, ...]:
+        """The planner specs in the order runs use them: treemission's own planners first
+        (the first of them is the reference the summary's ratios divide by), then the
+        peers' (e.g. OMPL's), each group in the order given."""
+        ours = [spec for spec in self.planners if planner_traits(make_planner(spec)).library == "treemission"]
+        return (*ours, *(spec for spec in self.planners if spec not in ours))
 
 
 @dataclass(frozen=True)
@@ -75,10 +72,12 @@ class Variant:
 
 
 def bench_jobs(variants: Sequence[Variant], settings: BenchSettings) -> list[BenchJob]:
-    """Every run, variant by variant, seed by seed, planner by planner."""
+    """Every run, variant by variant, seed by seed, planner by planner (in
+    :meth:`BenchSettings.ordered_planners`)."""
+    planners = settings.ordered_planners()
     return [BenchJob(v.source, planner, seed, settings.budget, v.resolution, settings.verify, v.sweep,
                      settings.iterations)
-            for v in variants for seed in range(1, settings.seeds + 1) for planner in settings.planners()]
+            for v in variants for seed in range(1, settings.seeds + 1) for planner in planners]
 
 
 def parse_sweep(text: str) -> tuple[str, tuple[str, ...]]:
@@ -102,4 +101,4 @@ def sweep_sources(base: AssemblySource, name: str, values: Sequence[str]) -> lis
             for v in values]
 
 
-__all__ = ["OMPL_BEST_RANGE", "PEERS", "BenchSettings", "Variant", "bench_jobs", "parse_sweep", "sweep_sources"]
+__all__ = ["OMPL_BEST_RANGE", "BenchSettings", "Variant", "bench_jobs", "parse_sweep", "sweep_sources"]

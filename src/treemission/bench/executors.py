@@ -84,8 +84,8 @@ class Executor(Protocol):
 
 
 def job_label(index: int, job: BenchJob) -> str:
-    """E.g. ``job 3 (treemission, seed 4)``: which job a message is about."""
-    return f"job {index} ({job.planner.label}, seed {job.seed})"
+    """E.g. ``job 3 (rrt-connect, seed 4)``: which job a message is about."""
+    return f"job {index} ({job.label}, seed {job.seed})"
 
 
 def default_workers() -> int:

@@ -7,6 +7,10 @@ Rows and summary keep times in s, lengths in mm and turns in degrees (the summar
 ``units`` block names each key's unit); the tables print times in ms. Every figure is
 taken over a group's successful runs only, so a planner that solves fewer runs has its
 medians over the runs it could solve: the tables print solved n/N next to them.
+
+Planners are reported in the order their rows first appear (the bench runs them seed by
+seed in its planner order: treemission's own first); the first is the reference, whose
+medians the ratios divide by each other planner's.
 """
 
 from __future__ import annotations
@@ -15,7 +19,6 @@ import csv
 import math
 from collections import Counter
 from collections.abc import Sequence
-from dataclasses import fields
 from numbers import Real
 from pathlib import Path
 from types import MappingProxyType
@@ -25,23 +28,23 @@ import numpy as np
 
 from ..errors import InputError
 from ..files import atomic_file, shown
-from .rows import BenchRow
+from .rows import BenchRow, figure_names
 
-OURS = "treemission"
-"""The planner label the ratios put in the numerator."""
-
-SUMMARY_FORMAT = "treemission.bench-summary/1"
+SUMMARY_FORMAT = "treemission.bench-summary/2"
 
 FIGURES: tuple[str, ...] = (
-    "plan_seconds", "smooth_seconds", "pose_checks", "motion_checks", "fcl_queries", "start_tree_nodes",
-    "goal_tree_nodes", "raw_length_mm", "smoothed_length_mm", "smoothed_travel_mm", "smoothed_turn_deg",
-    "smoothed_waypoints", "min_clearance_mm", "verify_seconds")
-"""The row fields :func:`summarize` gives median, p10, p90 and max of (successful runs)."""
+    "plan_seconds", "smooth_seconds", "pose_checks", "motion_checks", "fcl_queries", "raw_length_mm",
+    "smoothed_length_mm", "smoothed_travel_mm", "smoothed_turn_deg", "smoothed_waypoints", "min_clearance_mm",
+    "verify_seconds")
+"""The row fields :func:`summarize` gives median, p10, p90 and max of (successful runs),
+before the planners' own figures."""
 
 UNITS = MappingProxyType({
     "plan_seconds": "s", "smooth_seconds": "s", "verify_seconds": "s", "pose_checks": "count",
     "motion_checks": "count", "fcl_queries": "count", "start_tree_nodes": "count", "goal_tree_nodes": "count",
-    "smoothed_waypoints": "count", "raw_length_mm": "mm (planner metric)",
+    "smoothed_waypoints": "count", "raw_length_mm": "mm (planner metric)", "*_seconds": "s",
+    "*_mm": "mm (planner metric)", "planner figures": "as the planner reports them (counts unless named *_seconds "
+    "or *_mm)",
     "smoothed_length_mm": "mm (planner metric)", "smoothed_travel_mm": "mm (travel of the reference point)",
     "smoothed_turn_deg": "deg (rotation)", "min_clearance_mm": "mm", "budget_s": "s",
     "success_rate": "fraction of runs", "*_ratio": "ours / theirs (of medians)", "*_median_s": "s",
@@ -61,15 +64,19 @@ def _cell(value: object) -> str:
 
 
 def write_csv(rows: Sequence[BenchRow], target: Path) -> Path:
-    """Write ``rows`` to ``target`` as CSV, atomically: header :meth:`BenchRow.columns`,
-    one line per run. NaN is an empty cell, booleans are ``true``/``false``, floats are
-    written exactly. Returns ``target``."""
+    """Write ``rows`` to ``target`` as CSV, atomically: header :meth:`BenchRow.columns`
+    then one column per planner figure found in any row (:func:`figure_names`), one line
+    per run. NaN and a figure a row does not have are empty cells, booleans are
+    ``true``/``false``, floats are written exactly. Returns ``target``."""
     target = Path(target)
+    extra = figure_names(list(rows))
     with atomic_file(target) as tmp, open(tmp, "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
-        writer.writerow(BenchRow.columns())
+        writer.writerow([*BenchRow.columns(), *extra])
         for row in rows:
-            writer.writerow([_cell(v) for v in row.to_dict().values()])
+            values = row.to_dict()
+            writer.writerow([_cell(values[name]) for name in BenchRow.columns()]
+                            + [_cell(row.figures[name]) if name in row.figures else "" for name in extra])
     return target
 
 
@@ -83,36 +90,49 @@ def _parse(kind: type, text: str) -> object:
     return int(text) if kind is int else text
 
 
+def _figure(text: str) -> float:
+    """A figure cell: a whole number as int, else a float."""
+    try:
+        return int(text)
+    except ValueError:
+        return float(text)
+
+
 def read_csv(source: Path) -> list[BenchRow]:
     """The rows of a CSV file :func:`write_csv` wrote. Raises :class:`InputError` when
     the file cannot be read, its header differs or a cell does not parse."""
     source = Path(source)
     kinds = get_type_hints(BenchRow)
+    columns = BenchRow.columns()
     try:
         with open(source, newline="", encoding="utf-8") as fh:
             lines = list(csv.reader(fh))
     except (OSError, UnicodeDecodeError, csv.Error) as exc:
         raise InputError(f"cannot read the benchmark rows {shown(source)}: {exc}") from None
-    if not lines or tuple(lines[0]) != BenchRow.columns():
-        raise InputError(f"{shown(source)} is not a benchmark CSV: its header is not {','.join(BenchRow.columns())}")
+    header = tuple(lines[0]) if lines else ()
+    extra = header[len(columns):]
+    if header[:len(columns)] != columns or len(set(extra)) != len(extra) or set(extra) & set(columns) \
+            or not all(extra):
+        raise InputError(f"{shown(source)} is not a benchmark CSV: its header is not {','.join(columns)} followed "
+                         "by the planners' figures")
     rows = []
     for number, line in enumerate(lines[1:], start=2):
-        if len(line) != len(lines[0]):
-            raise InputError(f"{shown(source)} line {number}: {len(line)} cells, the header has {len(lines[0])}")
+        if len(line) != len(header):
+            raise InputError(f"{shown(source)} line {number}: {len(line)} cells, the header has {len(header)}")
         try:
-            values = {f.name: _parse(kinds[f.name], text) for f, text in zip(fields(BenchRow), line, strict=True)}
+            values = {name: _parse(kinds[name], text) for name, text in zip(columns, line, strict=False)}
+            figures = {name: _figure(text) for name, text in zip(extra, line[len(columns):], strict=True) if text}
         except ValueError as exc:
             raise InputError(f"{shown(source)} line {number}: {exc}") from None
-        rows.append(BenchRow(**values))  # type: ignore[arg-type]
+        rows.append(BenchRow(**values, figures=figures))  # type: ignore[arg-type]
     return rows
 
 
 # --- summary ------------------------------------------------------------------------------
 
 def planner_order(rows: Sequence[BenchRow]) -> list[str]:
-    """Planner labels: :data:`OURS` first, the others in order of first appearance."""
-    labels = list(dict.fromkeys(r.planner for r in rows))
-    return sorted(labels, key=lambda p: p != OURS)
+    """Planner labels in order of first appearance; the first is the reference."""
+    return list(dict.fromkeys(r.planner for r in rows))
 
 
 def sweep_values(rows: Sequence[BenchRow]) -> list[str]:
@@ -146,7 +166,8 @@ def figure_stats(values: Sequence[float]) -> dict[str, float | int | None]:
             "max": float(finite.max())}
 
 
-def _group(planner: str, value: str | None, runs: Sequence[BenchRow], budget: float) -> dict[str, Any]:
+def _group(planner: str, value: str | None, runs: Sequence[BenchRow], budget: float,
+           names: Sequence[str]) -> dict[str, Any]:
     ok = [r for r in runs if r.success]
     return {
         "planner": planner,
@@ -160,7 +181,7 @@ def _group(planner: str, value: str | None, runs: Sequence[BenchRow], budget: fl
         "verified_runs": sum(r.verdict != "" for r in runs),
         "verdicts": dict(Counter(r.verdict for r in runs if r.verdict)),
         "errors": dict(Counter(r.error for r in runs if r.error)),
-        "figures": {name: figure_stats([float(getattr(r, name)) for r in ok]) for name in FIGURES},
+        "figures": {name: figure_stats([r.figure(name) for r in ok]) for name in names},
     }
 
 
@@ -207,29 +228,34 @@ def summarize(rows: Sequence[BenchRow], budget: float) -> dict[str, Any]:
     in :func:`planner_order`, values in :func:`sweep_values`: runs, seeds, successes,
     success_rate, solved_within_budget (successes whose plan_seconds <= budget),
     certified (verdict "verified"), verified_runs, verdicts and errors (counts), and
-    ``figures``: for each of :data:`FIGURES`, n/median/p10/p90/max over the successful
-    runs (NaN values, such as clearances of unverified runs, left out).
-    ``ratios``: per sweep value, for each planner other than :data:`OURS`, ours over
-    theirs of the median plan and smoothing times, and both medians of the smoothed
-    lengths (metric mm, travel mm, turn deg); a ratio is None when either side solved
-    nothing. Raises :class:`InputError` for a budget that is not a positive number of
-    seconds, or rows that mix several sweeps.
+    ``figures``: for each of :data:`FIGURES` and then each planner figure found in any
+    row (``planner_figures``), n/median/p10/p90/max over the successful runs (NaN
+    values, such as clearances of unverified runs, and figures a run does not have, left
+    out). ``reference``: the first planner. ``ratios``: per sweep value, for each other
+    planner, the reference's ("ours") over theirs of the median plan and smoothing
+    times, and both medians of the smoothed lengths (metric mm, travel mm, turn deg); a
+    ratio is None when either side solved nothing. Raises :class:`InputError` for a
+    budget that is not a positive number of seconds, or rows that mix several sweeps.
     """
     budget = check_budget(budget)
     name = _sweep_name(rows)
     planners = planner_order(rows)
+    reference = planners[0] if planners else None
     values = sweep_values(rows)
+    extra = figure_names(list(rows))
     groups: list[dict[str, Any]] = []
     ratios: list[dict[str, Any]] = []
     for value in values:
         here = {p: [r for r in rows if r.planner == p and r.sweep_value == value] for p in planners}
-        made = {p: _group(p, value if name else None, runs, budget) for p, runs in here.items() if runs}
+        made = {p: _group(p, value if name else None, runs, budget, (*FIGURES, *extra))
+                for p, runs in here.items() if runs}
         groups.extend(made.values())
-        if OURS in made:
-            ratios.extend(_ratios(made[OURS], g) for p, g in made.items() if p != OURS)
+        if reference in made:
+            ratios.extend(_ratios(made[reference], g) for p, g in made.items() if p != reference)
     return {"format": SUMMARY_FORMAT, "budget_s": budget, "units": dict(UNITS),
             "sweep": {"name": name, "values": values} if name else None,
-            "planners": planners, "groups": groups, "ratios": ratios}
+            "planners": planners, "reference": reference, "planner_figures": extra, "groups": groups,
+            "ratios": ratios}
 
 
 # --- tables -------------------------------------------------------------------------------
@@ -277,7 +303,8 @@ def _ratio_text(value: float | None) -> str:
 
 
 def ratio_lines(summary: dict[str, Any]) -> list[str]:
-    """One line each for plan time, smoothing time and smoothed length, per peer."""
+    """One line each for plan time, smoothing time and smoothed length, per planner
+    other than the reference."""
     lines = []
     sweep = summary["sweep"]
     for r in summary["ratios"]:
@@ -391,5 +418,5 @@ def sweep_table(summary: dict[str, Any]) -> str:
     return "\n".join(out)
 
 
-__all__ = ["FIGURES", "OURS", "SUMMARY_FORMAT", "UNITS", "check_budget", "figure_stats", "planner_order",
+__all__ = ["FIGURES", "SUMMARY_FORMAT", "UNITS", "check_budget", "figure_stats", "planner_order",
            "ratio_lines", "read_csv", "summarize", "sweep_table", "sweep_values", "table", "write_csv"]

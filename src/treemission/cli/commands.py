@@ -431,32 +431,27 @@ def seed_list(seeds: list[int], shown: int = 10) -> str:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    """``bench``: exit 0 when every treemission run found a path (in a sweep: whatever
-    was found) and no path penetrates in MuJoCo; otherwise 1, after the summary, naming
-    the seeds."""
+    """``bench``: exit 0 when every run of the reference planner (the first of
+    treemission's own, by default rrt-connect) found a path (in a sweep: whatever was
+    found) and none of its paths penetrates in MuJoCo; otherwise 1, after the summary,
+    naming the seeds."""
     from functools import partial
 
     from ..assemblies.source import load_assembly
     from ..bench.campaign import BenchSettings, Variant, bench_jobs, parse_sweep, sweep_sources
     from ..bench.executors import executor_from_spec
     from ..bench.plots import write_plots
-    from ..bench.report import OURS, summarize, sweep_table, table, write_csv
+    from ..bench.report import summarize, sweep_table, table, write_csv
     from ..files import check_folder, write_json_atomic
+    from ..planning import DEFAULT_PLANNER
     from .progress import bench_progress
 
     source = problem_source(args)
     assembly = load_assembly(source)
-    settings = BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
-                             iterations=args.iterations,
-                             peers=tuple(dict.fromkeys(args.peer)),
-                             **({} if args.ompl_range is None else {"ompl_ranges": args.ompl_range}),
-                             **({} if args.ompl_checker is None else {"ompl_checkers": args.ompl_checker}))
-    if settings.peers:
-        from ..bench.ompl_peer import ompl_available
-
-        if not ompl_available():
-            raise InputError("the OMPL peer needs the optional extra 'ompl' (PyPI ompl 2.x), which is not "
-                             "installed")
+    settings = advised(lambda: BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
+                                             iterations=args.iterations,
+                                             planners=tuple(args.planners or (DEFAULT_PLANNER,))),
+                       "choose another --planner")
     variants = [Variant(source, assembly.resolution)]
     if args.sweep is not None:
         name, values = parse_sweep(args.sweep)
@@ -471,9 +466,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if callable(check):
         check()  # a cluster that cannot be reached is refused before any work
     jobs = bench_jobs(variants, settings)
-    planners = len(settings.planners())
+    planners = settings.ordered_planners()
     print(f"bench: {source.describe()}, {len(variants)} problem{'s' if len(variants) > 1 else ''} x "
-          f"{settings.seeds} seeds x {planners} planner{'s' if planners > 1 else ''} = {len(jobs)} runs on "
+          f"{settings.seeds} seeds x {len(planners)} planner{'s' if len(planners) > 1 else ''} = {len(jobs)} runs on "
           f"{executor.describe()}", flush=True)
     rows = executor.run(jobs, on_row=bench_progress(len(jobs)))
     summary = summarize(rows, settings.budget)
@@ -485,16 +480,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
     written += write_plots(rows, out_dir, settings.budget, title=title)
     for f in written:
         print(f"wrote {f}")
-    ours = [r for r in rows if r.planner == OURS]
+    reference = jobs[0].label
+    ours = [r for r in rows if r.planner == reference]
     failed = [r.seed for r in ours if not r.success]
     penetrating = sorted({r.seed for r in ours if r.verdict == "penetration"})
     problems = []
     if failed and args.sweep is None:
         limit = f"{settings.budget:g} s" + ("" if args.iterations is None else f" or {args.iterations} iterations")
-        problems.append(f"{len(failed)} of {len(ours)} treemission runs found no path within {limit} "
+        problems.append(f"{len(failed)} of {len(ours)} {reference} runs found no path within {limit} "
                         f"(seeds {seed_list(failed)}; a larger --budget or more --iterations may help)")
     if penetrating:
-        problems.append(f"treemission paths penetrate in MuJoCo (seeds {seed_list(penetrating)})")
+        problems.append(f"{reference} paths penetrate in MuJoCo (seeds {seed_list(penetrating)})")
     if problems:
         raise TreemissionError("bench: " + "; ".join(problems))
     return 0

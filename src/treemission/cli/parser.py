@@ -92,30 +92,12 @@ def _path(text: str) -> Path:
     return Path(text)
 
 
-def _range_list(text: str) -> tuple[float | None, ...]:
-    """An argparse type: OMPL ranges as ``default,100`` (mm)."""
-    out: list[float | None] = []
-    for item in text.split(","):
-        item = item.strip()
-        if item == "default":
-            out.append(None)
-            continue
-        try:
-            value = float(item)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected numbers of mm or 'default', got '{item}'") from None
-        if not (math.isfinite(value) and value > 0):
-            raise argparse.ArgumentTypeError(f"a range must be a positive number of mm, got '{item}'")
-        out.append(value)
-    return tuple(out)
-
-
-def _checker_list(text: str) -> tuple[str, ...]:
-    """An argparse type: ``own``, ``fcl`` or ``own,fcl``."""
-    items = tuple(dict.fromkeys(item.strip() for item in text.split(",")))
-    if not items or any(item not in ("own", "fcl") for item in items):
-        raise argparse.ArgumentTypeError(f"expected own, fcl or own,fcl, got '{text}'")
-    return items
+def _planner_spec(text: str) -> str:
+    """An argparse type: a planner spec, ``NAME`` or ``NAME:KEY=VALUE,...`` (the name and
+    the options are checked against the planners when the bench starts)."""
+    if not text.strip() or text.strip().startswith(":"):
+        raise argparse.ArgumentTypeError(f"expected a planner as NAME or NAME:KEY=VALUE,..., got '{text}'")
+    return text.strip()
 
 
 _count = _number(int, 1)
@@ -208,21 +190,21 @@ def build_parser() -> argparse.ArgumentParser:
     export.add_argument("--out-dir", type=_path, default=None,
                         help="folder (default models/NAME, NAME the assembly's)")
     export.add_argument("--no-thumbnail", action="store_true", help="do not render thumbnail.png")
-    bench = sub.add_parser("bench", help="plan seeds 1..N (with peers, over a sweep) and report reliability and speed")
+    bench = sub.add_parser("bench", help="plan seeds 1..N with one or more planners (over a sweep) and report "
+                                         "reliability and speed")
     _add_problem_args(bench)
     bench.add_argument("--seeds", type=_count, default=100, help="runs per planner, seeds 1..N (default 100)")
     bench.add_argument("--iterations", type=_count, default=None,
-                       help="RRT-Connect iterations at most for treemission (default: the time budget alone)")
+                       help="iterations at most per run, in each planner's own unit (default: the time budget alone)")
     bench.add_argument("--budget", type=_positive_float, default=30.0,
                        help="seconds of planning a run may take before it counts as failed (default 30)")
-    bench.add_argument("--peer", action="append", default=[], choices=["ompl"],
-                       help="also run this planner on the same problems, interleaved seed by seed (needs the "
-                            "optional extra of that name)")
-    bench.add_argument("--ompl-range", type=_range_list, default=None, metavar="R1,R2",
-                       help="OMPL RRTConnect ranges in mm, 'default' for OMPL's own (default: default,100)")
-    bench.add_argument("--ompl-checker", type=_checker_list, default=None, metavar="own,fcl",
-                       help="OMPL's collision checks: own (the project's certified checks), fcl (plain FCL with "
-                            "discrete motion checks), or both (default own,fcl)")
+    bench.add_argument("--planner", action="append", type=_planner_spec, default=None, dest="planners",
+                       metavar="NAME[:KEY=VALUE,...]",
+                       help="a planner to run, with its options (repeatable; runs interleave seed by seed): "
+                            "rrt-connect (treemission's, the default), lazy-prm, ompl-rrt-connect (optional extra "
+                            "'ompl'; options range=MM|default, checker=own|fcl, simplify=true|false), e.g. "
+                            "ompl-rrt-connect:range=100,checker=fcl; treemission's planners come first, the first "
+                            "of them is the reference of the ratios and the exit code")
     bench.add_argument("--sweep", default=None, metavar="NAME=V1,V2,...",
                        help="run the benchmark once per value of a --set parameter, e.g. bearing_radius=40,34,30")
     bench.add_argument("--executor", default="local", metavar="SPEC",

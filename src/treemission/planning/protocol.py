@@ -143,8 +143,33 @@ ProgressFn = Callable[[int, int], None]
 """Called as progress(iterations so far, graph vertices so far)."""
 
 
+SIMPLIFY_SECONDS = "simplify_seconds"
+"""The figure (in :attr:`SolveStats.extra`) under which a planner that simplifies its own
+path (:attr:`PlannerTraits.simplifies`) reports the wall time (s) of that simplification;
+its :attr:`SolveStats.seconds` are then the search's alone."""
+
+
+@dataclass(frozen=True)
+class PlannerTraits:
+    """What a caller may need to know of a planner before it plans (a planner without a
+    ``traits`` attribute has the defaults; read them with :func:`planner_traits`).
+
+    ``space``: the name of the only state space it plans in (e.g. ``"SE3"``: it raises
+    :class:`InputError` for another), None when it plans in any. ``simplifies``: the path
+    it returns is already simplified by its own method (the time under
+    :data:`SIMPLIFY_SECONDS`), so a caller comparing planners may leave it as it is.
+    ``library``: whose implementation it runs: ``"treemission"`` for the project's own,
+    else the peer library's name (e.g. ``"OMPL"``).
+    """
+
+    space: str | None = None
+    simplifies: bool = False
+    library: str = "treemission"
+
+
 class Planner(Protocol):
-    """A motion planner: one call plans one query."""
+    """A motion planner: one call plans one query. A planner may also have a ``traits``
+    attribute (a :class:`PlannerTraits`)."""
 
     def solve(self, space: StateSpace, checker: ValidityChecker, start: Array, goal: Array,
               rng: np.random.Generator, budget: Budget, progress: ProgressFn | None = None) -> Solution:
@@ -153,5 +178,11 @@ class Planner(Protocol):
         ...
 
 
-__all__ = ["Array", "Budget", "Planner", "PlannerGraph", "ProgressFn", "Solution", "SolveStats", "StateSpace",
-           "ValidityChecker", "empty_graph"]
+def planner_traits(planner: Planner) -> PlannerTraits:
+    """``planner``'s traits: its ``traits`` attribute, or the defaults when it has none."""
+    traits = getattr(planner, "traits", None)
+    return traits if isinstance(traits, PlannerTraits) else PlannerTraits()
+
+
+__all__ = ["SIMPLIFY_SECONDS", "Array", "Budget", "Planner", "PlannerGraph", "PlannerTraits", "ProgressFn", "Solution",
+           "SolveStats", "StateSpace", "ValidityChecker", "empty_graph", "planner_traits"]
