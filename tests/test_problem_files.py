@@ -279,7 +279,9 @@ BAD_TOML = [
     ("bad unit", lambda t: t.replace('unit = "mm"', 'unit = "furlong"'), r"unknown unit 'furlong'; units: mm, cm"),
     ("no unit", lambda t: t.replace('unit = "mm"', ""), r"'unit' is missing"),
     ("missing mesh", lambda t: t.replace("block.stl", "nothing.stl"), r"nothing.stl: no such mesh file"),
-    ("open mesh", lambda t: t.replace("block.stl", "open.stl"), r"open.stl: the mesh is not closed"),
+    ("open piece", lambda t: t.replace('mesh = "peg.stl"', 'mesh = "peg.stl"\npieces = ["open.stl"]'),
+     r"open.stl: the mesh is not closed \(0 closed solids \(0 triangles\), 1 open surface \(11 triangles\)\)"),
+    ("NaN vertex", lambda t: t.replace("block.stl", "nan.obj"), r"nan.obj: .*(finite|NaN|no triangles)"),
     ("mesh format", lambda t: t.replace("block.stl", "block.dae"), r"unsupported mesh format '.dae'"),
     ("garbage mesh", lambda t: t.replace("block.stl", "garbage.ply"), r"garbage.ply: (cannot read|the file holds no)"),
     ("density and mass", lambda t: t.replace("density = 7850", "density = 7850\nmass = 1"), r"exactly one"),
@@ -319,6 +321,7 @@ BAD_TOML = [
 def test_toml_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callable[[str], str], message: str) -> None:
     _copy_peg(tmp_path)
     _open_box(tmp_path / "open.stl")
+    (tmp_path / "nan.obj").write_text("v 0 0 0\nv nan 1 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 1 3 4\n")
     (tmp_path / "block.dae").write_text("<COLLADA/>")
     (tmp_path / "garbage.ply").write_bytes(b"ply\nformat nonsense\n\x00\x01")
     path = _write(tmp_path, change(BASE))
@@ -343,7 +346,8 @@ def test_the_example_parts_bring_exact_measured_pieces(loaded: dict[str, Assembl
         float(peg.static[0].collision.volume), rel=1e-8)
     # The peg is convex: its own exact piece; so every part of the peg problem is exact.
     assert peg.moving.pieces is None and decomposition_error(peg) == 0.0
-    assert peg.resolution == 1.0 and ring.resolution == 5.0
+    assert peg.resolution == 1.0 and ring.resolution is None  # the ring's: a fraction of its reach
+    assert ring.default_resolution == pytest.approx(0.03 * ring.moving.reach)
 
 
 def test_toml_pieces_are_measured_not_taken_on_trust(tmp_path: Path) -> None:
@@ -362,8 +366,12 @@ def test_toml_pieces_are_measured_not_taken_on_trust(tmp_path: Path) -> None:
 
 def test_toml_planning_resolution_is_read_in_the_file_unit(tmp_path: Path) -> None:
     _copy_peg(tmp_path)
-    assert read_toml_problem(_write(tmp_path, BASE)).resolution == 5.0
+    plain = read_toml_problem(_write(tmp_path, BASE))
+    assert plain.resolution is None and plain.default_resolution == pytest.approx(0.03 * plain.moving.reach)
+    assert plain.default_clearance == pytest.approx(0.006 * plain.moving.reach)
     assert read_toml_problem(_write(tmp_path, BASE + "\n[planning]\nresolution = 1.5\n")).resolution == 1.5
+    both = read_toml_problem(_write(tmp_path, BASE + "\n[planning]\nresolution = 1.5\nclearance = 0\n"))
+    assert both.default_clearance == 0.0
     cm = BASE.replace('unit = "mm"', 'unit = "cm"') + "\n[planning]\nresolution = 0.2\n"
     assert read_toml_problem(_write(tmp_path, cm)).resolution == pytest.approx(2.0)
 
@@ -545,7 +553,6 @@ BAD_CFG = [
     ("garbage", _sub("robot = robot.dae", "robot = garbage.dae"), r"garbage.dae: cannot read the COLLADA"),
     ("part of the volume", _sub("volume.max.z = 150\n", ""), r"missing volume.max.z"),
     ("start outside", _sub("start.x = 10", "start.x = 1000"), r"start position .* lies outside the volume"),
-    ("open robot", _sub("robot = robot.dae", "robot = open.dae"), r"open.dae: the mesh is not closed"),
 ]
 
 
@@ -560,6 +567,24 @@ def test_ompl_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callabl
     with pytest.raises(InputError, match=message) as info:
         read_ompl_cfg(path)
     assert "\n" not in str(info.value)
+
+
+def test_an_open_mesh_is_read_as_a_surface_and_an_open_robot_as_one(tmp_path: Path) -> None:
+    """Real files hold open surfaces: a TOML static part and an OMPL.app robot of open
+    triangles are read, and the kinds of mesh are known."""
+    from treemission.assemblies.meshes import kinds
+
+    _copy_peg(tmp_path)
+    _open_box(tmp_path / "open.stl")
+    a = read_toml_problem(_write(tmp_path, BASE.replace("block.stl", "open.stl")))
+    solid = kinds(a.static[0].collision, "open.stl")
+    assert solid.solid_count == 0 and solid.surface_count == 1 and len(solid.open_faces) == 11
+    path = _tiny(tmp_path)
+    box = trimesh.creation.box((4, 4, 4))
+    _dae(trimesh.Trimesh(box.vertices, box.faces[:-2], process=False), tmp_path / "open.dae")
+    path.write_text(CFG.replace("robot = robot.dae", "robot = open.dae"))
+    robot = read_ompl_cfg(path).moving
+    assert kinds(robot.collision, "open.dae").surface_count == 1 and robot.mass.mass > 0  # the hull's mass
 
 
 def test_problem_files_are_dispatched_by_suffix(tmp_path: Path) -> None:

@@ -21,8 +21,8 @@ OMPL.app's meshes go through assimp, and two of its steps decide where the parts
 
 Coordinates carry no unit: they are read as mm (``unit`` says otherwise). The moving
 part has no axis of symmetry (SE(3)); its mass is that of a nominal density. There is
-no floor. Meshes must be closed (a collision mesh must enclose a solid); a face given
-twice, in either winding, is kept once.
+no floor. Meshes are taken as they are (open surfaces, soups, overlapping closed boxes:
+see :mod:`.meshes`).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ import trimesh
 from ..errors import InputError
 from ..geometry import rotations
 from ..model.assembly import Assembly, Box, MovingPart, Placement, StaticPart, Vec3
-from .meshes import closed, from_triangles, mass_properties, one_line, transformed, unit_scale
+from .meshes import from_triangles, mass_properties, one_line, transformed, unit_scale, usable
 
 NOMINAL_DENSITY = 1000.0
 """kg/m^3 of the robot: OMPL.app's problems have no mass."""
@@ -194,7 +194,7 @@ def ompl_mesh(path: Path, scale: float) -> tuple[trimesh.Trimesh, np.ndarray]:
     convert = UP_AXIS_TO_Y_UP[up] * unit * scale
     mesh = from_triangles(corners.reshape(-1, 3) @ convert.T, np.arange(corners.shape[0] * 3).reshape(-1, 3))
     centre = vertices.mean(axis=0) @ convert.T
-    return closed(mesh, path), centre
+    return usable(mesh, path), centre
 
 
 def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:

@@ -235,7 +235,7 @@ class _Reader:
         return (self.path.parent / table.text(key)).resolve()
 
     def _mesh(self, table: _Table, key: str = "mesh") -> trimesh.Trimesh:
-        return closed(read_mesh(self._file(table, key), self.scale), self._file(table, key))
+        return read_mesh(self._file(table, key), self.scale)
 
     def _visual(self, table: _Table) -> trimesh.Trimesh | None:
         return read_mesh(self._file(table, "visual"), self.scale) if table.has("visual") else None
