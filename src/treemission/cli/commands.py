@@ -454,26 +454,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     source = problem_source(args)
     assembly = load_assembly(source)
-<<<<<<< HEAD
-    settings = BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
-                             iterations=args.iterations,
-                             peers=tuple(dict.fromkeys(args.peer)),
-                             **({} if args.ompl_range is None else {"ompl_ranges": args.ompl_range}),
-                             **({} if args.ompl_checker is None else {"ompl_checkers": args.ompl_checker}))
-    if settings.peers:
-        from ..bench.ompl_peer import ompl_available
-
-        if not ompl_available():
-            raise InputError("the OMPL peer needs the optional extra 'ompl' (PyPI ompl 2.x), which is not "
-                             "installed")
-    variants = [Variant(source, assembly.default_resolution)]
-=======
     settings = advised(lambda: BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
                                              iterations=args.iterations,
                                              planners=tuple(args.planners or (DEFAULT_PLANNER,))),
                        "choose another --planner")
-    variants = [Variant(source, assembly.resolution)]
->>>>>>> main
+    variants = [Variant(source, assembly.default_resolution)]
     if args.sweep is not None:
         name, values = parse_sweep(args.sweep)
         variants = []
