@@ -237,13 +237,32 @@ def test_toml_a_declared_axis_is_turned_onto_z_with_mesh_and_placements(tmp_path
     text = (BASE.replace('mesh = "peg.stl"', 'mesh = "lying.stl"').replace("axis = [0, 0, 1]", "axis = [1, 0, 0]")
             .replace("position = [0, 0, 35]", "position = [0, 0, 35]\nrotation = { axis = [0, 1, 0], angle = -90 }"))
     a = read_toml_problem(_write(tmp_path, text))
-    assert a.moving.axis == (0.0, 0.0, 1.0)
-    np.testing.assert_allclose(a.moving.collision.bounds, examples.peg().bounds, atol=1e-9)
+    assert a.moving.axis == (0.0, 0.0, 1.0) and a.moving.visual is not None
+    np.testing.assert_allclose(a.moving.visual.bounds, examples.peg().bounds, atol=1e-9)
     as_written = Placement((0.0, 0.0, 35.0), _turn([0.0, 1.0, 0.0], -math.pi / 2))
-    got = _world(a.moving.collision, a.start)
+    got = _world(a.moving.visual, a.start)
     want = _world(trimesh.load(tmp_path / "lying.stl", force="mesh"), as_written)
     np.testing.assert_allclose(np.sort(got, axis=0), np.sort(want, axis=0), atol=1e-9)
     assert space_for(a).name == "R3xS2"
+
+
+def test_a_part_with_an_axis_is_planned_as_its_solid_of_revolution(tmp_path: Path) -> None:
+    """An octagonal rod (circumradius 20 mm) declared round: it has no roll in R3xS2, so
+    the planner moves the hull of what it sweeps when it spins (radius 20 mm at least
+    everywhere), not the octagon, and the hull's prisms are its exact pieces."""
+    from treemission.geometry.solids import MeshSolid
+
+    _copy_peg(tmp_path)
+    rod = trimesh.creation.cylinder(radius=20.0, height=100.0, sections=8)
+    rod.export(tmp_path / "rod.stl")
+    a = read_toml_problem(_write(tmp_path, BASE.replace('mesh = "peg.stl"', 'mesh = "rod.stl"')))
+    hull, part = a.moving.collision, a.moving
+    turned = rod.copy().apply_transform(trimesh.transformations.rotation_matrix(math.pi / 8, [0, 0, 1]))
+    inside = MeshSolid.from_mesh(hull).contains(np.vstack([rod.vertices, turned.vertices]) * (1 - 1e-9))
+    assert inside.all()  # the rod at any roll lies in the hull
+    assert part.spin_growth is not None and part.spin_growth >= 20.0 - 20.0 * math.cos(math.pi / 8) - 1e-9
+    assert part.pieces is not None and part.pieces.exact and len(part.pieces.pieces) == 1
+    assert part.visual is not None and len(part.visual.faces) == len(rod.faces)
 
 
 def test_toml_refuses_an_axis_the_part_is_not_symmetric_about(tmp_path: Path) -> None:
@@ -344,8 +363,10 @@ def test_the_example_parts_bring_exact_measured_pieces(loaded: dict[str, Assembl
     assert all(p.is_box for p in ring.static[0].pieces.pieces)  # type: ignore[union-attr]
     assert sum(float(p.mesh.volume) for p in peg.static[0].pieces.pieces) == pytest.approx(  # type: ignore[union-attr]
         float(peg.static[0].collision.volume), rel=1e-8)
-    # The peg is convex: its own exact piece; so every part of the peg problem is exact.
-    assert peg.moving.pieces is None and decomposition_error(peg) == 0.0
+    # The peg has an axis: it moves as the hull of its solid of revolution, one exact
+    # prism (0.1 mm beyond the 24-gon); so every part of the peg problem is exact.
+    assert peg.moving.pieces is not None and len(peg.moving.pieces.pieces) == 1 and peg.moving.pieces.exact
+    assert peg.moving.spin_growth == pytest.approx(0.0976, abs=1e-3) and decomposition_error(peg) == 0.0
     assert peg.resolution == 1.0 and ring.resolution is None  # the ring's: a fraction of its reach
     assert ring.default_resolution == pytest.approx(0.03 * ring.moving.reach)
 

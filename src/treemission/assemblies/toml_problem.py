@@ -18,6 +18,7 @@ a one-line message naming the file and the table.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import tomllib
 from collections.abc import Callable
@@ -30,6 +31,7 @@ import trimesh
 from ..errors import InputError
 from ..geometry import rotations
 from ..geometry.pieces import fills_box, hausdorff_mm
+from ..geometry.revolution import revolution_hull
 from ..geometry.sphere import minimal_rotation
 from ..model.assembly import (
     RGBA,
@@ -308,6 +310,7 @@ class _Reader:
                 raise InputError(f"{table.where}: {part.name} is not symmetric about its 'axis' through its mesh "
                                  f"origin: turning it about the axis moves its surface by up to {error:.3g} mm "
                                  f"(at most {allowed:.3g} mm allowed); leave 'axis' out for a part without one")
+            part = spun(part)
         return part, align
 
     def placement(self, name: str, align: np.ndarray) -> tuple[Placement, str | None]:
@@ -349,6 +352,21 @@ class _Reader:
         if "floor" not in self.doc:
             return None
         return Floor(self._table("floor").number("height") * self.scale)
+
+
+def spun(part: MovingPart) -> MovingPart:
+    """A part with an axis as the planner and MuJoCo must move it: its state has no roll,
+    so between two states it may turn about its axis by any amount, and what it then
+    occupies is its solid of revolution. Its collision mesh becomes the hull of that solid
+    (:func:`~treemission.geometry.revolution.revolution_hull`), whose stacked prisms are
+    its exact convex pieces; its own mesh stays what pictures show. (Pieces listed for the
+    part describe the mesh, not the hull, and are not used.)"""
+    hull = revolution_hull(part.collision)
+    width = max(2, len(str(len(hull.prisms) - 1)))
+    pieces = Decomposition(tuple(ConvexPiece(f"{part.name}_{i:0{width}d}", prism)
+                                 for i, prism in enumerate(hull.prisms)), exact=True)
+    return dataclasses.replace(part, collision=hull.mesh, visual=part.visual or part.collision, pieces=pieces,
+                               spin_growth=hull.growth)
 
 
 def _convex(mesh: trimesh.Trimesh) -> bool:

@@ -130,10 +130,10 @@ class Grower(Protocol):
 
 @dataclass(frozen=True)
 class MovingPart:
-    """The part to take out. ``collision`` (closed mesh, mm, part frame) is what the
-    planner moves; ``axis`` is the part-frame unit axis of symmetry when every turn
-    about it maps the collision mesh onto itself (then R3 x S2 is its state space), else
-    None (SE(3)). ``grow`` makes exact grown copies where the geometry is parametric;
+    """The part to take out. ``collision`` (mesh, mm, part frame) is what the planner
+    moves; ``axis`` is the part-frame unit axis of symmetry (then R3 x S2 is its state
+    space, which has no roll: the collision mesh must then enclose the part at every turn
+    about the axis, as the hull of its solid of revolution does), else None (SE(3)). ``grow`` makes exact grown copies where the geometry is parametric;
     without it the checker grows the mesh itself."""
 
     name: str
@@ -144,6 +144,11 @@ class MovingPart:
     axis: Vec3 | None = None
     grow: Grower | None = field(default=None, compare=False)
     rgba: RGBA = (0.78, 0.22, 0.2, 1.0)
+    spin_growth: float | None = None
+    """For a part with an axis whose collision mesh is the hull of its solid of
+    revolution (a part read from a file): how far (mm) the hull reaches beyond the part;
+    None when the collision mesh itself encloses the real, round part at every roll (the
+    SM-465's planning model, by construction)."""
 
     @property
     def reach(self) -> float:
