@@ -133,8 +133,9 @@ class MovingPart:
     """The part to take out. ``collision`` (mesh, mm, part frame) is what the planner
     moves; ``axis`` is the part-frame unit axis of symmetry (then R3 x S2 is its state
     space, which has no roll: the collision mesh must then enclose the part at every turn
-    about the axis, as the hull of its solid of revolution does), else None (SE(3)). ``grow`` makes exact grown copies where the geometry is parametric;
-    without it the checker grows the mesh itself."""
+    about the axis, as the hull of its solid of revolution does), else None (SE(3)).
+    ``grow`` makes exact grown copies where the geometry is parametric; without it the
+    checker measures distances to the mesh itself."""
 
     name: str
     collision: trimesh.Trimesh
