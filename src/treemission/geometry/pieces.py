@@ -27,6 +27,7 @@ from scipy.spatial import ConvexHull
 
 from ..errors import InputError
 from ..model.assembly import Assembly, ConvexPiece, Decomposition, MovingPart, StaticPart
+from .solids import MeshSolid
 
 Array = NDArray[np.float64]
 
@@ -64,6 +65,9 @@ class Options:
     max_pieces: int = -1
     samples: int = SAMPLES
     seed: int = SEED
+    slab: float | None = None
+    """mm an open surface's slab pieces reach to each side of it (None:
+    :data:`SLAB_FRACTION` of the mesh's size)."""
 
     def __post_init__(self) -> None:
         if not (0.0 < self.threshold <= 1.0):
@@ -72,6 +76,8 @@ class Options:
             raise InputError(f"max_pieces must be -1 (no limit) or at least 1, got {self.max_pieces}")
         if self.samples < 1:
             raise InputError(f"samples must be at least 1, got {self.samples}")
+        if self.slab is not None and not (0 < self.slab < float("inf")):
+            raise InputError(f"an open surface's slab thickness must be a positive number of mm, got {self.slab}")
 
 
 _cache: OrderedDict[tuple[str, str, Options], Decomposition] = OrderedDict()
@@ -186,37 +192,76 @@ def hausdorff_mm(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], samples
 
 
 def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None = None) -> Decomposition:
-    """Convex pieces standing for the closed ``mesh`` (mm), named ``{name_prefix}_00``,
-    ``{name_prefix}_01``, ...
+    """Convex pieces standing for ``mesh`` (mm, any kind: :class:`MeshSolid` sorts it
+    into closed solids and open surfaces), named ``{name_prefix}_00``, ...
 
-    A convex mesh (:func:`is_convex`) is one exact piece, itself. Any other is split by
-    CoACD (``options``: threshold, piece limit, seed) into convex hulls, and the result
-    carries ``exact=False`` and ``error_mm``, the estimated two-sided Hausdorff distance
-    between the pieces and the mesh (:func:`hausdorff_mm`, ``options.samples`` points per
-    surface). Results are cached by the mesh's bytes, prefix and options.
+    Each closed solid that is convex (:func:`is_convex`) is one exact piece, itself (a
+    scene of overlapping closed boxes is its boxes). Any other solid is split by CoACD
+    (``options``: threshold, piece limit, seed) into convex hulls, with its error
+    measured (:func:`hausdorff_mm`). An open surface is a surface with no inside; MuJoCo
+    needs solids, so each of its triangles becomes a slab ``options.slab`` mm thick to
+    each side, and the slabs' half thickness counts in the error. The result is exact
+    only when every solid was convex and there is no open surface. Results are cached by
+    the mesh's bytes, prefix and options.
     """
     options = options or Options()
-    if not mesh.is_watertight:
-        raise InputError(f"the collision mesh of {name_prefix!r} is not closed; it cannot be decomposed into convex "
-                         "pieces (nor collided as a solid): repair it first")
     key = (_fingerprint(mesh), name_prefix, options)
     if key in _cache:
         _cache.move_to_end(key)
         return _cache[key]
-    if is_convex(mesh):
-        result = Decomposition((ConvexPiece(f"{name_prefix}_00", mesh.copy(), is_box=fills_box(mesh)),), exact=True)
-    else:
-        parts = _coacd_pieces(mesh, options)
+    solid = MeshSolid.from_mesh(mesh)
+    found: list[tuple[trimesh.Trimesh, bool]] = []
+    error = 0.0
+    for k in range(solid.solid_count):
+        body = trimesh.Trimesh(solid.vertices, solid.solid_faces(k), process=False)
+        body.remove_unreferenced_vertices()
+        if is_convex(body):
+            found.append((body, fills_box(body)))
+            continue
+        parts = _coacd_pieces(body, options)
         if not parts:
             raise InputError(f"CoACD returned no convex pieces for {name_prefix!r}")
-        width = max(2, len(str(len(parts) - 1)))
-        pieces = tuple(ConvexPiece(f"{name_prefix}_{i:0{width}d}", _hull_mesh(v)) for i, v in enumerate(parts))
-        result = Decomposition(pieces, exact=False,
-                               error_mm=hausdorff_mm(mesh, pieces, options.samples, options.seed))
+        hulls = tuple(ConvexPiece("", _hull_mesh(v)) for v in parts)
+        error = max(error, hausdorff_mm(body, hulls, options.samples, options.seed))
+        found += [(h.mesh, False) for h in hulls]
+    if len(solid.open_faces):
+        half = options.slab if options.slab is not None else SLAB_FRACTION * _diagonal(mesh)
+        slabs = surface_slabs(solid.vertices, solid.open_faces, half)
+        found += [(slab, False) for slab in slabs]
+        error = max(error, half) if slabs else error
+    if not found:
+        raise InputError(f"the collision mesh of {name_prefix!r} holds no triangle with area; nothing to collide")
+    width = max(2, len(str(len(found) - 1)))
+    pieces = tuple(ConvexPiece(f"{name_prefix}_{i:0{width}d}", m, is_box=box) for i, (m, box) in enumerate(found))
+    result = Decomposition(pieces, exact=error == 0.0, error_mm=error)
     _cache[key] = result
     if len(_cache) > _CACHE_SIZE:
         _cache.popitem(last=False)
     return result
+
+
+SLAB_FRACTION = 1e-4
+"""Without a stated slab thickness, an open surface's slabs reach this fraction of the
+mesh's bounding-box diagonal to each side."""
+
+
+def _diagonal(mesh: trimesh.Trimesh) -> float:
+    return float(np.linalg.norm(np.ptp(np.asarray(mesh.vertices), axis=0)))
+
+
+def surface_slabs(vertices: Array, faces: NDArray[np.int64], half: float) -> list[trimesh.Trimesh]:
+    """A closed convex slab (a triangular prism) for each triangle of an open surface,
+    reaching ``half`` mm to each side of it; triangles without area give none (they have
+    no side to thicken, and the slabs of their neighbours hold them)."""
+    tri = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)]
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    length = np.linalg.norm(normal, axis=1)
+    scale = max(float(np.ptp(tri.reshape(-1, 3), axis=0).max()), 1e-300)
+    slabs = []
+    for k in np.flatnonzero(length > 1e-12 * scale * scale):
+        n = normal[k] / length[k] * half
+        slabs.append(_hull_mesh(np.vstack([tri[k] + n, tri[k] - n])))
+    return slabs
 
 
 def part_pieces(part: StaticPart | MovingPart, options: Options | None = None) -> Decomposition:
@@ -224,15 +269,27 @@ def part_pieces(part: StaticPart | MovingPart, options: Options | None = None) -
     return part.pieces if part.pieces is not None else decompose(part.collision, part.name, options)
 
 
+def pieces_options(assembly: Assembly) -> Options:
+    """The decomposition options for ``assembly``'s parts: open surfaces thickened by a
+    quarter of the problem's clearance (so that a path keeping the clearance stays clear
+    of the slabs), or, at clearance 0, by :data:`SLAB_FRACTION` of the part's reach."""
+    clearance = assembly.default_clearance
+    return Options(slab=0.25 * clearance if clearance > 0 else SLAB_FRACTION * assembly.moving.reach)
+
+
 def with_pieces(assembly: Assembly, options: Options | None = None) -> Assembly:
-    """``assembly`` with every part's ``pieces`` filled in (:func:`part_pieces`)."""
+    """``assembly`` with every part's ``pieces`` filled in (:func:`part_pieces`; default
+    options: :func:`pieces_options`)."""
+    options = options or pieces_options(assembly)
     static = tuple(dataclasses.replace(p, pieces=part_pieces(p, options)) for p in assembly.static)
     moving = dataclasses.replace(assembly.moving, pieces=part_pieces(assembly.moving, options))
     return dataclasses.replace(assembly, static=static, moving=moving)
 
 
 def decomposition_errors(assembly: Assembly, options: Options | None = None) -> dict[str, float]:
-    """Each part's decomposition error (mm) by part name: 0 for exact pieces."""
+    """Each part's decomposition error (mm) by part name: 0 for exact pieces (default
+    options: :func:`pieces_options`)."""
+    options = options or pieces_options(assembly)
     parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
     out = {}
     for part in parts:
@@ -437,7 +494,9 @@ __all__ = [
     "largest_face",
     "merge_pieces",
     "part_pieces",
+    "pieces_options",
     "simplify_piece",
     "simplify_pieces",
+    "surface_slabs",
     "with_pieces",
 ]

@@ -695,6 +695,7 @@ class MeshSolid:
         self._points = _readonly(self._points + self._centre)
         self._tri = rel[oriented]  # (t, 3, 3) the solids' triangles, relative to the centre
         self._solid = solid_id
+        self._solid_rows: IntArray = _readonly(oriented)
         self._rays: list[_Rays] = []
         self._grid_setup()
         self._centre_t = tuple(float(x) for x in self._centre)
@@ -895,6 +896,15 @@ class MeshSolid:
     def tolerance(self) -> float:
         """The rounding level (mm): :data:`MERGE_TOLERANCE` times the bounding-box diagonal."""
         return self._tol
+
+    def solid_faces(self, k: int) -> IntArray:
+        """The triangles (t, 3) of closed solid ``k`` (0 .. solid_count - 1), turned
+        outward, as vertex numbers of :attr:`vertices` (a triangle may belong to several
+        solids)."""
+        if not 0 <= k < self._solid_count:
+            raise ValueError(f"no solid {k}: there are {self._solid_count}")
+        faces: IntArray = self._solid_rows[self._solid == k]
+        return faces
 
     @property
     def component_points(self) -> FloatArray:

@@ -69,18 +69,26 @@ class Problem:
         return frames
 
     @cached_property
+    def with_pieces(self) -> Assembly:
+        """The assembly with every part's convex pieces for MuJoCo decided
+        (:func:`~treemission.geometry.pieces.with_pieces`), once."""
+        from ..geometry.pieces import with_pieces
+
+        return with_pieces(self.assembly)
+
+    @cached_property
     def model(self) -> mujoco.MjModel:
         """The MuJoCo scene of the assembly (built once; the replay and the video share it)."""
         from ..sim.mjcf import build_model
 
-        return build_model(self.assembly, self.keyframes)
+        return build_model(self.with_pieces, self.keyframes)
 
     @cached_property
     def decomposition_error(self) -> float:
         """How far MuJoCo's collision pieces may lie from the planning meshes, mm (0: exact)."""
         from ..geometry.pieces import decomposition_error
 
-        return decomposition_error(self.assembly)
+        return decomposition_error(self.with_pieces)
 
     def with_endpoints(self, start: Placement | None = None, goal: Placement | None = None) -> Problem:
         """The same problem with another start and/or goal (the source is unchanged: a
