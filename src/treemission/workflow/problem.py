@@ -84,6 +84,17 @@ class Problem:
         return build_model(self.with_pieces, self.keyframes)
 
     @cached_property
+    def meshes(self) -> tuple[tuple[str, str, str], ...]:
+        """Per part, the moving part last: (name, what its collision mesh holds, what a
+        collision check guarantees for it) (:class:`~treemission.geometry.solids.MeshSolid`)."""
+        from ..geometry.solids import MeshSolid
+
+        parts = [(p.name, p.collision) for p in self.assembly.static]
+        parts.append((self.assembly.moving.name, self.assembly.moving.collision))
+        solids = [MeshSolid.from_mesh(mesh) for _, mesh in parts]
+        return tuple((name, s.describe(), s.guarantee) for (name, _), s in zip(parts, solids, strict=True))
+
+    @cached_property
     def decomposition_error(self) -> float:
         """How far MuJoCo's collision pieces may lie from the planning meshes, mm (0: exact)."""
         from ..geometry.pieces import decomposition_error

@@ -12,6 +12,7 @@ then the smoother.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Protocol
@@ -112,8 +113,9 @@ def verify(problem: Problem, plan: Plan, settings: ReplaySettings | None = None,
 
     settings = settings or ReplaySettings()
     check_replay(problem, plan, settings)
-    return verify_path(plan.smoothed, problem.space, problem.model, settings, progress,
-                       decomposition_error_mm=problem.decomposition_error)
+    report = verify_path(plan.smoothed, problem.space, problem.model, settings, progress,
+                         decomposition_error_mm=problem.decomposition_error)
+    return dataclasses.replace(report, meshes=problem.meshes)
 
 
 def draw(problem: Problem, plan: Plan, sink: Sink, verification: VerificationReport | None = None,

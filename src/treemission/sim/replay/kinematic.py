@@ -149,6 +149,9 @@ class VerificationReport:
                                        compare=False)
     nearest_pairs: tuple[tuple[str, str], ...] = field(default=(), repr=False, compare=False)
     nearest_parts: tuple[tuple[str, str], ...] = field(default=(), repr=False, compare=False)
+    meshes: tuple[tuple[str, str, str], ...] = field(default=(), compare=False)
+    """Per part (name, what its collision mesh holds, what a collision check guarantees
+    for it): closed solids are solid, open surfaces are surfaces only."""
 
     @property
     def clearance_capped(self) -> NDArray[np.bool_]:
@@ -234,7 +237,12 @@ class VerificationReport:
         head = "verified in MuJoCo" if self.ok else "MuJoCo found penetration"
         return (f"{head}: {self.frames} frames, {self.penetrating_contacts} penetrating contacts"
                 f"{'' if self.ok else f' in {self.penetrating_frames} frames'}, "
-                f"{self._clearance_text()}; {pieces} ({self.frames_per_second:.0f} frames/s)")
+                f"{self._clearance_text()}; {pieces}{self._surfaces_text()} ({self.frames_per_second:.0f} frames/s)")
+
+    def _surfaces_text(self) -> str:
+        """'; open surfaces, as surfaces: environment' when a part's mesh holds any."""
+        named = [name for name, _, guarantee in self.meshes if "surface only" in guarantee]
+        return f"; open surfaces (crossing them collides): {', '.join(named)}" if named else ""
 
     def failure_message(self) -> str:
         """One line saying why the report is not ok (for a failed report)."""
@@ -313,6 +321,8 @@ class VerificationReport:
             "capped_frames": int(np.count_nonzero(capped)),
             "elapsed_s": self.elapsed,
             "frames_per_second": self.frames_per_second,
+            "meshes": [{"part": name, "holds": holds, "guarantee": guarantee}
+                       for name, holds, guarantee in self.meshes],
             "nearest_pairs": [list(p) for p in self.nearest_pairs],
             "nearest_pair_parts": [list(p) for p in self.nearest_parts],
             "per_frame": {
