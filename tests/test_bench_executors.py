@@ -25,6 +25,7 @@ from treemission.bench.executors import (
     SerialExecutor,
     default_workers,
     executor_from_spec,
+    max_workers,
     scheduler_address,
 )
 from treemission.bench.rows import BenchJob, BenchRow, is_timing
@@ -175,7 +176,7 @@ def test_bad_specs_are_refused_with_what_is_accepted(spec: str, says: str) -> No
 
 def test_specs_make_their_executors() -> None:
     assert isinstance(executor_from_spec(), LocalPool)
-    for spec, workers, expected in (("local", None, default_workers()), ("local:3", None, 3), ("local", 5, 5),
+    for spec, workers, expected in (("local", None, default_workers()), ("local:3", None, 3), ("local", 4, 4),
                                     ("local:2", 2, 2)):
         pool = executor_from_spec(spec, workers)
         assert isinstance(pool, LocalPool) and pool.workers == expected
@@ -198,17 +199,49 @@ def test_an_unreachable_scheduler_is_refused_quickly_before_any_work() -> None:
         port = probe.getsockname()[1]
     executor = DaskExecutor(f"dask://127.0.0.1:{port}", connect_timeout=2.0)
     calls: list[int] = []
-    t0 = time.monotonic()
-    with pytest.raises(InputError, match=rf"Dask scheduler at tcp://127\.0\.0\.1:{port}"):
+    with pytest.raises(InputError, match=rf"Dask scheduler at tcp://127\.0\.0\.1:{port} within 2 s"):
         executor.run(JOBS, on_row=lambda index, row: calls.append(index))
-    assert time.monotonic() - t0 < 10.0
-    assert not calls
+    assert not calls  # refused before any job (the wait is the connect timeout's: no wall time is asserted)
 
 
 def test_without_the_dask_extra_the_message_names_it(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "distributed", None)  # makes `import distributed` fail
     with pytest.raises(InputError, match="optional extra 'dask'"):
         executor_from_spec("dask://127.0.0.1:8786")
+
+
+def test_a_local_pool_is_bounded_to_four_workers_a_core() -> None:
+    """``--executor local:N`` had no upper bound (issue 16, item 10)."""
+    most = 4 * default_workers()
+    assert max_workers() == most and executor_from_spec(f"local:{most}").workers == most  # type: ignore[attr-defined]
+    for spec in (f"local:{most + 1}", "local:" + "9" * 5000):
+        with pytest.raises(InputError, match=rf"worker processes; at most {most} \(4 per core of the "
+                                             rf"{default_workers()} here\)") as caught:
+            executor_from_spec(spec)
+        assert len(str(caught.value)) < 200
+    with pytest.raises(InputError, match=rf"more than the {most} a local pool starts"):
+        LocalPool(most + 1)
+
+
+def test_a_worker_ignores_ctrl_c_from_its_first_instruction() -> None:
+    """Issue 16, item 10: Ctrl-C of ``bench --executor local:16`` while its workers'
+    interpreters started printed a worker's KeyboardInterrupt traceback (SIGINT reaches
+    the whole process group before a worker ignores it). A worker is started ignoring
+    it: a process that raises SIGINT at itself first thing ends normally. This process
+    keeps its own handler."""
+    from treemission.bench import executors
+
+    handler = signal.getsignal(signal.SIGINT)
+    context = multiprocessing.get_context("spawn")
+    plain = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
+    plain.start()
+    plain.join()
+    assert plain.exitcode != 0  # as a fresh interpreter takes it by default: KeyboardInterrupt
+    worker = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
+    executors._start_worker(worker)
+    worker.join()
+    assert worker.exitcode == 0
+    assert signal.getsignal(signal.SIGINT) is handler
 
 
 def test_no_jobs_no_rows() -> None:

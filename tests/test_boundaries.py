@@ -1,11 +1,14 @@
-"""Property-based tests of the command line's boundaries (issue 6, item 16).
+"""Property-based tests of the command line's boundaries (issue 6, item 16; issue 16).
 
 The contract (README, "Exit codes"): whatever a user feeds any subcommand, the outcome
 is exit 0, 1 or 2 with at most one line on stderr, never a traceback, and no input file
 (nor any other file the user had) is changed or removed. Hypothesis writes arbitrary and
 mutated JSON documents as path files and feeds them to ``verify``, ``render`` and
-``figures``, and draws argument lists for every subcommand from known flags with good
-and bad values, unknown flags and junk tokens.
+``figures``, draws argument lists for every subcommand from known flags with good
+and bad values, unknown flags and junk tokens, and writes arbitrary and mutated problem
+files (treemission's TOML and OMPL.app's ``.cfg``) with arbitrary small meshes (valid
+and broken: soups, open, NaN, huge, degenerate, empty, garbage bytes) for ``plan`` and
+``export``.
 
 Where the answer is known the tests also ask for it: a document that breaks
 ``treemission.path/1`` (a reference reading of the format, :func:`_verdict`) is refused
@@ -20,8 +23,9 @@ stderr lines a process would print for them. A few real processes check what a u
 sees end to end (tracebacks, GL settings, file names that are not UTF-8). Every example
 runs in a fresh folder (the current directory while it runs) holding the path file and
 a few user files, so default outputs land there. Planning is kept cheap by a small
-budget that an example may override, and an in-process call that runs past its time
-limit fails as unbounded work.
+budget that an example may override. No test asserts on wall time: work that the
+numbers alone refuse is shown to be refused before any collision checker or MuJoCo model
+is built.
 
 ``TREEMISSION_BOUNDARY_SCALE=N`` multiplies the example counts (a deeper search);
 ``TREEMISSION_BOUNDARY_SKIP_KNOWN=1`` skips the explicit examples, so a known failure
@@ -38,7 +42,6 @@ import logging
 import math
 import os
 import re
-import signal
 import subprocess
 import sys
 import tempfile
@@ -59,7 +62,8 @@ from treemission.geometry.sphere import interpolate, to_axis_form, to_pose
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLE_PATH = REPO / "renders" / "sample_path.json"
-FORMAT = "treemission.path/2"
+FORMAT = "treemission.path/3"
+FORMAT_V2 = "treemission.path/2"
 FORMAT_V1 = "treemission.path/1"
 UNITS = {"length": "mm", "angle": "rad"}
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
@@ -68,9 +72,6 @@ SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 # them takes milliseconds, so examples that use them reach the writing stage quickly.
 EASY_START = ["0", "0", "512.5", "0", "0"]
 EASY_GOAL = ["0", "0", "552.5", "0.2", "0"]
-
-CALL_LIMIT_S = 60.0
-"""In-process calls running longer than this fail as unbounded work."""
 
 TINY_VIDEO = ["--width", "64", "--height", "48", "--fps", "2"]
 
@@ -93,24 +94,6 @@ def _settings(examples: int) -> settings:
 
 # ---------------------------------------------------------------------------------------
 # Running the CLI and checking the contract
-
-
-class WorkNotBoundedError(Exception):
-    """An in-process call ran past its time limit."""
-
-
-@contextlib.contextmanager
-def _time_limit(seconds: float) -> Iterator[None]:
-    def on_alarm(signum: int, frame: object) -> None:
-        raise WorkNotBoundedError(f"still running after {seconds:g} s")
-
-    old = signal.signal(signal.SIGALRM, on_alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
 
 
 @dataclass(frozen=True)
@@ -166,7 +149,7 @@ def _last_resort_logging() -> Iterator[_LastResort]:
         root.removeHandler(handler)
 
 
-def _call(argv: Sequence[str], capfd: pytest.CaptureFixture[str], limit: float = CALL_LIMIT_S) -> Outcome:
+def _call(argv: Sequence[str], capfd: pytest.CaptureFixture[str]) -> Outcome:
     """``main(argv)`` in-process; an exception other than SystemExit propagates (it is
     what a user would see as a traceback). Warnings and log records count as the stderr
     lines a process would print for them (pytest would otherwise swallow them)."""
@@ -176,8 +159,7 @@ def _call(argv: Sequence[str], capfd: pytest.CaptureFixture[str], limit: float =
         for category in SILENT_WARNINGS:
             warnings.filterwarnings("ignore", category=category)
         try:
-            with _time_limit(limit):
-                code = _exit_code(main(list(argv)))
+            code = _exit_code(main(list(argv)))
         except SystemExit as exc:  # argparse: --help, bad arguments
             code = _exit_code(exc.code)
     out, err = capfd.readouterr()
@@ -260,7 +242,7 @@ class Sandbox:
             for dirpath, dirnames, filenames in os.walk(self.root):
                 for name in (*dirnames, *filenames):
                     p = Path(dirpath) / name
-                    if Path(os.path.abspath(p)) in exempt or (p.resolve() in exempt and not p.is_symlink()):
+                    if Path(os.path.abspath(p)) in exempt or (not p.is_symlink() and p.resolve() in exempt):
                         continue
                     snap[str(p.relative_to(self.root))] = _entry(p)
             return snap
@@ -295,10 +277,10 @@ def _sandbox(path_bytes: bytes) -> Iterator[Sandbox]:
 
 
 def _check(argv: Sequence[str], inputs: Sequence[str], box: Sandbox,
-           capfd: pytest.CaptureFixture[str], limit: float = CALL_LIMIT_S) -> Outcome:
+           capfd: pytest.CaptureFixture[str]) -> Outcome:
     """Run ``argv`` in ``box`` and assert the whole contract."""
     before = box.snapshot(argv, inputs)
-    o = _call(argv, capfd, limit)
+    o = _call(argv, capfd)
     if currently_in_test_context():
         event(f"exit {o.code}")
     _assert_contract(o)
@@ -373,9 +355,9 @@ def _verdict(doc: object) -> str:
     breaks it, OK for one that follows it with poses inside the scene, UNKNOWN where the
     format leaves the answer to the implementation (seeds beyond the planner's, angles
     or coordinates beyond the scene but not absurd, extra keys)."""
-    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
+    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V2, FORMAT_V1):
         return INVALID
-    extra_v2 = {"space", "pose_layout", "assembly"} if doc["format"] == FORMAT else set()
+    extra_v2 = {"space", "pose_layout", "assembly"} if doc["format"] != FORMAT_V1 else set()
     unknown_problem = False
     if extra_v2:
         if doc.get("space") not in ("R3xS2", "SE3"):
@@ -724,8 +706,8 @@ FLAGS: dict[str, tuple[Flag, ...]] = {
     "export": (Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD), Flag("--no-thumbnail")),
     "bench": (Flag("--seeds", ("1", "2"), ("0", "-1", "ten", "2.5", "", "inf", "nan")),
               Flag("--iterations", ("1", "20", "50", "2000"), ("0", "-5", "x", "2.5", "")),
-              Flag("--budget", ("0.5", "30"), ("0", "-1", "x", "", "inf", "nan")),
-              Flag("--executor", ("serial",), ("", "nosuch", "local:0", "local:x", "dask://")),
+              Flag("--budget", ("0.5", "30"), ("0", "-1", "x", "", "inf", "nan", "1e308", "86401")),
+              Flag("--executor", ("serial",), ("", "nosuch", "local:0", "local:x", "dask://", "local:100000")),
               Flag("--sweep", ("bearing_radius=40",), ("", "x", "bearing_radius=", "=40", "nosuch=1",
                                                        "bearing_radius=abc", "bearing_radius=40,40")),
               Flag("--out-dir", OUT_DIR_GOOD, OUT_DIR_BAD)),
@@ -832,7 +814,10 @@ KNOWN_ARGUMENTS: dict[str, list[list[str]]] = {
     + [["figures", "overview.png"]],
     "export": [["export", "--no-thumbnail", "--out-dir", d]
                for d in ("model", "/proc/foo", "notes", "file.txt", LONG_NAME, f"out/{LONG_NAME}", NEAR_LIMIT)],
-    "bench": [["bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor", "serial"]],  # all fail
+    "bench": [["bench", "--seeds", "2", "--iterations", "1", "--no-verify", "--executor", "serial"],  # all fail
+              ["bench", "--seeds", "1", "--iterations", "1", "--no-verify", "--executor", "serial",
+               "--budget", "1e308"],                                                            # issue 16, item 10
+              ["bench", "--seeds", "1", "--iterations", "1", "--no-verify", "--executor", "local:100000"]],
 }
 
 
@@ -948,26 +933,565 @@ def test_an_unknown_command_names_the_commands(bases: None, capfd: pytest.Captur
 
 
 # ---------------------------------------------------------------------------------------
-# Numbers that ask for unbounded work: refused in one line, quickly
+# Numbers that ask for unbounded work: refused in one line, before any geometry
 
 
-@pytest.mark.parametrize(("argv", "codes"), [
-    (["plan", "--goal", "1e12", "0", "512.5", "0", "0"], {2}),
-    (["plan", "--start", "1e308", "0", "0", "0", "0"], {2}),
-    (["plan", "--resolution", "1e-6"], {0, 1, 2}),
-    (["verify", "sample.json", "--resolution", "1e-9"], {2}),
-], ids=["goal-1e12", "start-1e308", "plan-resolution-1e-6", "verify-resolution-1e-9"])
+class GeometryBuiltError(AssertionError):
+    """A collision checker or a MuJoCo model was built for a refusal the numbers decide."""
+
+
+@pytest.fixture()
+def no_geometry(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Building a collision checker or a MuJoCo model fails the test (issue 16, item 11:
+    a 10 s alarm stood for this, and failed on a busy machine)."""
+    import treemission.sim.mjcf
+    import treemission.workflow.problem
+
+    def never(*args: object, **kwargs: object) -> None:
+        raise GeometryBuiltError("a collision checker or MuJoCo model was built before the refusal")
+
+    monkeypatch.setattr(treemission.workflow.problem, "AssemblyChecker", never)
+    monkeypatch.setattr(treemission.sim.mjcf, "build_model", never)
+
+
+@pytest.mark.parametrize("argv", [
+    ["plan", "--goal", "1e12", "0", "512.5", "0", "0"],
+    ["plan", "--start", "1e308", "0", "0", "0", "0"],
+    ["run", "--goal", "1e12", "0", "512.5", "0", "0", *TINY_VIDEO],
+    ["plan", "--resolution", "1e-6"],
+    ["verify", "sample.json", "--resolution", "1e-9"],
+    ["render", "far.json", *TINY_VIDEO],
+    ["bench", "--seeds", "1", "--executor", "serial", "--budget", "1e308"],
+], ids=["goal-1e12", "start-1e308", "run-goal-1e12", "plan-resolution-1e-6", "verify-resolution-1e-9",
+        "render-far-waypoint", "bench-budget-1e308"])
 def test_numbers_asking_for_unbounded_work_are_refused(bases: None, capfd: pytest.CaptureFixture[str],
-                                                       argv: list[str], codes: set[int]) -> None:
-    """A pose a million km out, or a resolution a million times finer than the
-    default, ends within seconds: refused (exit 2) where the number is beyond any
-    working volume or the frames a replay may need."""
+                                                       no_geometry: None, argv: list[str]) -> None:
+    """A pose a million km out, a resolution a million times finer than the default, a
+    path file's waypoint beyond its problem's volume, a budget of 1e308 s: refused (exit
+    2, one line) where the number is beyond the working volume or the frames a replay may
+    need, before any collision checker or MuJoCo model is built."""
     with _sandbox(json.dumps(_BASES["short"]).encode()) as box:
         (box.root / "sample.json").write_text(json.dumps(_BASES["sample"]))
-        if argv[0] == "plan":
+        (box.root / "far.json").write_bytes(_sample_with(smoothed__3__0=9000.0))
+        if argv[0] in ("plan", "run"):
             argv = [*argv[:1], *CHEAP_PLAN, *argv[1:]]
-        o = _check(argv, ["sample.json"], box, capfd, limit=10.0)
-    assert o.code in codes, f"exit {o.code}, stderr {o.err!r}"
+        o = _check(argv, ["sample.json", "far.json"], box, capfd)
+    assert o.code == 2, f"exit {o.code}, stderr {o.err!r}"
+
+
+# ---------------------------------------------------------------------------------------
+# Problem files and meshes: arbitrary TOML and OMPL.app documents, arbitrary small meshes
+#
+# Every example runs ``plan`` (and now and then ``export``) on a problem file in a fresh
+# folder that also holds a valid block and lid, the drawn meshes, and the user's files of
+# the path-file sandbox; the contract is the same. Where the answer is known it is asked
+# for: a document that is no TOML, or holds an unknown table or key, is refused with exit
+# 2; the unchanged base problem plans (exit 0).
+
+def _cube(size: float, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+    """A closed cube's vertices (8, 3) and outward triangles (12, 3)."""
+    v = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-0.5, 0.5)]) * size + centre
+    f = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1], [2, 3, 7], [2, 7, 6],
+                  [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
+    return v, f
+
+
+def _obj(v: np.ndarray, f: np.ndarray) -> bytes:
+    lines = [f"v {x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, dtype=float).tolist()]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in np.asarray(f, dtype=np.int64)]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def _stl_ascii(v: np.ndarray, f: np.ndarray) -> bytes:
+    v = np.asarray(v, dtype=float).tolist()
+    out = ["solid drawn"]
+    for tri in np.asarray(f, dtype=np.int64):
+        out += ["facet normal 0 0 0", "outer loop"]
+        out += [f"vertex {v[i][0]!r} {v[i][1]!r} {v[i][2]!r}" if 0 <= i < len(v) else "vertex 0 0 0"
+                for i in tri.tolist()]
+        out += ["endloop", "endfacet"]
+    return ("\n".join([*out, "endsolid drawn"]) + "\n").encode()
+
+
+def _stl_binary(v: np.ndarray, f: np.ndarray) -> bytes:
+    f = np.asarray(f, dtype=np.int64)
+    ok = f[(f >= 0).all(axis=1) & (f < len(v)).all(axis=1)] if len(v) else f[:0]
+    record = np.zeros(len(ok), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")])
+    with np.errstate(all="ignore"):
+        record["v"] = np.asarray(v, dtype=np.float64)[ok] if len(ok) else np.zeros((0, 3, 3))
+    return b"\0" * 80 + np.uint32(len(ok)).tobytes() + record.tobytes()
+
+
+def _ply(v: np.ndarray, f: np.ndarray) -> bytes:
+    head = (f"ply\nformat ascii 1.0\nelement vertex {len(v)}\nproperty float x\nproperty float y\n"
+            f"property float z\nelement face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n")
+    body = [f"{x!r} {y!r} {z!r}" for x, y, z in np.asarray(v, dtype=float).tolist()]
+    body += [f"3 {a} {b} {c}" for a, b, c in np.asarray(f, dtype=np.int64)]
+    return (head + "\n".join(body) + "\n").encode()
+
+
+def _dae(v: np.ndarray, f: np.ndarray, up: str = "Z_UP", unit: str | None = None) -> bytes:
+    """A COLLADA file of one triangle set (written by hand, so anything can go in)."""
+    floats = " ".join(repr(float(x)) for x in np.asarray(v, dtype=float).ravel())
+    index = " ".join(str(int(i)) for i in np.asarray(f, dtype=np.int64).ravel())
+    unit_xml = "" if unit is None else f'<unit meter="{unit}"/>'
+    return f"""<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset>{unit_xml}<up_axis>{up}</up_axis></asset>
+<library_geometries><geometry id="g"><mesh>
+<source id="p"><float_array id="pa" count="{3 * len(v)}">{floats}</float_array>
+<technique_common><accessor source="#pa" count="{len(v)}" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="{len(f)}"><input semantic="VERTEX" source="#v" offset="0"/><p>{index}</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
+</library_visual_scenes><scene><instance_visual_scene url="#s"/></scene></COLLADA>
+""".encode()
+
+
+MESH_WRITERS = {".obj": _obj, ".stl": _stl_ascii, ".ply": _ply}
+MESH_KINDS = ("closed", "closed", "soup", "open", "nan", "huge", "tiny", "degenerate", "flat", "empty",
+              "random", "bad-index", "two-shells", "garbage")
+
+
+@st.composite
+def small_meshes(draw: st.DrawFn) -> tuple[str, bytes, str]:
+    """(kind, file bytes, suffix) of a small mesh, valid or broken."""
+    kind = draw(st.sampled_from(MESH_KINDS))
+    suffix = draw(st.sampled_from([".obj", ".stl", ".ply", ".stl-binary"]))
+    size = draw(st.sampled_from([2.0, 8.0, 30.0]))
+    v, f = _cube(size, (0.0, 0.0, draw(st.sampled_from([0.0, 3.0]))))
+    if kind == "soup":  # every triangle its own corners
+        v, f = v[f.reshape(-1)], np.arange(len(f) * 3).reshape(-1, 3)
+    elif kind == "open":
+        f = f[: draw(st.integers(1, len(f) - 1))]
+    elif kind == "nan":
+        v = v.copy()
+        v[draw(st.integers(0, len(v) - 1)), draw(st.integers(0, 2))] = draw(st.sampled_from([math.nan, math.inf,
+                                                                                              -math.inf]))
+    elif kind == "huge":
+        v = v * draw(st.sampled_from([1e5, 1e7, 1e30, 1e300]))
+    elif kind == "tiny":
+        v = v * draw(st.sampled_from([1e-3, 1e-6, 1e-12, 0.0]))
+    elif kind == "degenerate":  # every corner on one line
+        v = np.outer(np.linspace(0.0, 1.0, len(v)), [1.0, 2.0, 3.0])
+    elif kind == "flat":
+        v = v.copy()
+        v[:, 2] = 0.0
+    elif kind == "empty":
+        f = f[:0]
+    elif kind == "random":
+        n = draw(st.integers(3, 9))
+        v = np.asarray(draw(st.lists(st.tuples(*[st.floats(-20, 20)] * 3), min_size=n, max_size=n)))
+        f = np.asarray(draw(st.lists(st.tuples(*[st.integers(0, n - 1)] * 3), min_size=1, max_size=12)))
+    elif kind == "bad-index":
+        f = f.copy()
+        f[draw(st.integers(0, len(f) - 1)), 0] = draw(st.sampled_from([len(v), len(v) + 100, -2]))
+    elif kind == "two-shells":
+        v2, f2 = _cube(size, (size * draw(st.sampled_from([0.5, 2.0])), 0.0, 0.0))
+        v, f = np.vstack([v, v2]), np.vstack([f, f2 + len(v)])
+    if kind == "garbage":
+        data = draw(st.binary(max_size=200) | st.sampled_from([b"", b"solid\nendsolid\n", b"ply\n", b"v 1 2\nf 1\n"]))
+        return kind, data, suffix.replace("-binary", "")
+    if suffix == ".stl-binary":
+        return kind, _stl_binary(v, f), ".stl"
+    return kind, MESH_WRITERS[suffix](v, f), suffix
+
+
+def _toml_key(key: str) -> str:
+    return key if re.fullmatch(r"[A-Za-z0-9_-]+", key) else json.dumps(key, ensure_ascii=False)
+
+
+def _toml_value(value: Any) -> str:
+    """``value`` as a TOML value (inline tables for tables)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf") if math.isinf(value) else repr(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_toml_key(k)} = {_toml_value(v)}" for k, v in value.items()) + "}"
+    raise TypeError(type(value))
+
+
+def toml_text(doc: dict[str, Any]) -> str:
+    """A TOML document of ``doc``: its scalars first, then a ``[table]`` per table and
+    ``[[table]]`` per table of a list of tables."""
+    lines = [f"{_toml_key(k)} = {_toml_value(v)}" for k, v in doc.items()
+             if not isinstance(v, dict) and not (isinstance(v, list) and v and all(isinstance(x, dict) for x in v))]
+    for key, value in doc.items():
+        tables = [value] if isinstance(value, dict) else value if (
+            isinstance(value, list) and value and all(isinstance(x, dict) for x in value)) else []
+        for table in tables:
+            lines += ["", f"[[{_toml_key(key)}]]" if not isinstance(value, dict) else f"[{_toml_key(key)}]"]
+            lines += [f"{_toml_key(k)} = {_toml_value(v)}" for k, v in table.items()]
+    return "\n".join(lines) + "\n"
+
+
+def _base_toml() -> dict[str, Any]:
+    return {
+        "problem": {"name": "box", "unit": "mm", "description": "a lid off a block"},
+        "static": [{"name": "block", "mesh": "block.stl", "rgba": [0.4, 0.5, 0.7, 1.0]}],
+        "moving": {"name": "lid", "mesh": "lid.stl", "density": 1000},
+        "start": {"position": [0, 0, 40]},
+        "goal": {"position": [0, 0, 80]},
+        "volume": {"lower": [-60, -60, 20], "upper": [60, 60, 160]},
+        "floor": {"height": -10},
+        "camera": [{"name": "overview", "position": [200, -200, 150], "target": [0, 0, 40]}],
+    }
+
+
+NUMBER_JUNK: list[Any] = [0, -1, 1, 0.0, -0.0, 1e-300, 5e-324, 1e-12, 1e6, 1e7, 1e12, 1e30, 1e300, -1e300, math.nan,
+                          math.inf, -math.inf, 10**30, -(10**30), 2**63, 360, 720, 180, 179.9, True]
+VALUE_JUNK: list[Any] = [*NUMBER_JUNK, "", " ", "x", "mm", "m", "inch", "furlong", "block.stl", "../in.json",
+                         "notes", "loop.stl", "missing.stl", "drawn.obj", "lid.stl", "a\nb", "\u00e9", "a\"b",
+                         "../../x", "n" * 300, [], [1], [1, 2], [0, 0, 40], [1, 2, 3, 4], [[0, 0, 40]],
+                         ["block.stl"], ["lid.stl", "drawn.obj"], {}, {"a": 1}, {"axis": [0, 0, 1], "angle": 1e300},
+                         {"lower": [0, 0, 0], "upper": [1, 1, 1]}, [math.nan, 0, 0], [1e308, 0, 0]]
+toml_junk = st.one_of(
+    st.sampled_from(VALUE_JUNK),
+    st.recursive(st.booleans() | st.integers() | st.floats() | st.text(st.characters(blacklist_categories=("Cs",)),
+                                                                       max_size=8),
+                 lambda inner: st.lists(inner, max_size=4) | st.dictionaries(
+                     st.text(st.characters(blacklist_categories=("Cs",)), max_size=6), inner, max_size=3),
+                 max_leaves=8),
+)
+TOML_KEYS = {"problem": ("name", "description", "unit"),
+             "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba"),
+             "moving": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba"),
+             "start": ("position", "quaternion", "rotation", "note"),
+             "goal": ("position", "quaternion", "rotation", "outside", "note"),
+             "volume": ("lower", "upper"), "floor": ("height",), "camera": ("name", "position", "target", "fovy"),
+             "planning": ("resolution", "clearance")}
+TOML_MUTATIONS = (["set"] * 6 + ["shift"] * 2 + ["drawn_mesh"] * 4 + [
+    "none", "none", "drop", "drop_table", "unknown_key", "unknown_table", "list_of_tables", "one_table",
+    "many_parts", "deep", "rotation", "axis"])
+
+
+def _table(doc: dict[str, Any], name: str) -> dict[str, Any]:
+    """The table ``name`` of ``doc`` (the first of a list of tables), made if missing."""
+    value = doc.setdefault(name, {} if name not in ("static", "camera") else [{}])
+    if isinstance(value, list):
+        if not value or not isinstance(value[0], dict):
+            doc[name] = value = [{}]
+        return value[0]
+    if not isinstance(value, dict):
+        doc[name] = value = {}
+    return value
+
+
+@st.composite
+def toml_problems(draw: st.DrawFn) -> tuple[bytes, dict[str, bytes], str]:
+    """(problem file bytes, other files, what is known): a base problem with one thing
+    changed, and the meshes it may name. Known: "ok" (unchanged), "invalid" (no TOML,
+    or an unknown table or key) or "unknown"."""
+    doc = _base_toml()
+    files: dict[str, bytes] = {}
+    known = "unknown"
+    kind = draw(st.sampled_from(TOML_MUTATIONS))
+    table = draw(st.sampled_from(sorted(TOML_KEYS)))
+    if kind == "none":
+        known = "ok"
+    elif kind == "set":
+        _table(doc, table)[draw(st.sampled_from(TOML_KEYS[table]))] = draw(toml_junk)
+    elif kind == "shift":
+        vectors = [(t, k) for t in ("start", "goal", "volume", "camera") for k, v in _table(doc, t).items()
+                   if isinstance(v, list)]
+        t, k = draw(st.sampled_from(vectors))
+        vector = _table(doc, t)[k]
+        vector[draw(st.integers(0, len(vector) - 1))] += draw(st.sampled_from([1e-9, 0.5, 25.0, -100.0, 1e6, 1e300]))
+    elif kind == "drawn_mesh":
+        mesh_kind, data, suffix = draw(small_meshes())
+        event(f"mesh {mesh_kind}")
+        name = f"drawn{suffix}"
+        files[name] = data
+        where = draw(st.sampled_from(["moving", "static", "visual", "pieces", "moving-mass"]))
+        if where in ("moving", "moving-mass"):
+            doc["moving"]["mesh"] = name
+            if where == "moving-mass":
+                del doc["moving"]["density"]
+                doc["moving"]["mass"] = draw(st.sampled_from([1e-6, 0.01, 1.0, 1e6]))
+        elif where == "static":
+            doc["static"][0]["mesh"] = name
+        elif where == "visual":
+            _table(doc, draw(st.sampled_from(["moving", "static"])))["visual"] = name
+        else:
+            _table(doc, draw(st.sampled_from(["moving", "static"])))["pieces"] = [name]
+    elif kind == "drop":
+        t = _table(doc, table)
+        if t:
+            del t[draw(st.sampled_from(sorted(t)))]
+    elif kind == "drop_table":
+        doc.pop(table, None)
+    elif kind == "unknown_key":
+        _table(doc, table)[draw(st.sampled_from(["densty", "positon", "x", "Name"]))] = 1
+        known = "invalid"
+    elif kind == "unknown_table":
+        doc[draw(st.sampled_from(["lid", "Problem", "cameras"]))] = {"a": 1}
+        known = "invalid"
+    elif kind == "list_of_tables":
+        doc["moving"] = [doc["moving"]]
+    elif kind == "one_table":
+        doc["static"] = doc["static"][0]
+    elif kind == "many_parts":
+        doc["static"] = [dict(doc["static"][0], name=draw(st.sampled_from(["block", "b2", "lid", "world", "floor"])))
+                         for _ in range(draw(st.sampled_from([2, 3])))]
+    elif kind == "deep":
+        depth = draw(st.sampled_from([10, 200, 2000]))
+        inner: Any = draw(st.sampled_from([1, "x", []]))
+        for _ in range(depth):
+            inner = [inner] if draw(st.booleans()) else {"a": inner}
+        _table(doc, table)["note" if table in ("start", "goal") else TOML_KEYS[table][0]] = inner
+    elif kind == "rotation":
+        _table(doc, draw(st.sampled_from(["start", "goal", "static"])))[draw(st.sampled_from(
+            ["rotation", "quaternion"]))] = draw(st.sampled_from([
+                {"axis": [0, 0, 1], "angle": 90}, {"axis": [0, 0, 0], "angle": 10}, [1, 0, 0, 0], [0.5, 0.5, 0.5, 0.5],
+                [1, 1, 0, 0], [0, 0, 0, 0], {"axis": [1, 0, 0], "angle": 1e6}]))
+    elif kind == "axis":
+        doc["moving"]["axis"] = draw(st.sampled_from([[0, 0, 1], [1, 0, 0], [0, 0, 0], [1e-12, 0, 0], [1, 1, 1]]))
+    try:
+        text = toml_text(doc)
+    except RecursionError:
+        text = "x = " + "[" * 5000 + "]" * 5000 + "\n"
+        known = "invalid"
+    data = text.encode("utf-8")
+    damage = draw(st.sampled_from(["none"] * 10 + ["truncate", "insert", "bom", "binary"]))
+    if damage == "truncate":
+        data = data[: draw(st.integers(0, max(0, len(data) - 1)))]
+    elif damage == "insert":
+        at = draw(st.integers(0, len(data)))
+        data = data[:at] + draw(st.sampled_from([b"[", b"]", b"=", b"\x00", b"\xff", b'"', b"\n[x]\n"])) + data[at:]
+    elif damage == "bom":
+        data = b"\xef\xbb\xbf" + data
+    elif damage == "binary":
+        data = draw(st.binary(max_size=64))
+    if damage != "none":
+        known = "unknown"
+    return data, files, known
+
+
+def _base_cfg() -> str:
+    return ("[problem]\nname = rod\nworld = world.dae\nrobot = robot.dae\n"
+            "start.x = 0\nstart.y = 0\nstart.z = 40\nstart.theta = 0\nstart.axis.x = 0\nstart.axis.y = 0\n"
+            "start.axis.z = 1\ngoal.x = 0\ngoal.y = 0\ngoal.z = 80\ngoal.theta = 0.5\ngoal.axis.x = 0\n"
+            "goal.axis.y = 0\ngoal.axis.z = 1\nvolume.min.x = -60\nvolume.min.y = -60\nvolume.min.z = 20\n"
+            "volume.max.x = 60\nvolume.max.y = 60\nvolume.max.z = 160\n\n[planner]\nrrtconnect=\n")
+
+
+CFG_JUNK = ["", " ", "nan", "inf", "-inf", "1e308", "-1e308", "1e-320", "abc", "0x10", "1_000", "9" * 400, "1e6",
+            "2e6", "3.14", "-0", "robot.dae", "world.dae", "drawn.dae", "missing.dae", "loop.dae", "in.json",
+            "notes", "../in.json", "a<b", "n" * 300, "1 2", "=", "#"]
+
+
+@st.composite
+def cfg_problems(draw: st.DrawFn) -> tuple[bytes, dict[str, bytes], str]:
+    """(.cfg bytes, other files, what is known) of an OMPL.app problem with one thing
+    changed: a value, a line, or a mesh (drawn, with any up axis and unit)."""
+    lines = _base_cfg().splitlines()
+    files: dict[str, bytes] = {}
+    known = "unknown"
+    keyed = [i for i, line in enumerate(lines) if "=" in line and not line.startswith("[")]
+    kind = draw(st.sampled_from(["value"] * 5 + ["mesh"] * 4 + ["none", "drop", "twice", "garbage", "section",
+                                                                 "control", "2d"]))
+    if kind == "none":
+        known = "ok"
+    elif kind == "value":
+        i = draw(st.sampled_from(keyed))
+        lines[i] = lines[i].split("=")[0] + "= " + draw(st.sampled_from(CFG_JUNK) | st.text(max_size=8).filter(
+            lambda t: "\n" not in t and "\r" not in t))
+    elif kind == "mesh":
+        mesh_kind, _, _ = draw(small_meshes())
+        v, f = _cube(draw(st.sampled_from([4.0, 20.0])))
+        if mesh_kind == "nan":
+            v = v.copy()
+            v[0, 0] = math.nan
+        elif mesh_kind == "huge":
+            v = v * 1e30
+        elif mesh_kind == "open":
+            f = f[:5]
+        elif mesh_kind == "bad-index":
+            f = f.copy()
+            f[0, 0] = 99
+        elif mesh_kind in ("tiny", "empty"):
+            v = v * 1e-9 if mesh_kind == "tiny" else v
+            f = f if mesh_kind == "tiny" else f[:0]
+        up = draw(st.sampled_from(["Z_UP", "Y_UP", "X_UP", "W_UP", "", " Z_UP "]))
+        unit = draw(st.sampled_from([None, None, "1", "0.001", "0", "-1", "abc", "1e300", "nan"]))
+        data = _dae(v, f, up, unit) if mesh_kind != "garbage" else draw(st.binary(max_size=100))
+        files["drawn.dae"] = data
+        event(f"dae {mesh_kind} {up!r} {unit}")
+        which = draw(st.sampled_from(["robot", "world"]))
+        lines = [f"{which} = drawn.dae" if line.startswith(f"{which} =") else line for line in lines]
+    elif kind == "drop":
+        del lines[draw(st.sampled_from(keyed))]
+    elif kind == "twice":
+        i = draw(st.sampled_from(keyed))
+        lines.insert(i, lines[i])
+    elif kind == "garbage":
+        lines.insert(draw(st.integers(0, len(lines))), draw(st.sampled_from(["junk", "[", "x y", "\x00", "=1"])))
+    elif kind == "section":
+        lines[0] = draw(st.sampled_from(["[Problem]", "[planner]", "", "[problem"]))
+    elif kind == "control":
+        lines.insert(1, "control = kinematic_car")
+    elif kind == "2d":
+        lines = [line for line in lines if not line.startswith(("start.z", "start.axis", "goal.z", "goal.axis"))]
+    return ("\n".join(lines) + "\n").encode("utf-8"), files, known
+
+
+@contextlib.contextmanager
+def _problem_sandbox(name: str, data: bytes, files: dict[str, bytes]) -> Iterator[Sandbox]:
+    """The path-file sandbox with the problem file ``name``, a block and a lid (as STL
+    and COLLADA), a loop of symbolic links named like a mesh, and ``files``."""
+    import trimesh
+
+    with _sandbox(json.dumps(_BASES["short"]).encode() if _BASES else b"{}") as box:
+        v, f = _cube(20.0)
+        block = trimesh.Trimesh(v, f, process=False)
+        lid = trimesh.Trimesh(*_cube(10.0), process=False)
+        block.export(box.root / "block.stl")
+        lid.export(box.root / "lid.stl")
+        (box.root / "world.dae").write_bytes(_dae(v, f, "Y_UP"))
+        (box.root / "robot.dae").write_bytes(_dae(*_cube(10.0), "Y_UP"))
+        for loop in ("loop.stl", "loop.dae"):
+            (box.root / loop).symlink_to(loop)
+        for file, content in files.items():
+            (box.root / file).write_bytes(content)
+        (box.root / name).write_bytes(data)
+        yield box
+
+
+PROBLEM_INPUTS = ("p.toml", "p.cfg", "block.stl", "lid.stl", "world.dae", "robot.dae", "drawn.obj", "drawn.stl",
+                  "drawn.ply", "drawn.dae", "in.json")
+
+
+def _check_problem(name: str, data: bytes, files: dict[str, bytes], known: str, command: str,
+                   capfd: pytest.CaptureFixture[str]) -> Outcome:
+    argv = (["plan", "--problem", name, "--iterations", "30", "--smooth-attempts", "2", "--seed", "1",
+             "--out-dir", "out", "-q"] if command == "plan" else
+            ["export", "--problem", name, "--no-thumbnail", "--out-dir", "exported"])
+    with _problem_sandbox(name, data, files) as box:
+        o = _check(argv, PROBLEM_INPUTS, box, capfd)
+    if known == "invalid":
+        assert o.code == 2, f"a broken problem file was not refused: exit {o.code}, stderr {o.err!r}"
+    elif known == "ok":
+        assert o.code == 0, f"the base problem failed: exit {o.code}, stderr {o.err!r}"
+    return o
+
+
+def _known_problems() -> list[tuple[str, str, tuple[bytes, dict[str, bytes], str], int]]:
+    """The issue's problem files: (id, command, (bytes, files, known), exit code)."""
+    base = toml_text(_base_toml())
+
+    def swap(old: str, new: str) -> str:
+        assert old in base, old
+        return base.replace(old, new, 1)
+
+    huge = _obj(*_cube(10.0)).replace(b"v -5.0", b"v -1e+30", 1)
+    assert b"v -1e+30" in huge
+    camera = '\n[[camera]]\nname = "{}"\nposition = [200, 0, 100]\ntarget = [0, 0, 0]\nfovy = {}\n'
+    cfg = _base_cfg()
+    return [
+        ("base", "plan", (base.encode(), {}, "ok"), 0),
+        ("vertex-1e30", "plan", (swap('mesh = "block.stl"', 'mesh = "drawn.obj"').encode(), {"drawn.obj": huge},
+                                 "unknown"), 2),
+        ("corner-1e308", "plan", (swap("upper = [60, 60, 160]", "upper = [1e308, 60, 160]").encode(), {}, "unknown"),
+         2),
+        ("mass-1e-12", "plan", (swap("density = 1000", "mass = 1e-12").encode(), {}, "unknown"), 2),
+        ("density-1e30", "plan", (swap("density = 1000", "density = 1e30").encode(), {}, "unknown"), 2),
+        ("symlink-loop", "plan", (swap('mesh = "lid.stl"', 'mesh = "loop.stl"').encode(), {}, "unknown"), 2),
+        ("deep-arrays", "plan", (swap("[start]\n", "[start]\nnote = " + "[" * 3000 + "]" * 3000 + "\n").encode(), {},
+                                 "invalid"), 2),
+        ("deep-tables", "plan", (swap("[start]\n", "[start]\nnote = " + "{a=" * 3000 + "1" + "}" * 3000 + "\n"
+                                      ).encode(), {}, "invalid"), 2),
+        ("deep-mixed", "plan", (swap("position = [0, 0, 40]", "position = " + "[{a=" * 1500 + "1" + "}]" * 1500
+                                     ).encode(), {}, "invalid"), 2),
+        ("fovy-720", "export", ((base + camera.format("c", 720)).encode(), {}, "unknown"), 2),
+        ("two-cameras", "export", ((base + camera.format("c", 45) + camera.format("c", 30)).encode(), {}, "unknown"),
+         2),
+        ("soup", "plan", (swap('mesh = "lid.stl"', 'mesh = "drawn.obj"').encode(),
+                          {"drawn.obj": _obj(_cube(10.0)[0][_cube(10.0)[1].reshape(-1)], np.arange(36).reshape(-1, 3))},
+                          "unknown"), 0),
+        ("nan-vertex", "plan", (swap('mesh = "lid.stl"', 'mesh = "drawn.stl"').encode(),
+                                {"drawn.stl": _stl_binary(np.vstack([_cube(10.0)[0][:7], [[math.nan, 0, 0]]]),
+                                                          _cube(10.0)[1])}, "unknown"), 2),
+        ("empty-mesh", "plan", (swap('mesh = "lid.stl"', 'mesh = "drawn.ply"').encode(), {"drawn.ply": b""},
+                                "unknown"), 2),
+        ("garbage-mesh", "plan", (swap('mesh = "block.stl"', 'mesh = "drawn.stl"').encode(),
+                                  {"drawn.stl": b"\x00\xffsolid"}, "unknown"), 2),
+        ("cfg-base", "plan", (cfg.encode(), {}, "ok"), 0),
+        ("cfg-w-up", "plan", (cfg.replace("robot = robot.dae", "robot = drawn.dae").encode(),
+                              {"drawn.dae": _dae(*_cube(10.0), "W_UP")}, "unknown"), 2),
+        ("cfg-unit", "plan", (cfg.replace("world = world.dae", "world = drawn.dae").encode(),
+                              {"drawn.dae": _dae(*_cube(20.0), "Y_UP", "abc")}, "unknown"), 2),
+        ("cfg-volume-1e308", "plan", (cfg.replace("volume.max.x = 60", "volume.max.x = 1e308").encode(), {},
+                                      "unknown"), 2),
+    ]
+
+
+@pytest.mark.parametrize(("command", "case", "code"), [c[1:] for c in _known_problems()],
+                         ids=[c[0] for c in _known_problems()])
+def test_the_issues_problem_files_are_one_line_before_any_work(bases: None, capfd: pytest.CaptureFixture[str],
+                                                               command: str, case: tuple, code: int) -> None:
+    """Issue 16, item 10: each of these ended in a traceback (or, for the COLLADA up axis,
+    named the wrong cause), or passed the reader and failed in MuJoCo."""
+    data, files, known = case
+    name = "p.cfg" if data.startswith(b"[problem]\nname = rod") else "p.toml"
+    o = _check_problem(name, data, files, known, command, capfd)
+    assert o.code == code, f"exit {o.code}, stderr {o.err!r}"
+
+
+@pytest.mark.slow
+@_settings(40)
+@given(case=toml_problems())
+def test_plan_reads_any_toml_problem(bases: None, capfd: pytest.CaptureFixture[str],
+                                     case: tuple[bytes, dict[str, bytes], str]) -> None:
+    _check_problem("p.toml", *case, "plan", capfd)
+
+
+@pytest.mark.slow
+@_settings(15)
+@given(case=toml_problems())
+def test_export_reads_any_toml_problem(bases: None, capfd: pytest.CaptureFixture[str],
+                                       case: tuple[bytes, dict[str, bytes], str]) -> None:
+    data, files, known = case
+    if any(k.startswith("drawn") for k in files):  # a drawn mesh may need CoACD's pieces: plan tests those
+        files = {}
+        data = toml_text(_base_toml()).encode()
+        known = "ok"
+    _check_problem("p.toml", data, files, known, "export", capfd)
+
+
+@pytest.mark.slow
+@_settings(30)
+@given(case=cfg_problems())
+def test_plan_reads_any_ompl_problem(bases: None, capfd: pytest.CaptureFixture[str],
+                                     case: tuple[bytes, dict[str, bytes], str]) -> None:
+    _check_problem("p.cfg", *case, "plan", capfd)
+
+
+@pytest.mark.slow
+@_settings(40)
+@given(mesh=small_meshes(), where=st.sampled_from(["mesh", "static", "pieces", "visual"]))
+def test_plan_reads_any_small_mesh(bases: None, capfd: pytest.CaptureFixture[str], mesh: tuple[str, bytes, str],
+                                   where: str) -> None:
+    kind, data, suffix = mesh
+    event(f"mesh {kind}")
+    doc = _base_toml()
+    name = f"drawn{suffix}"
+    if where == "mesh":
+        doc["moving"]["mesh"] = name
+    elif where == "static":
+        doc["static"][0]["mesh"] = name
+    else:
+        doc["moving"][where] = [name] if where == "pieces" else name
+    o = _check_problem("p.toml", toml_text(doc).encode(), {name: data}, "unknown", "plan", capfd)
+    if kind in ("nan", "empty", "bad-index") and where in ("mesh", "static"):
+        assert o.code == 2, f"a {kind} mesh was not refused: exit {o.code}, stderr {o.err!r}"
 
 
 # ---------------------------------------------------------------------------------------

@@ -32,7 +32,7 @@ def test_plan_writes_a_reproducible_path(tmp_path: Path) -> None:
     assert main(["plan", "--seed", "4", "--out-dir", str(b), "-q"]) == 0
     da, db = _without_timings(a / "path.json"), _without_timings(b / "path.json")
     assert da == db  # same seed, same path, bit for bit
-    assert da["seed"] == 4 and da["format"] == "treemission.path/2"
+    assert da["seed"] == 4 and da["format"] == "treemission.path/3"
     for key in ("iterations", "start_tree_nodes", "goal_tree_nodes", "plan_collision_checks",
                 "raw_length_mm", "smoothed_length_mm"):
         assert key in da["stats"]
@@ -306,7 +306,9 @@ def _zigzag(folder: Path, corners: int) -> Path:
     from treemission.planning.plan import Plan
     from treemission.spaces import R3S2Space
 
-    states = R3S2Space.from_poses(np.array([[(-1) ** i * 9000.0, 0.0, 9000.0, 0.0, 0.0] for i in range(corners)]))
+    # Between two far corners of the SM-465's working volume (the path's bounds are its problem's)
+    lower, upper = (-250.0, -200.0, 62.5), (250.0, 200.0, 572.5)
+    states = R3S2Space.from_poses(np.array([[*(lower if i % 2 else upper), 0.0, 0.0] for i in range(corners)]))
     save_path(Plan(AssemblySource(builtin="sm465"), "R3xS2", 0, states, states), folder / "zigzag.json")
     return folder / "zigzag.json"
 
@@ -318,11 +320,12 @@ def test_work_beyond_the_budgets_is_refused_with_the_numbers(planned: Path, tmp_
     assert re.search(r"at a resolution of 1e-06 mm takes \d\.\d\de\+0[89] frames, more than the budget of 2000000",
                      err)
     assert "--resolution" in err
-    zigzag = _zigzag(tmp_path, 60)  # 59 legs of 18 m, inside the working volume: 1062 m
+    zigzag = _zigzag(tmp_path, 1301)  # 1300 legs of 819 mm, inside the working volume: 1065 m
     err = _refused(capsys, "render", str(zigzag))  # 10 mm a frame, and the held frames
-    assert "takes 106297 frames at 24 frames/s and 240 mm/s, more than the budget of 100000 frames" in err
+    assert re.search(r"takes 106\d\d\d frames at 24 frames/s and 240 mm/s, more than the budget of 100000 frames",
+                     err), err
     err = _refused(capsys, "verify", str(zigzag))  # 0.5 mm a frame
-    assert "takes 2.12e+06 frames, more than the budget of 2000000" in err
+    assert "takes 2.13e+06 frames, more than the budget of 2000000" in err
     assert sorted(f.name for f in tmp_path.iterdir()) == ["path.json", "zigzag.json"]
 
 
@@ -393,7 +396,7 @@ def test_a_resolution_the_geometry_cannot_certify_is_refused_before_planning(
     (("--set", "nosuch=1"), "unknown sm465 setting 'nosuch'"),
     (("--set", "bearing_radius"), "a setting must be written key=value"),
     (("--start", "1", "2", "3"), "--start needs 5 numbers for the R3xS2 space"),
-    (("--problem", "nosuch.toml"), "cannot read the problem file"),
+    (("--problem", "nosuch.toml"), "nosuch.toml: no such problem file"),
 ])
 def test_a_bad_problem_choice_is_one_line_before_planning(capsys: pytest.CaptureFixture[str], tmp_path: Path,
                                                           args: tuple[str, ...], message: str) -> None:
@@ -403,10 +406,10 @@ def test_a_bad_problem_choice_is_one_line_before_planning(capsys: pytest.Capture
     assert not (tmp_path / "path.json").exists()
 
 
-def test_a_v2_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+def test_a_v3_path_file_names_its_space_and_assembly(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     assert _main(capsys, "plan", "--seed", "1", "--out-dir", str(tmp_path))[0] == 0
     doc = json.loads((tmp_path / "path.json").read_text())
-    assert doc["format"] == "treemission.path/2" and doc["space"] == "R3xS2"
+    assert doc["format"] == "treemission.path/3" and doc["space"] == "R3xS2"
     assert doc["pose_layout"] == ["x", "y", "z", "theta", "phi"]
     assert doc["assembly"] == {"builtin": "sm465", "settings": {}}
 
@@ -419,3 +422,34 @@ def test_bench_plans_a_problem_at_its_own_resolution(tmp_path: Path, capsys: pyt
                            "--out-dir", str(tmp_path))
     assert code == 0, err
     assert re.search(r"^rrt-connect +1/1 +1/1 ", out, re.M), out  # solved, and certified by MuJoCo
+
+
+@pytest.mark.parametrize("name", ["runs.csv", "summary.json", "plan_time_distribution.png", "success_vs_budget.png"])
+def test_bench_checks_its_outputs_before_any_run(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                name: str) -> None:
+    """Issue 16, item 10: ``runs.csv`` or ``summary.json`` existing as folders failed
+    with IsADirectoryError after the whole bench."""
+    (tmp_path / name).mkdir()
+    err = _refused(capsys, "bench", "--seeds", "1", "--iterations", "5", "--no-verify", "--executor", "serial",
+                   "--out-dir", str(tmp_path))
+    assert f"{name} is a folder, not a file; choose another --out-dir" in err
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("bench", "--budget", "1e308"), "--budget: must be at most 86400, got 1e308"),
+    (("bench", "--seeds", "1000000000"), "--seeds: must be at most 100000"),
+    (("bench", "--executor", "local:100000"), "worker processes; at most"),
+    (("plan", "--iterations", str(10**12)), "--iterations: must be at most 1e+07"),
+    (("plan", "--smooth-attempts", str(10**12)), "--smooth-attempts: must be at most 1e+06"),
+])
+def test_counts_and_budgets_are_bounded_with_the_bound_named(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                             args: tuple[str, ...], message: str) -> None:
+    """A budget of 1e308 s failed in the bench's plots (axis limits cannot be NaN or Inf)
+    after the whole bench; the counts had no upper bound."""
+    try:
+        code = main([*args, "--out-dir", str(tmp_path / "out")])
+    except SystemExit as exc:  # argparse exits from inside main()
+        code = int(exc.code or 0)
+    out, err = capsys.readouterr()
+    assert code == 2 and err.count("\n") == 1 and message in err, (code, out, err)
+    assert not (tmp_path / "out").exists()

@@ -130,7 +130,9 @@ def test_a_new_run_removes_the_previous_set_but_nothing_else(tmp_path: Path) -> 
     manifest = RunManifest(tmp_path, "path.json", 2)
     removed = manifest.begin()
     assert sorted(p.name for p in removed) == ["path.json", "removal.mp4", "removal_still.png"]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt", "overview.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [MANIFEST_FILE, "notes.txt", "overview.png"]
+    doc = read_manifest(tmp_path)  # the new set's, written before the old set went
+    assert doc is not None and doc["complete"] is False and doc["outputs"] == {} and doc["seed"] == 2
     # Interrupted after the path: the manifest says so, and lists only the path.
     manifest.add(write_bytes_atomic(b"p2", tmp_path / "path.json"))
     doc = read_manifest(tmp_path)

@@ -54,8 +54,8 @@ def test_round_trip_keeps_the_poses(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("content", "message"), [
     ("{not json", "not valid JSON"),
-    ('{"format": "other"}', "not a treemission.path/2 file"),
-    ('[1, 2]', "not a treemission.path/2 file"),
+    ('{"format": "other"}', "not a treemission.path/3 file"),
+    ('[1, 2]', "not a treemission.path/3 file"),
 ])
 def test_bad_files_give_one_line_errors(tmp_path: Path, content: str, message: str) -> None:
     f = tmp_path / "bad.json"
@@ -136,13 +136,13 @@ def test_pose_numbers_must_be_json_numbers(tmp_path: Path, value: object) -> Non
 
 
 @pytest.mark.parametrize(("column", "value", "message"), [
-    (0, 1e308, "coordinate of 1e\\+308 mm, outside the working volume"),
+    (0, 1e308, "coordinate of 1e\\+308 mm, beyond any problem's working volume"),
     (2, -1e12, "coordinate of 1e\\+12 mm"),
     (1, MAX_COORDINATE_MM * 1.0001, "working volume"),
     (3, 1e4, "angle of 10000 rad"),
     (4, -MAX_ANGLE_RAD * 2, "angle of 2000 rad"),
 ])
-def test_poses_beyond_the_working_volume_are_refused(tmp_path: Path, column: int, value: float,
+def test_poses_beyond_any_problem_are_refused(tmp_path: Path, column: int, value: float,
                                                      message: str) -> None:
     doc = _doc(_sample())
     doc["raw"][1][column] = value
@@ -236,3 +236,33 @@ def test_se3_path_files_are_validated(tmp_path: Path, change: object, message: s
         return
     with pytest.raises(PathFileError, match=message):
         load_path(_write(tmp_path, doc))
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda d: d["assembly"].update(files=[1]), "'assembly.files' must be an object of file names"),
+    (lambda d: d["assembly"].update(files={"a.stl": "xyz"}), "'assembly.files' must be an object of file names"),
+    (lambda d: d["assembly"].update(files={"": "ab" * 32}), "'assembly.files' must be an object of file names"),
+    (lambda d: d["assembly"].update(problem=""), "'assembly.problem' must be a file name"),
+    (lambda d: d["assembly"].update(files={"a.stl": "ab" * 32}), None),
+    (lambda d: d["assembly"].pop("files", None), None),
+])
+def test_the_files_a_problem_read_are_validated(tmp_path: Path, change: object, message: str | None) -> None:
+    """``treemission.path/3`` records the SHA-256 of every file a problem file made its
+    readers read (issue 16, item 5)."""
+    doc = _doc(_se3_sample())
+    change(doc)  # type: ignore[operator]
+    if message is None:
+        source = load_path(_write(tmp_path, doc)).plan.source
+        assert source.files == (tuple(sorted(doc["assembly"]["files"].items())) if "files" in doc["assembly"]
+                                else None)
+        return
+    with pytest.raises(PathFileError, match=message):
+        load_path(_write(tmp_path, doc))
+
+
+def test_a_v2_file_of_a_problem_loads_without_its_files(tmp_path: Path) -> None:
+    doc = _doc(_se3_sample())
+    doc["format"] = "treemission.path/2"
+    doc["assembly"]["files"] = {"ignored.stl": "cd" * 32}  # no part of /2: not read
+    source = load_path(_write(tmp_path, doc)).plan.source
+    assert source.problem == Path("/p/bent.cfg") and source.sha256 == "ab" * 32 and source.files is None

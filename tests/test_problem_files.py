@@ -304,7 +304,8 @@ BAD_TOML = [
     ("mesh format", lambda t: t.replace("block.stl", "block.dae"), r"unsupported mesh format '.dae'"),
     ("garbage mesh", lambda t: t.replace("block.stl", "garbage.ply"), r"garbage.ply: (cannot read|the file holds no)"),
     ("density and mass", lambda t: t.replace("density = 7850", "density = 7850\nmass = 1"), r"exactly one"),
-    ("negative density", lambda t: t.replace("density = 7850", "density = -1"), r"'density' must be a positive"),
+    ("negative density", lambda t: t.replace("density = 7850", "density = -1"),
+     r"'density' must be a number from 1 to 100000 kg/m\^3, got -1"),
     ("goal twice", lambda t: t.replace("position = [0, 0, 110]",
                                        "position = [0, 0, 110]\noutside = { lower = [0,0,0], upper = [1,1,1] }"),
      r"not both"),
@@ -333,7 +334,43 @@ BAD_TOML = [
     ("bad resolution", lambda t: t + "\n[planning]\nresolution = -1\n",
      r"\[planning\]: 'resolution' must be a positive"),
     ("planning key", lambda t: t + "\n[planning]\nresolutoin = 1\n", r"\[planning\]: unknown key 'resolutoin'"),
+    # issue 16, item 10: numbers no stage can use, refused with their bound before any work
+    ("density 1e30", lambda t: t.replace("density = 7850", "density = 1e30"),
+     r"\[moving\]: 'density' must be a number from 1 to 100000 kg/m\^3, got 1e\+30"),
+    ("mass 1e-12", lambda t: t.replace("density = 7850", "mass = 1e-12"),
+     r"\[moving\]: 'mass' must be a number from 1e-06 to 1e\+06 kg, got 1e-12"),
+    ("inertia", lambda t: t.replace("density = 7850", "mass = 1e-6").replace("peg.stl", "speck.stl"),
+     r"\[moving\]: the part's smallest principal moment of inertia, .* is below 1e-14 kg m\^2"),
+    ("volume 1e308", lambda t: t.replace("upper = [60, 60, 160]", "upper = [1e308, 60, 160]"),
+     r"\[volume\]: 'upper' holds a coordinate of 1e\+308 mm, beyond the limit of 1e\+06 mm"),
+    ("goal 12 km", lambda t: t.replace("position = [0, 0, 110]", "position = [0, 0, 12e6]"),
+     r"\[goal\]: 'position' holds a coordinate of 1.2e\+07 mm, beyond the limit"),
+    ("vertex 1e30", lambda t: t.replace("block.stl", "huge.obj"), r"huge.obj: the mesh has a coordinate of 1e\+30 mm"),
+    ("symlink loop", lambda t: t.replace("block.stl", "loop.stl"),
+     r"loop.stl: cannot read the mesh file \(Too many levels of symbolic links\)"),
+    ("fovy 720", lambda t: t + CAMERA.format(name="a", fovy=720), r"'fovy' must be a number from 1 to 179 degrees"),
+    ("two cameras", lambda t: t + CAMERA.format(name="a", fovy=45) + CAMERA.format(name="a", fovy=30),
+     r"\[\[camera\]\] #2: a camera named 'a' is given twice"),
+    ("camera name", lambda t: t + CAMERA.format(name='a\\"b', fovy=45), r"'name' cannot be 'a\"b': it holds '\"'"),
+    ("part name", lambda t: t.replace('name = "block"', 'name = "../block"'), r"'name' cannot be '../block'"),
+    ("turn", lambda t: t.replace("position = [0, 0, 35]", "position = [0, 0, 35]\nrotation = { axis = [1, 0, 0], "
+                                                          "angle = 1e300 }"), r"'angle' must be a number from"),
+    ("huge integer", lambda t: t.replace("density = 7850", "density = " + "9" * 400), r"'density' must be a number"),
+    ("deep arrays", lambda t: t.replace("[start]\n", "[start]\nnote = " + "[" * 3000 + "]" * 3000 + "\n"),
+     r"not valid TOML \(arrays or tables nested too deeply\)"),
+    ("deep tables", lambda t: t.replace("[start]\n", "[start]\nnote = " + "{a=" * 3000 + "1" + "}" * 3000 + "\n"),
+     r"not valid TOML \(arrays or tables nested too deeply\)"),
+    ("deep mixed", lambda t: t.replace("position = [0, 0, 35]", "position = " + "[{a=" * 1500 + "1" + "}]" * 1500),
+     r"not valid TOML \(arrays or tables nested too deeply\)"),
 ]
+
+CAMERA = """
+[[camera]]
+name = "{name}"
+position = [200, 0, 100]
+target = [0, 0, 0]
+fovy = {fovy}
+"""
 
 
 @pytest.mark.parametrize(("change", "message"), [(c, m) for _, c, m in BAD_TOML], ids=[i for i, _, _ in BAD_TOML])
@@ -343,6 +380,9 @@ def test_toml_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callabl
     (tmp_path / "nan.obj").write_text("v 0 0 0\nv nan 1 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 1 3 4\n")
     (tmp_path / "block.dae").write_text("<COLLADA/>")
     (tmp_path / "garbage.ply").write_bytes(b"ply\nformat nonsense\n\x00\x01")
+    (tmp_path / "huge.obj").write_text("v 0 0 0\nv 1e30 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    (tmp_path / "loop.stl").symlink_to("loop.stl")
+    trimesh.creation.box((0.1, 0.1, 0.1)).export(tmp_path / "speck.stl")
     path = _write(tmp_path, change(BASE))
     with pytest.raises(InputError, match=message) as info:
         read_toml_problem(path)
@@ -574,6 +614,14 @@ BAD_CFG = [
     ("garbage", _sub("robot = robot.dae", "robot = garbage.dae"), r"garbage.dae: cannot read the COLLADA"),
     ("part of the volume", _sub("volume.max.z = 150\n", ""), r"missing volume.max.z"),
     ("start outside", _sub("start.x = 10", "start.x = 1000"), r"start position .* lies outside the volume"),
+    # issue 16: a wrong cause named ("start in collision" for an axis pycollada drops), numbers beyond their bounds
+    ("unknown up axis", _sub("robot = robot.dae", "robot = w_up.dae"), r"w_up.dae: unknown <up_axis> 'W_UP'"),
+    ("bad unit", _sub("robot = robot.dae", "robot = unit.dae"), r"unit.dae: <unit meter> must be a positive number"),
+    ("volume 1e308", _sub("volume.max.x = 150", "volume.max.x = 1e308"),
+     r"volume.max has a coordinate of 1e\+308 mm, beyond the limit of 1e\+06 mm"),
+    ("theta", _sub("start.theta = 1.5707963267948966", "start.theta = 1e300"), r"start.theta is 1e\+300 rad, beyond"),
+    ("name", _sub("name = tiny", "name = a<b"), r"\[problem\] name cannot be 'a<b'"),
+    ("symlink loop", _sub("robot = robot.dae", "robot = loop.dae"), r"Too many levels of symbolic links"),
 ]
 
 
@@ -584,6 +632,9 @@ def test_ompl_mistakes_are_one_line_input_errors(tmp_path: Path, change: Callabl
     (tmp_path / "garbage.dae").write_text("<COLLADA><library_geometries>")
     box = trimesh.creation.box((4, 4, 4))
     _dae(trimesh.Trimesh(box.vertices, box.faces[:-2], process=False), tmp_path / "open.dae")
+    _dae(box, tmp_path / "w_up.dae", up="W_UP")
+    _dae(box, tmp_path / "unit.dae", up='Z_UP</up_axis><unit meter="abc"/><up_axis>Z_UP')
+    (tmp_path / "loop.dae").symlink_to("loop.dae")
     path.write_text(change(CFG))
     with pytest.raises(InputError, match=message) as info:
         read_ompl_cfg(path)

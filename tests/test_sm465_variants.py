@@ -119,6 +119,24 @@ def test_a_bearing_too_tight_for_the_derived_start_is_refused_before_the_search(
         plan(problem, 1)
 
 
+@pytest.mark.slow
+def test_the_readme_names_the_tightest_bearing_the_start_allows() -> None:
+    """The derived start keeps the checker's 1 mm of clearance from a bearing radius of
+    20.8 mm (measured with the current model: 20.79 mm is refused); the README said
+    "about 20.1 mm"."""
+    from pathlib import Path
+
+    readme = (Path(__file__).parents[1] / "README.md").read_text(encoding="utf-8")
+    assert "keeps less than the checker's 1 mm of clearance (below 20.8 mm) is refused" in readme
+    for radius, valid in (("20.8", True), ("20.79", False)):
+        assembly = builtin("sm465", {"bearing_radius": radius})
+        space = space_for(assembly)
+        checker = AssemblyChecker(assembly, space)
+        start = space.from_placement(assembly.start)
+        assert checker.is_valid(start) is valid, radius
+        assert checker.is_free(start)  # refused for its clearance, not for a collision
+
+
 def test_the_default_assembly_is_unchanged(sm465: Assembly, sm465_space: MotionSpace) -> None:
     np.testing.assert_allclose(_pose(sm465_space, sm465, "start"), (80.0, 0.0, 250.0, math.pi / 2, 0.0), atol=1e-9)
     np.testing.assert_allclose(_pose(sm465_space, sm465, "goal"), (0.0, 0.0, 512.5, 0.0, 0.0), atol=1e-9)

@@ -70,5 +70,10 @@ class RenderBackendError(TreemissionError):
     exit_code = 2
 
 
+class WriteError(TreemissionError):
+    """An output file could not be written (the disk is full, the folder went away): the
+    work failed (CLI exit code 1). Nothing half-written is left under the file's name."""
+
+
 class ModelError(TreemissionError):
     """The MJCF model could not be built, written or loaded."""

@@ -8,8 +8,10 @@ writer (the manifest that ties a run's outputs together is :mod:`treemission.io.
 - :func:`atomic_file`: the one way a file is written. The bytes go to a hidden temporary
   file in the target's folder, which gets mode :data:`FILE_MODE` and is renamed onto the
   target only when complete, so a reader never sees half a file and an interrupted write
-  leaves nothing behind. :func:`write_bytes_atomic` and :func:`write_json_atomic` are
-  built on it.
+  leaves nothing behind. A write that fails (a full disk) is a
+  :class:`~treemission.errors.WriteError` naming the file, with nothing left behind.
+  :func:`write_data` writes bytes to the temporary file; :func:`write_bytes_atomic` and
+  :func:`write_json_atomic` are built on them.
 
 Messages say what is wrong with the location; the CLI adds which option to change.
 """
@@ -27,7 +29,7 @@ from contextlib import AbstractContextManager, contextmanager
 from pathlib import Path
 from typing import Any, Protocol
 
-from .errors import InputError
+from .errors import InputError, WriteError
 
 FILE_MODE = 0o644
 """Permission bits of every file treemission writes: results are for others to read."""
@@ -162,26 +164,55 @@ def atomic_file(target: Path, suffix: str | None = None) -> Iterator[Path]:
     interrupts; there is no fsync, so it promises nothing about a power cut.
     """
     target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    # The temporary name stays short enough for the file system, however long the target's.
-    fd, name = tempfile.mkstemp(prefix=f".{target.name[:100]}.",
-                                suffix=f".partial{(target.suffix if suffix is None else suffix)[:20]}",
-                                dir=target.parent)
-    os.close(fd)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        # The temporary name stays short enough for the file system, however long the target's.
+        fd, name = tempfile.mkstemp(prefix=f".{target.name[:100]}.",
+                                    suffix=f".partial{(target.suffix if suffix is None else suffix)[:20]}",
+                                    dir=target.parent)
+        os.close(fd)
+    except OSError as exc:
+        raise write_error(target, exc) from exc
     tmp = Path(name)
     try:
-        yield tmp
-        os.chmod(tmp, FILE_MODE)
-        os.replace(tmp, target)
+        try:
+            yield tmp
+            os.chmod(tmp, FILE_MODE)
+            os.replace(tmp, target)
+        except OSError as exc:  # whoever wrote the temporary file: a full disk, a folder gone
+            raise write_error(target, exc) from exc
     finally:
-        tmp.unlink(missing_ok=True)
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+
+
+def write_error(target: Path, exc: OSError) -> WriteError:
+    """The :class:`WriteError` for an ``OSError`` met writing ``target``, in one line."""
+    reason = exc.strerror if exc.strerror else " ".join(str(exc).split()) or type(exc).__name__
+    return WriteError(f"cannot write {shown(target)} ({reason[:200]})")
+
+
+def _write_all(fd: int, data: memoryview) -> None:
+    """Write all of ``data`` to the file descriptor ``fd`` (the system call may write less)."""
+    while data:
+        data = data[os.write(fd, data):]
+
+
+def write_data(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` (created, or truncated), the one low-level write of
+    treemission's own files (the temporary file of :func:`atomic_file`)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    try:
+        _write_all(fd, memoryview(data))
+    finally:
+        os.close(fd)
 
 
 def write_bytes_atomic(data: bytes, target: Path) -> Path:
     """Write ``data`` to ``target`` through :func:`atomic_file`; returns ``target``."""
     target = Path(target)
     with atomic_file(target) as tmp:
-        tmp.write_bytes(data)
+        write_data(tmp, data)
     return target
 
 
@@ -242,4 +273,5 @@ def sha256_file(path: Path) -> str:
 
 
 __all__ = ["FILE_MODE", "FolderSink", "Sink", "atomic_file", "check_file", "check_folder", "check_not_inputs",
-           "json_bytes", "same_file", "sha256_file", "shown", "write_bytes_atomic", "write_json_atomic"]
+           "json_bytes", "same_file", "sha256_file", "shown", "write_bytes_atomic", "write_data", "write_error",
+           "write_json_atomic"]

@@ -27,6 +27,7 @@ see :mod:`.meshes`).
 
 from __future__ import annotations
 
+import io
 import math
 import warnings
 from pathlib import Path
@@ -36,9 +37,11 @@ import numpy as np
 import trimesh
 
 from ..errors import InputError
+from ..files import shown
 from ..geometry import rotations
+from ..limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM, MAX_PROBLEM_FILE_BYTES, name_problem, safe_name
 from ..model.assembly import Assembly, Box, MovingPart, Placement, StaticPart, Vec3
-from .meshes import from_triangles, mass_properties, one_line, transformed, unit_scale, usable
+from .meshes import from_triangles, mass_properties, one_line, read_input, resolved, transformed, unit_scale, usable
 
 NOMINAL_DENSITY = 1000.0
 """kg/m^3 of the robot: OMPL.app's problems have no mass."""
@@ -61,14 +64,11 @@ def parse_cfg(path: Path) -> dict[str, str]:
     """The ``[problem]`` section of a .cfg file as key -> value text, read like OMPL.app's
     config parser: ``key = value`` lines, ``#`` starts a comment, other sections skipped.
     A key given twice in ``[problem]`` is refused."""
+    data = read_input(path, "problem file", MAX_PROBLEM_FILE_BYTES, record=False)
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such problem file") from None
-    except OSError as exc:
-        raise InputError(f"cannot read the problem file {path} ({exc.strerror or exc})") from exc
+        text = data.decode("utf-8")
     except UnicodeDecodeError:
-        raise InputError(f"{path}: a problem file must be text") from None
+        raise InputError(f"{shown(path)}: a problem file must be UTF-8 text") from None
     section: str | None = None
     values: dict[str, str] = {}
     for number, raw in enumerate(text.splitlines(), start=1):
@@ -80,7 +80,8 @@ def parse_cfg(path: Path) -> dict[str, str]:
             continue
         key, sep, value = line.partition("=")
         if not sep or not key.strip():
-            raise InputError(f"{path}, line {number}: expected 'key = value' or '[section]', got {raw.strip()!r}")
+            got = raw.strip() if len(raw.strip()) <= 60 else raw.strip()[:57] + "..."
+            raise InputError(f"{path}, line {number}: expected 'key = value' or '[section]', got {got!r}")
         if section != "problem":
             continue
         key = key.strip()
@@ -106,23 +107,35 @@ class _Problem:
 
     def number(self, key: str) -> float:
         text = self.text(key)
+        shown_text = text if len(text) <= 40 else text[:37] + "..."
         try:
             value = float(text)
         except ValueError:
-            raise InputError(f"{self.path}: [problem] {key} must be a number, got {text!r}") from None
+            raise InputError(f"{self.path}: [problem] {key} must be a number, got {shown_text!r}") from None
         if not math.isfinite(value):
-            raise InputError(f"{self.path}: [problem] {key} must be finite, got {text!r}")
+            raise InputError(f"{self.path}: [problem] {key} must be finite, got {shown_text!r}")
         return value
 
     def vector(self, prefix: str) -> np.ndarray:
         return np.array([self.number(f"{prefix}.{c}") for c in "xyz"])
 
+    def point(self, prefix: str, scale: float) -> np.ndarray:
+        """``prefix.x/y/z`` in mm (``scale`` mm per unit), within the coordinate bound."""
+        point: np.ndarray = self.vector(prefix) * scale
+        if np.abs(point).max() > MAX_COORDINATE_MM:
+            raise InputError(f"{self.path}: [problem] {prefix} has a coordinate of {np.abs(point).max():g} mm, beyond "
+                             f"the limit of {MAX_COORDINATE_MM:g} mm")
+        return point
+
     def placement(self, which: str, scale: float) -> Placement:
         """``start`` or ``goal``: position, and the turn by theta (rad) about the axis,
         as OMPL's SO3 setAxisAngle makes it (the axis normalised; a zero axis gives the
         identity)."""
-        position = self.vector(which) * scale
+        position = self.point(which, scale)
         axis, theta = self.vector(f"{which}.axis"), self.number(f"{which}.theta")
+        if abs(theta) > MAX_ANGLE_RAD:
+            raise InputError(f"{self.path}: [problem] {which}.theta is {theta:g} rad, beyond the limit of "
+                             f"{MAX_ANGLE_RAD:g} rad")
         quat = rotations.from_axis_angle(axis, theta) if np.linalg.norm(axis) >= 1e-9 else np.array([1.0, 0, 0, 0])
         return Placement(_vec3(position), (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])))
 
@@ -151,16 +164,15 @@ def read_collada(path: Path) -> tuple[np.ndarray, np.ndarray, str, float]:
     from collada.polylist import BoundPolylist
     from collada.triangleset import BoundTriangleSet
 
-    if not path.is_file():
-        raise InputError(f"{path}: no such mesh file")
     if path.suffix.lower() != ".dae":
         raise InputError(f"{path}: OMPL.app problems are read with COLLADA (.dae) meshes, got {path.suffix!r}")
+    data = read_input(path)  # the bytes recorded are the bytes read
     ignore = [collada.common.DaeUnsupportedError, collada.common.DaeBrokenRefError]
     triangles, vertices = [], []
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore", PendingDeprecationWarning)  # pycollada's numpy.matrix
-            doc = collada.Collada(str(path), ignore=ignore)
+            doc = collada.Collada(io.BytesIO(data), ignore=ignore)
             for bound in doc.scene.objects("geometry") if doc.scene is not None else ():
                 for prim in bound.primitives():
                     if isinstance(prim, BoundPolylist):  # polygons too
@@ -173,17 +185,34 @@ def read_collada(path: Path) -> tuple[np.ndarray, np.ndarray, str, float]:
                     if isinstance(prim, BoundTriangleSet):
                         triangles.append(np.asarray(prim.vertex)[index])
                     vertices.append(np.unique(_keys(prim, index), axis=0)[:, :3])
-        up = str(doc.assetInfo.upaxis)
-        unit = float(doc.assetInfo.unitmeter) if doc.assetInfo.unitmeter is not None else 1.0
+        up, unit_text = _asset(doc)
     except Exception as exc:  # pycollada and its XML parser raise many types for a malformed file
         raise InputError(f"{path}: cannot read the COLLADA file ({one_line(exc)})") from exc
     if not triangles:
         raise InputError(f"{path}: the file's scene holds no triangles")
     if up not in UP_AXIS_TO_Y_UP:
-        raise InputError(f"{path}: unknown <up_axis> {up!r}; COLLADA knows {', '.join(UP_AXIS_TO_Y_UP)}")
+        raise InputError(f"{path}: unknown <up_axis> {up[:40]!r}; COLLADA knows {', '.join(UP_AXIS_TO_Y_UP)}")
+    try:
+        unit = 1.0 if unit_text is None else float(unit_text)
+    except ValueError:
+        unit = math.nan
     if not (math.isfinite(unit) and unit > 0):
-        raise InputError(f"{path}: <unit meter> must be a positive number, got {unit}")
+        raise InputError(f"{path}: <unit meter> must be a positive number, got {(unit_text or '')[:40]!r}")
     return np.concatenate(triangles), np.concatenate(vertices), up, unit
+
+
+def _asset(doc: Any) -> tuple[str, str | None]:
+    """The ``<up_axis>`` text (``Y_UP`` without one) and the ``<unit meter>`` attribute
+    (None without one) as the file writes them: pycollada takes an unknown axis for Y_UP
+    and drops a unit it cannot read, which would read the file in another frame."""
+    import collada
+
+    asset = doc.xmlnode.find(collada.tag("asset"))
+    node = asset.find(collada.tag("up_axis")) if asset is not None else None
+    up = (node.text or "").strip() if node is not None else "Y_UP"
+    unit = asset.find(collada.tag("unit")) if asset is not None else None
+    meter = unit.get("meter") if unit is not None else None
+    return up, (meter.strip() if isinstance(meter, str) else None)
 
 
 def ompl_mesh(path: Path, scale: float) -> tuple[trimesh.Trimesh, np.ndarray]:
@@ -192,8 +221,14 @@ def ompl_mesh(path: Path, scale: float) -> tuple[trimesh.Trimesh, np.ndarray]:
     vertices as OMPL.app computes a robot's centre (3,)."""
     corners, vertices, up, unit = read_collada(path)
     convert = UP_AXIS_TO_Y_UP[up] * unit * scale
-    mesh = from_triangles(corners.reshape(-1, 3) @ convert.T, np.arange(corners.shape[0] * 3).reshape(-1, 3))
-    centre = vertices.mean(axis=0) @ convert.T
+    with np.errstate(all="ignore"):  # a huge or NaN coordinate is refused next, not warned about
+        points, centre = corners.reshape(-1, 3) @ convert.T, vertices.mean(axis=0) @ convert.T
+    try:
+        mesh = from_triangles(points, np.arange(corners.shape[0] * 3).reshape(-1, 3))
+    except InputError as exc:
+        raise InputError(f"{path}: {exc}") from None
+    if not np.isfinite(centre).all():
+        raise InputError(f"{path}: the mean of the vertices is not a finite point")
     return usable(mesh, path), centre
 
 
@@ -210,8 +245,8 @@ def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:
     if "start.z" not in problem.values and "start.axis.x" not in problem.values and "start.theta" in problem.values:
         raise InputError(f"{path}: a 2-D (SE(2)) problem, without start.z; only SE(3) problems are read")
     start, goal = problem.placement("start", scale), problem.placement("goal", scale)
-    world, _ = ompl_mesh((path.parent / problem.text("world")).resolve(), scale)
-    robot_file = (path.parent / problem.text("robot")).resolve()
+    world, _ = ompl_mesh(resolved(path.parent / problem.text("world")), scale)
+    robot_file = resolved(path.parent / problem.text("robot"))
     robot, centre = ompl_mesh(robot_file, scale)
     robot = transformed(robot, np.eye(3), -centre)
     given = [k for k in VOLUME_KEYS if k in problem.values]
@@ -219,7 +254,7 @@ def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:
         missing = [k for k in VOLUME_KEYS if k not in problem.values]
         raise InputError(f"{path}: [problem] gives part of the volume; missing {', '.join(missing)}")
     if given:
-        lower, upper = problem.vector("volume.min") * scale, problem.vector("volume.max") * scale
+        lower, upper = problem.point("volume.min", scale), problem.point("volume.max", scale)
         if np.any(upper <= lower):
             raise InputError(f"{path}: [problem] volume.min must be below volume.max on every axis, got "
                              f"{_vec3(lower)} .. {_vec3(upper)}")
@@ -232,8 +267,15 @@ def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:
         if not volume.contains(np.asarray(placement.position)):
             raise InputError(f"{path}: the {what} position {placement.position} lies outside the volume "
                              f"{volume.lower} .. {volume.upper}")
-    name = problem.values.get("name") or path.stem
-    moving = MovingPart("robot", robot, mass_properties(robot, density=NOMINAL_DENSITY))
+    name = problem.values.get("name") or safe_name(path.stem)
+    reason = name_problem(name)
+    if reason is not None:
+        raise InputError(f"{path}: [problem] name cannot be {name[:40]!r}: {reason}")
+    try:
+        mass = mass_properties(robot, density=NOMINAL_DENSITY)
+    except InputError as exc:
+        raise InputError(f"{robot_file}: the robot, at OMPL.app's nominal {NOMINAL_DENSITY:g} kg/m^3: {exc}") from None
+    moving = MovingPart("robot", robot, mass)
     centre_text = ", ".join(f"{v:.6g}" for v in centre)
     return Assembly(
         name=name,

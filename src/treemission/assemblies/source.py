@@ -1,54 +1,86 @@
 """Where an assembly comes from, as data a path file can store: a built-in assembly with
-its settings, or a problem file with the SHA-256 of its bytes. :func:`load_assembly`
-makes the assembly again, so that ``verify``, ``render`` and ``figures`` see the very
-problem that was planned."""
+its settings, or a problem file with the SHA-256 of its bytes and of every file reading
+it reads. :func:`read_problem` makes the assembly again, so that ``verify``, ``render``
+and ``figures`` see the very problem that was planned, and refuses it when any of those
+files changed."""
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from pathlib import Path
 
 from ..errors import InputError
+from ..files import shown
+from ..limits import MAX_PROBLEM_FILE_BYTES
 from ..model.assembly import Assembly
 from ..model.source import AssemblySource
+from .meshes import InputFiles, read_input, recording, resolved
 
 PROBLEM_SUFFIXES = {".toml": "toml", ".cfg": "ompl"}
 """Problem-file formats by file ending: treemission's TOML, OMPL.app's rigid-body .cfg."""
 
 
 def problem_source(path: Path) -> AssemblySource:
-    """The source of a problem file, hashing its bytes now."""
+    """The source of a problem file, hashing its bytes now (its other files are known
+    once it is read: :func:`read_problem`)."""
     path = Path(path)
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read the problem file {path} ({exc.strerror or exc})") from exc
+    data = read_input(path, "problem file", MAX_PROBLEM_FILE_BYTES, record=False)
     return AssemblySource(problem=path.absolute(), sha256=hashlib.sha256(data).hexdigest())
 
 
-def load_assembly(source: AssemblySource) -> Assembly:
-    """Make the assembly ``source`` names. A problem file whose bytes no longer match the
-    recorded SHA-256 is refused: the path was planned for another problem."""
+def read_problem(source: AssemblySource) -> tuple[Assembly, AssemblySource]:
+    """The assembly ``source`` names and the source with the identity of every file its
+    reading read (``files``). A problem file whose bytes no longer match the recorded
+    SHA-256, or one of whose files changed since ``source.files`` was recorded, is
+    refused (:class:`InputError` naming the file), as soon as that file is read: the path
+    was planned for another problem. A source without recorded files (a path file of
+    ``treemission.path/2`` or older) has only its problem file checked."""
     if source.builtin is not None:
         from . import builtin
 
-        return builtin(source.builtin, dict(source.settings))
+        return builtin(source.builtin, dict(source.settings)), source
     assert source.problem is not None
     path = source.problem
     kind = PROBLEM_SUFFIXES.get(path.suffix.lower())
     if kind is None:
-        raise InputError(f"{path}: unknown problem file type {path.suffix!r}; known: "
+        raise InputError(f"{shown(path)}: unknown problem file type {path.suffix[:20]!r}; known: "
                          f"{', '.join(sorted(PROBLEM_SUFFIXES))}")
     now = problem_source(path)
     if source.sha256 is not None and now.sha256 != source.sha256:
-        raise InputError(f"{path} has changed since the path was planned (SHA-256 differs)")
-    if kind == "toml":
-        from .toml_problem import read_toml_problem
+        raise InputError(f"{shown(path)} has changed since the path was planned (SHA-256 differs)")
+    expected = dict(source.files) if source.files is not None else None
+    files = InputFiles(_folder(path), expected)
+    with recording(files):
+        if kind == "toml":
+            from .toml_problem import read_toml_problem
 
-        return read_toml_problem(path)
-    from .ompl_cfg import read_ompl_cfg
+            assembly = read_toml_problem(path)
+        else:
+            from .ompl_cfg import read_ompl_cfg
 
-    return read_ompl_cfg(path)
+            assembly = read_ompl_cfg(path)
+    files.check()
+    return assembly, dataclasses.replace(source, sha256=source.sha256 or now.sha256, files=files.items())
 
 
-__all__ = ["PROBLEM_SUFFIXES", "AssemblySource", "load_assembly", "problem_source"]
+def _folder(problem: Path) -> Path:
+    """The folder the names of a problem's files are relative to: its file's, links followed."""
+    return resolved(Path(problem).absolute()).parent
+
+
+def input_files(source: AssemblySource) -> tuple[Path, ...]:
+    """Every file ``source`` is known to read: the problem file and its recorded files
+    (absolute); nothing for a built-in assembly."""
+    if source.problem is None:
+        return ()
+    folder = _folder(source.problem)
+    return (Path(source.problem).absolute(), *(folder / name for name, _ in source.files or ()))
+
+
+def load_assembly(source: AssemblySource) -> Assembly:
+    """The assembly ``source`` names (:func:`read_problem`, checked the same way)."""
+    return read_problem(source)[0]
+
+
+__all__ = ["PROBLEM_SUFFIXES", "AssemblySource", "input_files", "load_assembly", "problem_source", "read_problem"]

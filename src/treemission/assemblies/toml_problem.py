@@ -29,10 +29,27 @@ import numpy as np
 import trimesh
 
 from ..errors import InputError
+from ..files import shown
 from ..geometry import rotations
 from ..geometry.pieces import fills_box, hausdorff_mm
 from ..geometry.revolution import revolution_hull
 from ..geometry.sphere import minimal_rotation
+from ..limits import (
+    MAX_ANGLE_RAD,
+    MAX_CAMERAS,
+    MAX_COORDINATE_MM,
+    MAX_DENSITY,
+    MAX_FOVY_DEG,
+    MAX_MASS_KG,
+    MAX_PARTS,
+    MAX_PIECES,
+    MAX_PROBLEM_FILE_BYTES,
+    MIN_DENSITY,
+    MIN_FOVY_DEG,
+    MIN_MASS_KG,
+    name_problem,
+    safe_name,
+)
 from ..model.assembly import (
     RGBA,
     Assembly,
@@ -49,7 +66,7 @@ from ..model.assembly import (
     StaticPart,
     Vec3,
 )
-from .meshes import closed, mass_properties, read_mesh, symmetry_error, transformed, unit_scale
+from .meshes import closed, mass_properties, read_input, read_mesh, resolved, symmetry_error, transformed, unit_scale
 
 T = TypeVar("T")
 
@@ -111,8 +128,8 @@ class _Table:
             return default
         try:
             return check(self.data[key])
-        except (TypeError, ValueError):
-            raise InputError(f"{self.where}: {key!r} must be {what}, got {self.data[key]!r}") from None
+        except (TypeError, ValueError, OverflowError):  # OverflowError: an integer beyond every float
+            raise InputError(f"{self.where}: {key!r} must be {what}, got {_brief(self.data[key])}") from None
 
     def text(self, key: str, default: str | None = None) -> str:
         def check(v: Any) -> str:
@@ -121,12 +138,20 @@ class _Table:
             return v.strip()
         return self._get(key, default, check, "a non-empty string")
 
-    def number(self, key: str, default: float | None = None, positive: bool = False) -> float:
+    def number(self, key: str, default: float | None = None, positive: bool = False,
+               within: tuple[float, float] | None = None, unit: str = "") -> float:
+        """A number; ``positive``: above 0; ``within``: from low to high (the bounds in
+        the message, with ``unit``)."""
         def check(v: Any) -> float:
             if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or (positive and v <= 0):
                 raise ValueError
+            if within is not None and not within[0] <= v <= within[1]:
+                raise ValueError
             return float(v)
-        return self._get(key, default, check, "a positive number" if positive else "a finite number")
+        what = "a positive number" if positive else "a finite number"
+        if within is not None:
+            what = f"a number from {within[0]:g} to {within[1]:g}{unit}"
+        return self._get(key, default, check, what)
 
     def vector(self, key: str, n: int = 3, default: tuple[float, ...] | None = None) -> tuple[float, ...]:
         def check(v: Any) -> tuple[float, ...]:
@@ -137,8 +162,38 @@ class _Table:
             return tuple(float(x) for x in v)
         return self._get(key, default, check, f"a list of {n} finite numbers")
 
+    def lengths(self, key: str, scale: float, default: tuple[float, ...] | None = None) -> Vec3:
+        """A point (3 lengths in the file's unit) in mm, within the coordinate bound."""
+        values = self.vector(key, 3, default)
+        point = _vec3(values, scale)
+        if max(abs(v) for v in point) > MAX_COORDINATE_MM:
+            raise InputError(f"{self.where}: {key!r} holds a coordinate of {max(abs(v) for v in point):g} mm, beyond "
+                             f"the limit of {MAX_COORDINATE_MM:g} mm")
+        return point
+
+    def length(self, key: str, scale: float, default: float | None = None, positive: bool = False) -> float:
+        """A length in the file's unit, in mm, within the coordinate bound."""
+        value = self.number(key, default, positive) * scale
+        if abs(value) > MAX_COORDINATE_MM:
+            raise InputError(f"{self.where}: {key!r} is {value:g} mm, beyond the limit of {MAX_COORDINATE_MM:g} mm")
+        return value
+
+    def name(self, key: str = "name", default: str | None = None) -> str:
+        """A name of a problem, part or camera (:func:`~treemission.limits.name_problem`)."""
+        value = self.text(key, default)
+        reason = name_problem(value)
+        if reason is not None:
+            raise InputError(f"{self.where}: {key!r} cannot be {_brief(value)}: {reason}")
+        return value
+
     def table(self, key: str, kind: str) -> _Table:
         return _Table(self.data[key], f"{self.where} {key}", kind)
+
+
+def _brief(value: object) -> str:
+    """A value for a one-line message: its repr, cut to 60 characters."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _vec3(values: tuple[float, ...], scale: float = 1.0) -> Vec3:
@@ -167,14 +222,16 @@ def _rotation(table: _Table) -> Quat:
         axis = np.asarray(turn.vector("axis"))
         if not np.linalg.norm(axis) > 1e-9:
             raise InputError(f"{turn.where}: 'axis' must not be zero")
-        return _quat(rotations.from_axis_angle(axis, math.radians(turn.number("angle"))))
+        limit = math.degrees(MAX_ANGLE_RAD)
+        angle = turn.number("angle", within=(-limit, limit), unit=" degrees")
+        return _quat(rotations.from_axis_angle(axis, math.radians(angle)))
     return (1.0, 0.0, 0.0, 0.0)
 
 
 def _placement(table: _Table, scale: float, required: bool = True) -> Placement:
     """``position`` (required, or the origin) and orientation of a table."""
-    position = table.vector("position", default=None if required else (0.0, 0.0, 0.0))
-    return Placement(_vec3(position, scale), _rotation(table))
+    position = table.lengths("position", scale, default=None if required else (0.0, 0.0, 0.0))
+    return Placement(position, _rotation(table))
 
 
 def _rgba(table: _Table, default: RGBA) -> RGBA:
@@ -185,7 +242,7 @@ def _rgba(table: _Table, default: RGBA) -> RGBA:
 
 
 def _box(table: _Table, scale: float) -> Box:
-    lower, upper = _vec3(table.vector("lower"), scale), _vec3(table.vector("upper"), scale)
+    lower, upper = table.lengths("lower", scale), table.lengths("upper", scale)
     if any(hi <= lo for lo, hi in zip(lower, upper, strict=True)):
         raise InputError(f"{table.where}: 'lower' must be below 'upper' on every axis, got "
                          f"{table.data['lower']} .. {table.data['upper']}")
@@ -197,22 +254,23 @@ class _Reader:
 
     def __init__(self, path: Path) -> None:
         self.path = path
+        data = read_input(path, "problem file", MAX_PROBLEM_FILE_BYTES, record=False)
         try:
-            doc = tomllib.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise InputError(f"{path}: no such problem file") from None
-        except OSError as exc:
-            raise InputError(f"cannot read the problem file {path} ({exc.strerror or exc})") from exc
+            doc = tomllib.loads(data.decode("utf-8"))
         except UnicodeDecodeError:
-            raise InputError(f"{path}: a problem file must be UTF-8 text") from None
+            raise InputError(f"{shown(path)}: a problem file must be UTF-8 text") from None
         except tomllib.TOMLDecodeError as exc:
-            raise InputError(f"{path}: not valid TOML ({' '.join(str(exc).split())})") from None
+            raise InputError(f"{shown(path)}: not valid TOML ({' '.join(str(exc).split())[:200]})") from None
+        except RecursionError:
+            raise InputError(f"{shown(path)}: not valid TOML (arrays or tables nested too deeply)") from None
+        except ValueError as exc:  # an integer of more digits than Python converts
+            raise InputError(f"{shown(path)}: not valid TOML ({' '.join(str(exc).split())[:120]})") from None
         unknown = sorted(set(doc) - set(TABLES))
         if unknown:
             raise InputError(f"{path}: unknown table [{unknown[0]}]; tables: {', '.join(TABLES)}")
         self.doc = doc
         problem = self._table("problem")
-        self.name = problem.text("name", path.stem)
+        self.name = problem.name("name", safe_name(path.stem))
         self.description = problem.data.get("description", "")
         if not isinstance(self.description, str):
             raise InputError(f"{problem.where}: 'description' must be a string")
@@ -234,7 +292,7 @@ class _Reader:
         return [_Table(item, f"{self.path.name} [[{name}]] #{i + 1}", name) for i, item in enumerate(items)]
 
     def _file(self, table: _Table, key: str) -> Path:
-        return (self.path.parent / table.text(key)).resolve()
+        return resolved(self.path.parent / table.text(key))
 
     def _mesh(self, table: _Table, key: str = "mesh") -> trimesh.Trimesh:
         return read_mesh(self._file(table, key), self.scale)
@@ -248,8 +306,11 @@ class _Reader:
             return None
         files = table.data["pieces"]
         if not isinstance(files, list) or not files or not all(isinstance(f, str) and f.strip() for f in files):
-            raise InputError(f"{table.where}: 'pieces' must be a non-empty list of mesh file names, got {files!r}")
-        return [(self.path.parent / f.strip()).resolve() for f in files]
+            raise InputError(f"{table.where}: 'pieces' must be a non-empty list of mesh file names, "
+                             f"got {_brief(files)}")
+        if len(files) > MAX_PIECES:
+            raise InputError(f"{table.where}: 'pieces' lists {len(files)} files, more than the limit of {MAX_PIECES}")
+        return [resolved(self.path.parent / f.strip()) for f in files]
 
     def _pieces(self, table: _Table, name: str, mesh: trimesh.Trimesh,
                 align: np.ndarray | None = None) -> Decomposition | None:
@@ -274,8 +335,11 @@ class _Reader:
 
     def static(self) -> tuple[StaticPart, ...]:
         parts = []
-        for table in self._tables("static"):
-            name, mesh = table.text("name"), self._mesh(table)
+        tables = self._tables("static")
+        if len(tables) > MAX_PARTS:
+            raise InputError(f"{self.path.name}: {len(tables)} [[static]] parts, more than the limit of {MAX_PARTS}")
+        for table in tables:
+            name, mesh = table.name(), self._mesh(table)
             parts.append(StaticPart(
                 name=name, collision=mesh, visual=self._visual(table), pieces=self._pieces(table, name, mesh),
                 placement=_placement(table, self.scale, required=False),
@@ -299,9 +363,17 @@ class _Reader:
             axis = (0.0, 0.0, 1.0)
         if table.has("density") == table.has("mass"):
             raise InputError(f"{table.where}: give 'density' (kg/m^3) or 'mass' (kg), exactly one")
-        mass = (mass_properties(mesh, density=table.number("density", positive=True)) if table.has("density")
-                else mass_properties(mesh, mass=table.number("mass", positive=True)))
-        name = table.text("name")
+        name = table.name()
+        try:
+            if table.has("density"):
+                density = table.number("density", within=(MIN_DENSITY, MAX_DENSITY), unit=" kg/m^3")
+                mass = mass_properties(mesh, density=density)
+            else:
+                mass = mass_properties(mesh, mass=table.number("mass", within=(MIN_MASS_KG, MAX_MASS_KG), unit=" kg"))
+        except InputError as exc:
+            if str(exc).startswith(table.where):
+                raise
+            raise InputError(f"{table.where}: {exc}") from None
         part = MovingPart(name=name, collision=mesh, mass=mass, visual=visual, axis=axis,
                           pieces=self._pieces(table, name, mesh, align), rgba=_rgba(table, (0.78, 0.22, 0.2, 1.0)))
         if axis is not None:
@@ -329,9 +401,19 @@ class _Reader:
         return _aligned(_placement(table, self.scale), align), _note(table)
 
     def cameras(self) -> tuple[Camera, ...]:
-        return tuple(Camera(t.text("name"), _vec3(t.vector("position"), self.scale),
-                            _vec3(t.vector("target"), self.scale), t.number("fovy", 45.0, positive=True))
-                     for t in self._tables("camera"))
+        tables = self._tables("camera")
+        if len(tables) > MAX_CAMERAS:
+            raise InputError(f"{self.path.name}: {len(tables)} [[camera]] tables, more than the limit of {MAX_CAMERAS}")
+        cameras: list[Camera] = []
+        for t in tables:
+            camera = Camera(t.name(), t.lengths("position", self.scale), t.lengths("target", self.scale),
+                            t.number("fovy", 45.0, within=(MIN_FOVY_DEG, MAX_FOVY_DEG), unit=" degrees"))
+            if any(c.name == camera.name for c in cameras):
+                raise InputError(f"{t.where}: a camera named {camera.name!r} is given twice; camera names are unique")
+            if camera.position == camera.target:
+                raise InputError(f"{t.where}: 'target' is the camera's own 'position'; a camera looks elsewhere")
+            cameras.append(camera)
+        return tuple(cameras)
 
     def planning(self, key: str) -> float | None:
         """``[planning] resolution`` or ``clearance`` (the file's unit) in mm; None
@@ -342,16 +424,16 @@ class _Reader:
         if not table.has(key):
             return None
         if key == "clearance":
-            value = table.number(key)
+            value = table.length(key, self.scale)
             if value < 0:
                 raise InputError(f"{table.where}: 'clearance' must be at least 0, got {table.data[key]!r}")
-            return value * self.scale
-        return table.number(key, positive=True) * self.scale
+            return value
+        return table.length(key, self.scale, positive=True)
 
     def floor(self) -> Floor | None:
         if "floor" not in self.doc:
             return None
-        return Floor(self._table("floor").number("height") * self.scale)
+        return Floor(self._table("floor").length("height", self.scale))
 
 
 def spun(part: MovingPart) -> MovingPart:

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..limits import MAX_BUDGET_S, MAX_SEEDS
 from ..model.source import AssemblySource
 from ..planning import DEFAULT_PLANNER, make_planner, planner_traits
 from .rows import BenchJob
@@ -40,10 +41,11 @@ class BenchSettings:
     def __post_init__(self) -> None:
         if self.iterations is not None and self.iterations < 1:
             raise InputError(f"a search needs at least 1 iteration, got {self.iterations}")
-        if self.seeds < 1:
-            raise InputError(f"a benchmark needs at least 1 seed, got {self.seeds}")
-        if not 0 < self.budget < float("inf"):
-            raise InputError(f"the time budget must be a positive number of seconds, got {self.budget}")
+        if not 1 <= self.seeds <= MAX_SEEDS:
+            raise InputError(f"a benchmark runs 1 to {MAX_SEEDS} seeds, not {self.seeds}")
+        if not 0 < self.budget <= MAX_BUDGET_S:
+            raise InputError(f"the time budget must be a positive number of seconds, at most {MAX_BUDGET_S:g}, "
+                             f"got {self.budget}")
         if not self.planners:
             raise InputError("a benchmark needs at least one planner")
         labels = [spec.strip() for spec in self.planners]

@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 from urllib.parse import urlsplit
 
 from ..errors import InputError
+from ..limits import WORKERS_PER_CORE
 from .rows import BenchJob, BenchRow
 
 if TYPE_CHECKING:
@@ -97,9 +98,18 @@ def default_workers() -> int:
     return max(1, count)
 
 
+def max_workers() -> int:
+    """Most worker processes a local pool starts: :data:`~treemission.limits.WORKERS_PER_CORE`
+    per core this process may run on."""
+    return WORKERS_PER_CORE * default_workers()
+
+
 def _check_workers(workers: object) -> int:
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise InputError(f"the number of worker processes must be a whole number of at least 1, not {workers!r}")
+    if workers > max_workers():
+        raise InputError(f"{workers} worker processes are more than the {max_workers()} a local pool starts "
+                         f"({WORKERS_PER_CORE} per core of the {default_workers()} here)")
     return workers
 
 
@@ -196,7 +206,8 @@ def pool_worker_main(conn: Connection) -> None:
     row)``; ``None`` (or the parent closing its end) ends it. A job that raises is answered
     with ``("error", index, pickled exception)``, its traceback text in its notes, and the
     process ends. The worker ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole
-    process group): its parent alone ends it, by message or by killing it, and it exits
+    process group; ignored from the process's start, :func:`_start_worker`, so that not
+    even its start-up sees them): its parent alone ends it, by message or by killing it, and it exits
     by itself when the parent dies. Its BenchWorker is a local of this function.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -229,6 +240,30 @@ def pool_worker_main(conn: Connection) -> None:
             conn.send(("error", index, pickle.dumps(_portable(failure))))
             return
         conn.send_bytes(answer)
+
+
+_STOP_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+"""The signals a Ctrl-C (or a ``kill``) of the command sends its whole process group."""
+
+
+def _start_worker(process: BaseProcess) -> None:
+    """Start a worker process that ignores SIGINT and SIGTERM from its first instruction
+    (an ignored signal stays ignored across ``exec``, and Python keeps it so): a Ctrl-C
+    while the fresh interpreter starts up would otherwise end it with a traceback of its
+    own on the terminal. Here the two are blocked while it forks (from the main thread;
+    Linux keeps a blocked signal pending even while it is ignored), so a Ctrl-C then
+    reaches this process's own handler when they are unblocked."""
+    if threading.current_thread() is not threading.main_thread():  # no handlers to swap there
+        process.start()
+        return
+    previous_mask = signal.pthread_sigmask(signal.SIG_BLOCK, _STOP_SIGNALS)
+    handlers = {signum: signal.signal(signum, signal.SIG_IGN) for signum in _STOP_SIGNALS}
+    try:
+        process.start()
+    finally:
+        for signum, handler in handlers.items():
+            signal.signal(signum, handler if handler is not None else signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous_mask)
 
 
 @dataclass
@@ -289,7 +324,7 @@ class LocalPool:
                 parent_end, child_end = context.Pipe(duplex=True)
                 process = context.Process(target=pool_worker_main, args=(child_end,),
                                           name=f"treemission-bench-{k}", daemon=True)
-                process.start()
+                _start_worker(process)
                 child_end.close()
                 slots.append(_Slot(process, parent_end))
             for slot in slots:  # each worker gets its first job at once: it starts it when up
@@ -544,8 +579,13 @@ def executor_from_spec(spec: str = "local", workers: int | None = None) -> Execu
         return LocalPool(workers)
     if text.startswith("local:"):
         count = text.removeprefix("local:")
-        if not (count.isascii() and count.isdigit()) or int(count) < 1:
-            raise InputError(f"in {spec!r} the number of worker processes must be a whole number of at least 1")
+        digits = count.lstrip("0")
+        if not (count.isascii() and count.isdigit()) or not digits:
+            raise InputError(f"in {spec[:40]!r} the number of worker processes must be a whole number of at least 1")
+        most = max_workers()
+        if len(digits) > 20 or int(digits) > most:
+            raise InputError(f"{spec[:40]!r} asks for {digits[:20]} worker processes; at most {most} "
+                             f"({WORKERS_PER_CORE} per core of the {default_workers()} here)")
         if workers is not None and workers != int(count):
             raise InputError(f"{spec!r} asks for {int(count)} worker processes and the count given is {workers}")
         return LocalPool(int(count))
@@ -564,6 +604,7 @@ __all__ = [
     "default_workers",
     "executor_from_spec",
     "job_label",
+    "max_workers",
     "pool_worker_main",
     "scheduler_address",
 ]

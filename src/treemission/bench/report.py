@@ -28,6 +28,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..files import atomic_file, shown
+from ..limits import MAX_BUDGET_S
 from .rows import BenchRow, figure_names
 
 SUMMARY_FORMAT = "treemission.bench-summary/2"
@@ -213,10 +214,12 @@ def _ratios(ours: dict[str, Any], theirs: dict[str, Any]) -> dict[str, Any]:
 
 
 def check_budget(budget: float) -> float:
-    """``budget`` (s) as a float; :class:`InputError` unless it is a positive number."""
+    """``budget`` (s) as a float; :class:`InputError` unless it is a positive number of
+    at most :data:`~treemission.limits.MAX_BUDGET_S`."""
     value = float(budget) if isinstance(budget, Real) and not isinstance(budget, bool) else math.nan
-    if not (math.isfinite(value) and value > 0):
-        raise InputError(f"the time budget must be a positive number of seconds, not {budget!r}")
+    if not (math.isfinite(value) and 0 < value <= MAX_BUDGET_S):
+        raise InputError(f"the time budget must be a positive number of seconds, at most {MAX_BUDGET_S:g}, "
+                         f"not {budget!r}")
     return value
 
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import argparse
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, TypeVar
 
@@ -31,6 +31,9 @@ VIDEO_FILE = "removal.mp4"
 PAGE_FILE = "index.html"
 MANIFEST_NAME = "manifest.json"
 """File names of a run's set (spelled here so that this module stays light to import)."""
+RUNS_FILE = "runs.csv"
+SUMMARY_FILE = "summary.json"
+"""The bench's tables."""
 
 
 def say(args: argparse.Namespace, text: str) -> None:
@@ -49,18 +52,32 @@ def advised(work: Callable[[], T], advice: str) -> T:
 
 
 def check_outputs(option: str, folder: Path | None = None, files: Sequence[Path] = (),
-                  inputs: Sequence[Path] = ()) -> None:
+                  inputs: Sequence[Path] = (), own: Collection[str] | None = None) -> None:
     """Every output location of a command, before its work starts
-    (:mod:`treemission.files`): the library says what is wrong, this adds the option."""
+    (:mod:`treemission.files`): the library says what is wrong, this adds the option.
+    ``own``: the names of a run set this command makes (a stage command; None for
+    ``run``/``plan``, which make the whole set): any other file of a run set, and its
+    manifest, is refused (:func:`~treemission.io.manifest.check_set_slot`)."""
     from ..files import check_file, check_folder
+    from ..io.manifest import check_set_slot
 
     def check() -> None:
         if folder is not None:
             check_folder(folder)
         for file in files:
-            check_file(file, inputs)
+            target = check_file(file, inputs)
+            if own is not None:
+                check_set_slot(target, own)
 
     advised(check, f"choose another {option}")
+
+
+def problem_inputs(source: AssemblySource) -> list[Path]:
+    """The files a problem's source is known to read (its problem file, meshes, pieces,
+    visuals): inputs a command never overwrites."""
+    from ..assemblies.source import input_files
+
+    return list(input_files(source))
 
 
 def check_manifest_slot(folder: Path) -> None:
@@ -200,9 +217,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from ..workflow import plan
 
     out_dir: Path = args.out_dir
-    check_outputs("--out-dir", out_dir, [out_dir / PATH_FILE, out_dir / MANIFEST_NAME])
+    outputs = [out_dir / PATH_FILE, out_dir / MANIFEST_NAME]
+    check_outputs("--out-dir", out_dir, outputs)
     check_manifest_slot(out_dir)
     problem = load(args)
+    inputs = problem_inputs(problem.source)
+    check_outputs("--out-dir", out_dir, outputs, inputs)
     settings = plan_settings(args, problem)
     seed = seed_of(args)
     explain(args, problem)
@@ -213,7 +233,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     finally:
         done()
     say(args, plan_line(planned))
-    folder = RunFolder(out_dir, seed)
+    folder = RunFolder(out_dir, seed, keep=inputs)
     folder.plan(planned)
     folder.finish()
     s = planned.stats
@@ -287,6 +307,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     check_outputs("--out-dir", out_dir, [out_dir / name for name in files])
     check_manifest_slot(out_dir)
     problem = load(args)
+    inputs = problem_inputs(problem.source)
+    check_outputs("--out-dir", out_dir, [out_dir / name for name in files], inputs)
     settings = RunSettings(plan=plan_settings(args, problem), verify=not args.no_verify,
                            replay=ReplaySettings(resolution=RUN_RESOLUTION), viz=not args.no_viz)
     if render is not None:
@@ -294,7 +316,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     seed = seed_of(args)
     explain(args, problem)
     say(args, f"seed {seed}")
-    folder = RunFolder(out_dir, seed)
+    folder = RunFolder(out_dir, seed, keep=inputs)
     lines = _RunLines(args, out_dir)
     observer: RunObserver = lines  # type: ignore[assignment]
     try:
@@ -309,11 +331,20 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _path_problem(path: PathFile) -> Problem:
-    """The problem a path file was planned for (its bytes checked), in the file's space."""
+def _path_problem(path: PathFile, option: str, outputs: Sequence[Path], own: Collection[str]) -> Problem:
+    """The problem a path file was planned for (its files' bytes checked), in the file's
+    space, with every waypoint in its working volume; ``outputs`` (of ``option``) are
+    checked against every file it read. A path file that did not record the problem's
+    files (``treemission.path/2``) says so: its meshes are taken as they are now."""
     from ..workflow import check_plan, load_problem
 
-    problem = load_problem(path.plan.source)
+    source = path.plan.source
+    check_outputs(option, files=outputs, inputs=[path.file or Path(), *problem_inputs(source)], own=own)
+    problem = load_problem(source)
+    check_outputs(option, files=outputs, inputs=[path.file or Path(), *problem_inputs(problem.source)], own=own)
+    if source.problem is not None and source.files is None:
+        print(f"note: {path.file} records only the SHA-256 of the problem file (an older path file); its meshes are "
+              "read as they are now, unchecked (plan again to record them)", flush=True)
     check_plan(problem, path.plan)
     return problem
 
@@ -330,7 +361,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     check_outputs("--out", files=[out], inputs=[args.path_json])
-    problem = _path_problem(path)
+    problem = _path_problem(path, "--out", [out], {VERIFICATION_FILE})
     settings = ReplaySettings(resolution=args.resolution)
     check_replay(problem, path.plan, settings)
     line = ProgressLine()
@@ -362,10 +393,12 @@ def cmd_render(args: argparse.Namespace) -> int:
     settings = render_settings(args)
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VIDEO_FILE)
-    check_outputs("--out", files=[out], inputs=[args.path_json])
-    check_outputs("--out", files=[out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))],
-                  inputs=[args.path_json])
-    problem = _path_problem(path)
+    outputs = [out, out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))]
+    check_outputs("--out", files=outputs, inputs=[args.path_json])
+    problem = _path_problem(path, "--out", outputs, {VIDEO_FILE, still_name(VIDEO_FILE), closeup_name(VIDEO_FILE)})
+    from ..viz.video.video import check_frame_budget
+
+    check_frame_budget(path.plan.smoothed, problem.space, settings)  # the numbers first, before the model
     _check_video(problem, settings)
     check_film(problem, path.plan, settings)
     sink = FolderSink(out.parent)
@@ -395,9 +428,9 @@ def cmd_figures(args: argparse.Namespace) -> int:
 
     path = load_path(args.path_json)
     out_dir = args.out_dir or args.path_json.parent
-    check_outputs("--out-dir", out_dir, [out_dir / name for name in figure_files(trees=False)],
-                  inputs=[args.path_json])
-    problem = _path_problem(path)
+    names = figure_files(trees=False)
+    check_outputs("--out-dir", out_dir, [out_dir / name for name in names], inputs=[args.path_json])
+    problem = _path_problem(path, "--out-dir", [out_dir / name for name in names], set(names))
     doc = matching_verification(path)
     sink = FolderSink(out_dir)
     if doc is not None:
@@ -421,11 +454,12 @@ def cmd_export(args: argparse.Namespace) -> int:
 
     problem = load_problem(problem_source(args))
     out_dir = args.out_dir or Path("models") / problem.assembly.name
-    advised(lambda: check_export_folder(out_dir, problem.assembly), "choose another --out-dir")
+    inputs = problem_inputs(problem.source)
+    advised(lambda: check_export_folder(out_dir, problem.assembly, inputs), "choose another --out-dir")
     from ..sim.mjcf import export_model
 
     t0 = time.perf_counter()
-    files = export_model(out_dir, problem.assembly, problem.keyframes, thumbnail=not args.no_thumbnail)
+    files = export_model(out_dir, problem.assembly, problem.keyframes, thumbnail=not args.no_thumbnail, inputs=inputs)
     print(f"model: {len(files)} files in {out_dir} ({time.perf_counter() - t0:.1f} s)")
     return 0
 
@@ -443,17 +477,21 @@ def cmd_bench(args: argparse.Namespace) -> int:
     naming the seeds."""
     from functools import partial
 
-    from ..assemblies.source import load_assembly
+    from ..assemblies.source import load_assembly, read_problem
     from ..bench.campaign import BenchSettings, Variant, bench_jobs, parse_sweep, sweep_sources
     from ..bench.executors import executor_from_spec
-    from ..bench.plots import write_plots
+    from ..bench.plots import PLAN_TIMES_FILE, SUCCESS_FILE, SWEEP_FILE, write_plots
     from ..bench.report import summarize, sweep_table, table, write_csv
-    from ..files import check_folder, write_json_atomic
+    from ..files import write_json_atomic
     from ..planning import DEFAULT_PLANNER
     from .progress import bench_progress
 
-    source = problem_source(args)
-    assembly = load_assembly(source)
+    outputs = [args.out_dir / name for name in (RUNS_FILE, SUMMARY_FILE, PLAN_TIMES_FILE, SUCCESS_FILE)]
+    if args.sweep is not None:
+        outputs.append(args.out_dir / SWEEP_FILE)
+    check_outputs("--out-dir", args.out_dir, outputs)
+    assembly, source = read_problem(problem_source(args))
+    check_outputs("--out-dir", args.out_dir, outputs, problem_inputs(source))
     settings = advised(lambda: BenchSettings(seeds=args.seeds, budget=args.budget, verify=not args.no_verify,
                                              iterations=args.iterations,
                                              planners=tuple(args.planners or (DEFAULT_PLANNER,))),
@@ -466,7 +504,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
                                              "sweep a --set parameter of a built-in assembly"):
             variant = advised(partial(load_assembly, variant_source), f"check the values given to --sweep {name}")
             variants.append(Variant(variant_source, variant.default_resolution, (name, value)))
-    out_dir = advised(lambda: check_folder(args.out_dir), "choose another --out-dir")
+    out_dir: Path = args.out_dir
     executor = executor_from_spec(args.executor)
     check = getattr(executor, "check", None)
     if callable(check):
@@ -478,7 +516,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
           f"{executor.describe()}", flush=True)
     rows = executor.run(jobs, on_row=bench_progress(len(jobs)))
     summary = summarize(rows, settings.budget)
-    written = [write_csv(rows, out_dir / "runs.csv"), write_json_atomic(summary, out_dir / "summary.json")]
+    written = [write_csv(rows, out_dir / RUNS_FILE), write_json_atomic(summary, out_dir / SUMMARY_FILE)]
     print(table(summary), flush=True)
     if args.sweep is not None:
         print(sweep_table(summary), flush=True)

@@ -11,7 +11,15 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any, NoReturn
 
-from ..limits import MAX_FPS, OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
+from ..limits import (
+    MAX_BUDGET_S,
+    MAX_FPS,
+    MAX_ITERATIONS,
+    MAX_SEEDS,
+    MAX_SMOOTH_ATTEMPTS,
+    OFFSCREEN_HEIGHT,
+    OFFSCREEN_WIDTH,
+)
 
 SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
 
@@ -63,9 +71,10 @@ def _int_range(low: int, high: int, even: bool = False) -> Callable[[str], int]:
 
 
 def _number(cast: type, minimum: float | None = None, strict: bool = False,
-            upper: float | None = None) -> Callable[[str], float]:
+            upper: float | None = None, at_most: float | None = None) -> Callable[[str], float]:
     """An argparse type: ``cast`` the text, demand a finite value above (``strict``) or
-    at least ``minimum`` and below ``upper``; the message says what was wrong."""
+    at least ``minimum``, below ``upper`` and at most ``at_most``; the message says what
+    was wrong."""
     kind = "a whole number" if cast is int else "a number"
 
     def parse(text: str) -> float | int:
@@ -80,6 +89,8 @@ def _number(cast: type, minimum: float | None = None, strict: bool = False,
             raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
         if upper is not None and value >= upper:
             raise argparse.ArgumentTypeError(f"must be below {upper:g}, got {text}")
+        if at_most is not None and value > at_most:
+            raise argparse.ArgumentTypeError(f"must be at most {at_most:g}, got {text}")
         return value
 
     return parse
@@ -100,8 +111,10 @@ def _planner_spec(text: str) -> str:
     return text.strip()
 
 
-_count = _number(int, 1)
-_non_negative = _number(int, 0)
+_iterations = _number(int, 1, at_most=MAX_ITERATIONS)
+_seeds = _number(int, 1, at_most=MAX_SEEDS)
+_attempts = _number(int, 0, at_most=MAX_SMOOTH_ATTEMPTS)
+_budget = _number(float, 0.0, strict=True, at_most=MAX_BUDGET_S)
 _seed = _number(int, 0, upper=2**63)
 _positive_float = _number(float, 0.0, strict=True)
 _non_negative_float = _number(float, 0.0)
@@ -123,13 +136,14 @@ def _add_plan_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("planning")
     g.add_argument("--seed", type=_seed, default=None,
                    help="seed of the random generator (default: a random one, printed and saved)")
-    g.add_argument("--iterations", type=_count, default=30_000, help="RRT-Connect iterations at most (default 30000)")
+    g.add_argument("--iterations", type=_iterations, default=30_000,
+                   help=f"RRT-Connect iterations at most, up to {MAX_ITERATIONS:g} (default 30000)")
     g.add_argument("--start", type=_finite, nargs="+", metavar="N",
                    help="start pose in the space's layout: X Y Z THETA PHI (mm, rad) for a part with an axis of "
                         "symmetry, X Y Z QW QX QY QZ otherwise (default: the assembly's start; -v says why)")
     g.add_argument("--goal", type=_finite, nargs="+", metavar="N",
                    help="goal pose, as --start (default: the assembly's goal)")
-    g.add_argument("--smooth-attempts", type=_non_negative, default=40,
+    g.add_argument("--smooth-attempts", type=_attempts, default=40,
                    help="random shortcut attempts after vertex reduction (default 40; 0 leaves only the reduction)")
     g.add_argument("--resolution", type=_positive_float, default=None,
                    help="mm any point of the part may move between the first collision samples of a motion "
@@ -197,11 +211,13 @@ def build_parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="plan seeds 1..N with one or more planners (over a sweep) and report "
                                          "reliability and speed")
     _add_problem_args(bench)
-    bench.add_argument("--seeds", type=_count, default=100, help="runs per planner, seeds 1..N (default 100)")
-    bench.add_argument("--iterations", type=_count, default=None,
+    bench.add_argument("--seeds", type=_seeds, default=100,
+                       help=f"runs per planner, seeds 1..N, N up to {MAX_SEEDS} (default 100)")
+    bench.add_argument("--iterations", type=_iterations, default=None,
                        help="iterations at most per run, in each planner's own unit (default: the time budget alone)")
-    bench.add_argument("--budget", type=_positive_float, default=30.0,
-                       help="seconds of planning a run may take before it counts as failed (default 30)")
+    bench.add_argument("--budget", type=_budget, default=30.0,
+                       help=f"seconds of planning a run may take before it counts as failed, up to {MAX_BUDGET_S:g} "
+                            "(default 30)")
     bench.add_argument("--planner", action="append", type=_planner_spec, default=None, dest="planners",
                        metavar="NAME[:KEY=VALUE,...]",
                        help="a planner to run, with its options (repeatable; runs interleave seed by seed): "
@@ -212,7 +228,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--sweep", default=None, metavar="NAME=V1,V2,...",
                        help="run the benchmark once per value of a --set parameter, e.g. bearing_radius=40,34,30")
     bench.add_argument("--executor", default="local", metavar="SPEC",
-                       help="where runs go: local (one process per core), local:N, serial, or dask://HOST:PORT")
+                       help="where runs go: local (one process per core), local:N (N up to 4 per core), serial, or "
+                            "dask://HOST:PORT")
     bench.add_argument("--no-verify", action="store_true", help="do not replay the smoothed paths in MuJoCo")
     bench.add_argument("--out-dir", type=_path, default=Path("renders") / "bench",
                        help="folder for runs.csv, summary.json and the plots (default renders/bench)")

@@ -39,6 +39,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from ..errors import InputError
+from ..limits import MAX_TRIANGLES
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -48,8 +49,9 @@ _A = TypeVar("_A", bound=NDArray[Any])
 COORDINATE_LIMIT = 1e9
 """Largest coordinate magnitude accepted (mm): 1000 km, far beyond any assembly."""
 
-TRIANGLE_LIMIT = 2_000_000
-"""Most triangles accepted, to bound memory: building peaks at roughly 1.5 KB a triangle."""
+TRIANGLE_LIMIT = MAX_TRIANGLES
+"""Most triangles accepted, to bound memory: building peaks at roughly 1.5 KB a triangle
+(:data:`treemission.limits.MAX_TRIANGLES`)."""
 
 MERGE_TOLERANCE = 1e-9
 """Corners closer than this times the bounding-box diagonal are one vertex; a triangle

@@ -9,7 +9,7 @@ path file and strike the names they overwrite from it otherwise.
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +46,22 @@ def check_manifest_slot(folder: Path) -> None:
         raise InputError(f"{shown(target)} is not a treemission manifest, and a run would replace it")
 
 
+def check_set_slot(target: Path, own: Collection[str]) -> None:
+    """Raise :class:`InputError` when writing ``target`` would take a file of a run set
+    that is not a stage command's to replace: the folder's treemission manifest itself,
+    or a file it lists under a name not in ``own`` (the names the command makes, e.g.
+    ``verification.json`` for ``verify``)."""
+    target = Path(target)
+    doc = read_manifest(target.parent)
+    if doc is None:
+        return
+    if target.name == MANIFEST_FILE:
+        raise InputError(f"{shown(target)} is the manifest of the run in {shown(target.parent)}; no report replaces it")
+    if target.name in doc["outputs"] and target.name not in own:
+        raise InputError(f"{shown(target)} is a file of the run in {shown(target.parent)} (its manifest lists it); "
+                         f"only the command that makes it replaces it")
+
+
 def _unchanged(folder: Path, name: str, entry: object) -> bool:
     """True when ``folder/name`` is a regular file whose bytes hash as ``entry`` says."""
     file = folder / name
@@ -60,8 +76,9 @@ def _unchanged(folder: Path, name: str, entry: object) -> bool:
 class RunManifest:
     """The manifest of one ``run``/``plan`` in ``folder`` (one instance per command).
 
-    :meth:`begin` removes the previous set: every file the folder's previous manifest
-    lists whose bytes are unchanged, then that manifest. Each :meth:`add` records a file
+    :meth:`begin` replaces the previous manifest by the new set's (empty, incomplete), then
+    removes the previous set: every file the old manifest listed whose bytes are
+    unchanged. Each :meth:`add` records a file
     just written (and rewrites the manifest, so an interrupted run leaves a manifest
     that says which files it finished and ``"complete": false``); :meth:`finish` marks
     it complete. ``path`` is the name of the run's path file in ``folder``.
@@ -79,14 +96,15 @@ class RunManifest:
         removed: list[Path] = []
         old = read_manifest(self.folder)
         if old is not None:
+            # The new, empty set's manifest first: when it cannot be written (a full
+            # disk), the folder is left as it was.
+            self._write(complete=False)
             for name, entry in old["outputs"].items():
                 file = self.folder / name
-                if _unchanged(self.folder, name, entry) and not any(same_file(file, k) for k in keep):
+                if name != MANIFEST_FILE and _unchanged(self.folder, name, entry) and not any(
+                        same_file(file, k) for k in keep):
                     file.unlink(missing_ok=True)
                     removed.append(file)
-        manifest = self.folder / MANIFEST_FILE
-        if old is not None:
-            manifest.unlink(missing_ok=True)
         return removed
 
     def add(self, file: Path) -> None:
@@ -132,5 +150,5 @@ def update_manifest(written: Sequence[Path], source_sha256: str) -> None:
 
 
 
-__all__ = ["MANIFEST_FILE", "MANIFEST_FORMAT", "RunManifest", "check_manifest_slot", "read_manifest",
+__all__ = ["MANIFEST_FILE", "MANIFEST_FORMAT", "RunManifest", "check_manifest_slot", "check_set_slot", "read_manifest",
            "update_manifest"]

@@ -1,8 +1,8 @@
-"""The path file, ``treemission.path/2`` (``treemission.path/1`` files still load).
+"""The path file, ``treemission.path/3`` (``/2`` and ``/1`` files still load).
 
 A path file is JSON::
 
-    {"format": "treemission.path/2", "units": {"length": "mm", "angle": "rad"},
+    {"format": "treemission.path/3", "units": {"length": "mm", "angle": "rad"},
      "space": "R3xS2", "pose_layout": ["x", "y", "z", "theta", "phi"],
      "assembly": {"builtin": "sm465", "settings": {}},
      "seed": N, "start": [...], "goal": [...],
@@ -13,10 +13,20 @@ numbers: R3xS2 poses are (x, y, z, theta, phi), the part frame's origin in mm an
 direction (sin theta cos phi, sin theta sin phi, cos theta) of its symmetry axis; SE3
 poses are (x, y, z, qw, qx, qy, qz), the origin and the unit quaternion of the part's
 orientation. ``assembly`` says which problem was planned: a built-in assembly with its
-settings, or a problem file with the SHA-256 of its bytes. Between consecutive waypoints
-the motion is the space's interpolation (linear in position, SLERP in orientation).
+settings, or a problem file with the SHA-256 of its bytes and, under ``files``, the
+SHA-256 of every file reading it read (its meshes, pieces and visuals, by their names
+relative to the problem file's folder). Between consecutive waypoints the motion is the
+space's interpolation (linear in position, SLERP in orientation).
 
-A ``treemission.path/1`` file is an R3xS2 path of the built-in SM-465.
+A ``treemission.path/2`` file is the same without ``assembly.files``: the problem file's
+bytes are checked, its other files cannot be (they are read as they are now). A
+``treemission.path/1`` file is an R3xS2 path of the built-in SM-465.
+
+Reading a file bounds its poses only against what no problem can hold (coordinates
+beyond :data:`~treemission.limits.MAX_COORDINATE_MM`, the bound of every problem's
+working volume; angles beyond :data:`~treemission.limits.MAX_ANGLE_RAD`): the problem's
+own working volume is checked once the problem is known
+(:func:`treemission.workflow.check_plan`).
 """
 
 from __future__ import annotations
@@ -38,8 +48,11 @@ from ..model.source import AssemblySource
 from ..planning.plan import Plan, PlanStats
 from ..spaces import SPACES
 
-FORMAT = "treemission.path/2"
+FORMAT = "treemission.path/3"
+FORMAT_V2 = "treemission.path/2"
 FORMAT_V1 = "treemission.path/1"
+FORMATS = (FORMAT, FORMAT_V2, FORMAT_V1)
+"""The formats :func:`load_path` reads."""
 UNITS = {"length": "mm", "angle": "rad"}
 LAYOUTS = {"R3xS2": ("x", "y", "z", "theta", "phi"), "SE3": ("x", "y", "z", "qw", "qx", "qy", "qz")}
 """The pose layout of each space's path-file poses."""
@@ -136,7 +149,7 @@ def _number(value: object) -> bool:
 
 def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...]) -> Array:
     """The poses under ``key`` as (k, n) floats, refusing anything but lists of n JSON
-    numbers within the working volume (:data:`MAX_COORDINATE_MM`; R3xS2 angles within
+    numbers within what any problem holds (:data:`MAX_COORDINATE_MM`; R3xS2 angles within
     :data:`MAX_ANGLE_RAD`; SE3 quaternions of length near 1)."""
     n = len(layout)
     names = ", ".join(layout)
@@ -166,8 +179,8 @@ def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...])
     if np.any(size > MAX_COORDINATE_MM):
         i = int(np.argmax(np.max(size, axis=1)))
         where = f"'{key}'" if single else f"'{key}'[{i}]"
-        raise PathFileError(f"{shown(source)}: {where} holds a coordinate of {float(np.max(size)):g} mm, outside "
-                            f"the working volume (|x|, |y|, |z| <= {MAX_COORDINATE_MM:g} mm)")
+        raise PathFileError(f"{shown(source)}: {where} holds a coordinate of {float(np.max(size)):g} mm, beyond "
+                            f"any problem's working volume (|x|, |y|, |z| <= {MAX_COORDINATE_MM:g} mm)")
     if n == 5:
         size = np.abs(arr[:, 3:5])
         if np.any(size > MAX_ANGLE_RAD):
@@ -223,10 +236,10 @@ def _reject_constant(name: str) -> float:
 
 
 def load_path(source: Path) -> PathFile:
-    """Read and validate a ``treemission.path/2`` (or ``/1``) file.
+    """Read and validate a ``treemission.path/3`` (or ``/2``, ``/1``) file.
 
     Poses must be lists of JSON numbers (not strings, not true/false) in the layout of
-    the file's space, within the working volume (:data:`MAX_COORDINATE_MM`,
+    the file's space, within any problem's bounds (:data:`MAX_COORDINATE_MM`,
     :data:`MAX_ANGLE_RAD`, unit quaternions), and ``start`` and
     ``goal`` must be the first and last waypoints of ``raw`` and ``smoothed``. The result
     carries the file's name and the SHA-256 of the bytes read. Raises
@@ -257,7 +270,7 @@ def load_path(source: Path) -> PathFile:
     except (ValueError, RecursionError) as exc:  # NaN/Infinity, a 5000-digit integer, [[[[...]]]]
         reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
         raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
-    if not isinstance(doc, dict) or doc.get("format") not in (FORMAT, FORMAT_V1):
+    if not isinstance(doc, dict) or doc.get("format") not in FORMATS:
         raise PathFileError(f"{shown(source)}: not a {FORMAT} file (the 'format' field is missing or different)")
     space: str
     if doc["format"] == FORMAT_V1:
@@ -271,7 +284,7 @@ def load_path(source: Path) -> PathFile:
         if doc.get("pose_layout") != list(LAYOUTS[space]):
             raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {list(LAYOUTS[space])}")
         try:
-            assembly = AssemblySource.from_json(doc.get("assembly"))
+            assembly = AssemblySource.from_json(doc.get("assembly"), files=doc["format"] == FORMAT)
         except InputError as exc:
             raise PathFileError(f"{shown(source)}: {exc}") from None
     layout = LAYOUTS[space]
@@ -292,5 +305,5 @@ def load_path(source: Path) -> PathFile:
     return PathFile(plan, source, hashlib.sha256(data).hexdigest())
 
 
-__all__ = ["FORMAT", "FORMAT_V1", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile", "load_path",
-           "plan_document", "save_path", "stats_document"]
+__all__ = ["FORMAT", "FORMATS", "FORMAT_V1", "FORMAT_V2", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile",
+           "load_path", "plan_document", "save_path", "stats_document"]

@@ -4,6 +4,7 @@ manifest as soon as it is in place (:mod:`.manifest`)."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from contextlib import AbstractContextManager
 from pathlib import Path
 
@@ -21,49 +22,57 @@ class RunFolder(FolderSink):
     """The folder of one ``run``/``plan`` (one instance per command). The previous run's
     set is removed (:meth:`RunManifest.begin`) just before the first file is written, so
     a command that fails before writing leaves the folder as it was; :meth:`finish`
-    marks the new set complete. ``path`` is the written path file, once there is one."""
+    marks the new set complete. ``path`` is the written path file, once there is one.
+    ``keep``: files never removed with the previous set (the command's inputs)."""
 
-    def __init__(self, folder: Path, seed: int) -> None:
+    def __init__(self, folder: Path, seed: int, keep: Sequence[Path] = ()) -> None:
         super().__init__(folder)
         self.manifest = RunManifest(folder, PATH_FILE, seed)
         self.path: PathFile | None = None
+        self.keep = tuple(keep)
         self._begun = False
 
     def open(self, name: str) -> AbstractContextManager[Path]:
         """See :class:`~treemission.files.Sink`; the first call removes the previous set."""
         if not self._begun:
-            self.manifest.begin()
+            self.manifest.begin(self.keep)
             self._begun = True
         return super().open(name)
 
     def finished(self, target: Path) -> None:
-        """Record ``target`` in the manifest."""
-        self.manifest.add(target)
+        """Record ``target`` in the manifest; when the manifest cannot be written, remove
+        ``target`` again (a file the manifest does not list is no file of the set), so the
+        folder holds exactly the files its manifest lists."""
+        try:
+            self.manifest.add(target)
+        except BaseException:
+            target.unlink(missing_ok=True)
+            raise
 
     def plan(self, plan: Plan) -> str:
         """Write ``path.json``."""
-        from ..files import json_bytes, sha256_file
+        from ..files import json_bytes, sha256_file, write_data
 
         data = json_bytes(plan_document(plan))
         with self.open(PATH_FILE) as tmp:
-            tmp.write_bytes(data)
+            write_data(tmp, data)
         target = self.folder / PATH_FILE
         self.path = PathFile(plan, target, sha256_file(target))
         return PATH_FILE
 
     def verification(self, report: VerificationReport) -> str:
         """Write ``verification.json`` for the path written last."""
-        from ..files import json_bytes
+        from ..files import json_bytes, write_data
 
         data = json_bytes(verification_document(report, self.path, self.folder))
         with self.open(VERIFICATION_FILE) as tmp:
-            tmp.write_bytes(data)
+            write_data(tmp, data)
         return VERIFICATION_FILE
 
     def finish(self) -> Path:
         """Mark the set complete; returns the manifest's path."""
         if not self._begun:
-            self.manifest.begin()
+            self.manifest.begin(self.keep)
             self._begun = True
         return self.manifest.finish()
 

@@ -43,6 +43,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..limits import MAX_ITERATIONS, MAX_NEIGHBOURS
 from .protocol import (
     Array,
     Budget,
@@ -83,6 +84,9 @@ class LazyPRMSettings:
         if self.samples < 1 or self.neighbours < 1 or self.tries < 1:
             raise InputError(f"samples, neighbours and tries must be at least 1, got {self.samples}, "
                              f"{self.neighbours}, {self.tries}")
+        if max(self.samples, self.tries) > MAX_ITERATIONS or self.neighbours > MAX_NEIGHBOURS:
+            raise InputError(f"samples and tries must be at most {MAX_ITERATIONS:g} and neighbours at most "
+                             f"{MAX_NEIGHBOURS}, got {self.samples}, {self.tries} and {self.neighbours}")
         if not 0.0 <= self.expand <= 1.0:
             raise InputError(f"expand must be a fraction from 0 to 1, got {self.expand}")
 

@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..limits import MAX_ITERATIONS
 
 Array = NDArray[np.float64]
 
@@ -68,8 +69,9 @@ class Budget:
     seconds: float | None = None
 
     def __post_init__(self) -> None:
-        if self.iterations is not None and (isinstance(self.iterations, bool) or self.iterations < 1):
-            raise InputError(f"a search needs at least 1 iteration, got {self.iterations}")
+        if self.iterations is not None and (isinstance(self.iterations, bool) or not
+                                            1 <= self.iterations <= MAX_ITERATIONS):
+            raise InputError(f"a search takes 1 to {MAX_ITERATIONS} iterations, not {self.iterations}")
         if self.seconds is not None and not (0 < self.seconds < math.inf):
             raise InputError(f"a planning time budget must be a positive number of seconds, got {self.seconds}")
         if self.iterations is None and self.seconds is None:

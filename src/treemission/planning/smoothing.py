@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
+from ..limits import MAX_SMOOTH_ATTEMPTS
 from .protocol import Array, StateSpace, ValidityChecker
 
 SNAP = 1e-9
@@ -42,8 +43,8 @@ class SmoothingSettings:
     reduce: bool = True
 
     def __post_init__(self) -> None:
-        if self.attempts < 0:
-            raise InputError(f"smoothing attempts must be >= 0, got {self.attempts}")
+        if not 0 <= self.attempts <= MAX_SMOOTH_ATTEMPTS:
+            raise InputError(f"smoothing takes 0 to {MAX_SMOOTH_ATTEMPTS} attempts, not {self.attempts}")
 
 
 @dataclass(frozen=True)

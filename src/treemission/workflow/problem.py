@@ -9,7 +9,9 @@ import dataclasses
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
-from ..assemblies.source import load_assembly
+import numpy as np
+
+from ..assemblies.source import read_problem
 from ..collision import AssemblyChecker, CollisionSettings, check_resolution
 from ..model.assembly import Assembly, Placement
 from ..model.source import AssemblySource
@@ -103,9 +105,15 @@ class Problem:
 
     def with_endpoints(self, start: Placement | None = None, goal: Placement | None = None) -> Problem:
         """The same problem with another start and/or goal (the source is unchanged: a
-        path file records its own endpoints)."""
+        path file records its own endpoints); :class:`InputError` for one outside the
+        working volume, before anything is built."""
         if start is None and goal is None:
             return self
+        from .endpoints import check_in_volume
+
+        for placement, what in ((start, "start"), (goal, "goal")):
+            if placement is not None:
+                check_in_volume(np.asarray(placement.position, dtype=np.float64), self.assembly.volume, what)
         assembly = dataclasses.replace(self.assembly, start=start or self.assembly.start,
                                        goal=goal or self.assembly.goal)
         return Problem(self.source, assembly)
@@ -113,8 +121,11 @@ class Problem:
 
 def load_problem(source: AssemblySource) -> Problem:
     """The problem ``source`` names (a built-in assembly with its settings, or a problem
-    file whose bytes must match a recorded hash); :class:`InputError` otherwise."""
-    return Problem(source, load_assembly(source))
+    file whose bytes, and whose files' bytes, must match the recorded hashes); its source
+    then records every file read (:func:`~treemission.assemblies.source.read_problem`).
+    :class:`InputError` otherwise."""
+    assembly, read = read_problem(source)
+    return Problem(read, assembly)
 
 
 __all__ = ["Problem", "load_problem"]

@@ -21,7 +21,8 @@ import numpy as np
 
 from ..collision import AssemblyChecker
 from ..errors import InputError, PlanningFailedError
-from ..files import Sink
+from ..files import Sink, write_data
+from ..model.assembly import Placement
 from ..planning import ProgressFn, make_planner, split_spec
 from ..planning.plan import Plan, PlanStats
 from ..planning.smoothing import shortcut
@@ -51,14 +52,18 @@ def plan(problem: Problem, seed: int, settings: PlanSettings | None = None,
     name, _ = split_spec(settings.planner)
     planner = make_planner(settings.planner)
     collision = settings.collision or problem.collision_settings()
-    checker = checker or problem.checker(collision)
     assembly, space = problem.assembly, problem.space
-    rng = np.random.default_rng(seed)
     start = space.from_placement(assembly.start)
+    # What the numbers alone refuse, before the checker is built.
+    check_in_volume(start, assembly.volume, "start")
+    if isinstance(assembly.goal, Placement):
+        check_in_volume(space.from_placement(assembly.goal), assembly.volume, "goal")
+    checker = checker or problem.checker(collision)
+    rng = np.random.default_rng(seed)
     goal = goal_state(assembly, space, checker, rng)
     for state, what in ((start, "start"), (goal, "goal")):
-        check_free(checker, state, what, pose_text(space, state))
         check_in_volume(state, assembly.volume, what)
+        check_free(checker, state, what, pose_text(space, state))
     c = checker.counters
     checks0, fcl0, motions0 = c.poses, c.fcl, c.segments
     solution = planner.solve(space, checker, start, goal, rng, settings.budget, progress)
@@ -89,11 +94,33 @@ TIMING_KEYS = ("plan_seconds", "smooth_seconds")
 """Stats that vary from run to run; everything else is fixed by the seed."""
 
 
+VOLUME_TOLERANCE = 1e-9
+"""A waypoint's position may lie this far outside the working volume, relative to the
+volume's extent (at least 1 mm): the rounding of an interpolation between two states on
+its boundary. The planner itself never leaves the volume (it samples in it, and the
+volume is convex)."""
+
+
 def check_plan(problem: Problem, plan: Plan) -> None:
-    """:class:`InputError` unless ``plan`` was planned in this problem's space."""
+    """:class:`InputError` unless ``plan`` was planned in this problem's space and every
+    waypoint's position (raw and smoothed) lies in the problem's working volume."""
     if plan.space != problem.space.name:
         raise InputError(f"the path was planned in the {plan.space} space, but {problem.assembly.moving.name} "
                          f"moves in {problem.space.name}")
+    volume = problem.assembly.volume
+    lower, upper = np.asarray(volume.lower), np.asarray(volume.upper)
+    slack = VOLUME_TOLERANCE * max(1.0, float(np.max(upper - lower)))
+    for key, states in (("smoothed", plan.smoothed), ("raw", plan.raw)):
+        if len(states) == 0:
+            continue
+        positions = np.asarray(states, dtype=np.float64)[:, :3]
+        outside = np.flatnonzero(np.any((positions < lower - slack) | (positions > upper + slack), axis=1))
+        if outside.size:
+            i = int(outside[0])
+            shown = ", ".join(f"{v:g}" for v in positions[i])
+            box = ", ".join(f"{axis} {lo:g}..{hi:g}" for axis, lo, hi in zip("xyz", lower, upper, strict=True))
+            raise InputError(f"the path's '{key}'[{i}] position ({shown}) mm lies outside the working volume of "
+                             f"{problem.assembly.name} ({box} mm): it was not planned for this problem")
 
 
 def check_replay(problem: Problem, plan: Plan, settings: ReplaySettings) -> int:
@@ -288,9 +315,9 @@ def write_page(problem: Problem, planned: Plan, sink: RunSink, report: Verificat
     from ..viz.report import page_html
 
     with sink.open(PAGE_FILE) as tmp:
-        tmp.write_text(page_html(page), encoding="utf-8")
+        write_data(tmp, page_html(page).encode("utf-8"))
     return PAGE_FILE
 
 
-__all__ = ["TIMING_KEYS", "RunObserver", "RunResult", "RunSink", "check_film", "check_plan", "check_replay",
-           "draw", "film", "plan", "run", "verify", "write_page"]
+__all__ = ["TIMING_KEYS", "VOLUME_TOLERANCE", "RunObserver", "RunResult", "RunSink", "check_film", "check_plan",
+           "check_replay", "draw", "film", "plan", "run", "verify", "write_page"]

@@ -11,13 +11,13 @@ import os
 import secrets
 import shutil
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import mujoco
 
-from ...errors import InputError, ModelError
-from ...files import check_folder, shown, write_bytes_atomic
+from ...errors import InputError, ModelError, WriteError
+from ...files import check_folder, shown, write_bytes_atomic, write_error
 from ...geometry.pieces import with_pieces
 from ...model.assembly import Assembly, Placement
 from .readme import changelog_text, license_text, readme_text
@@ -83,13 +83,18 @@ def _refuse_foreign(out_dir: Path, model: str | None) -> None:
                          "whole folder and would delete them, so it leaves this one alone")
 
 
-def check_export_folder(out_dir: Path, assembly: Assembly | None = None) -> Path:
+def check_export_folder(out_dir: Path, assembly: Assembly | None = None, inputs: Sequence[Path] = ()) -> Path:
     """The absolute ``out_dir`` if an export (of ``assembly``, when given) may write it: a
     writable folder (or one that can be created) whose parent is writable too (the new
-    folder is staged beside it), holding nothing but a previous export. :class:`InputError`
-    naming the problem otherwise (and, for a folder with other files, up to five of them).
-    Creates nothing."""
+    folder is staged beside it), holding nothing but a previous export and none of
+    ``inputs`` (the files the problem was read from: the export replaces the whole
+    folder). :class:`InputError` naming the problem otherwise (and, for a folder with
+    other files, up to five of them). Creates nothing."""
     out_dir = check_folder(Path(out_dir).absolute())
+    for source in inputs:
+        if Path(os.path.realpath(source)).is_relative_to(os.path.realpath(out_dir)):
+            raise InputError(f"{shown(source)} is an input of the problem and lies in {shown(out_dir)}, which an "
+                             "export replaces whole")
     if out_dir.exists():
         check_folder(out_dir.parent)
         _refuse_foreign(out_dir, model_file(assembly) if assembly is not None else None)
@@ -122,7 +127,7 @@ def _swap_into_place(staged: Path, out_dir: Path, model: str) -> None:
 
 
 def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Placement],
-                 thumbnail: bool = True) -> list[Path]:
+                 thumbnail: bool = True, inputs: Sequence[Path] = ()) -> list[Path]:
     """Write ``{assembly.name}.xml``, ``scene.xml``, their MJX variants
     ``mjx_{assembly.name}.xml`` and ``mjx_scene.xml``, ``assets/*.stl``, ``README.md``,
     ``LICENSE``, ``CHANGELOG.md`` and (optionally) the thumbnail ``{assembly.name}.png``
@@ -137,12 +142,12 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     The folder is staged next to ``out_dir`` and both staged scenes are loaded with
     :func:`mujoco.MjModel.from_xml_path` before it replaces ``out_dir``. Raises
     :class:`ModelError` if the model does not load, and :class:`InputError` (before any
-    work) if ``out_dir`` cannot be written or holds anything but a previous export
-    (:func:`check_export_folder`).
+    work) if ``out_dir`` cannot be written, holds anything but a previous export or holds
+    one of ``inputs`` (:func:`check_export_folder`).
     """
     out_dir = Path(out_dir).resolve()
     model_name = model_file(assembly)
-    check_export_folder(out_dir, assembly)
+    check_export_folder(out_dir, assembly, inputs)
     assembly = with_pieces(assembly)
     files = model_files(assembly, keyframes)
     model = compile_files(files)
@@ -151,9 +156,12 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     contents[README_FILE] = readme_text(model, mjx_model, assembly, keyframes).encode("utf-8")
     contents[LICENSE_FILE] = license_text().encode("utf-8")
     contents[CHANGELOG_FILE] = changelog_text().encode("utf-8")
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
     staged = _sibling(out_dir, "new")
-    staged.mkdir()  # default permissions (umask), unlike tempfile.mkdtemp
+    try:
+        out_dir.parent.mkdir(parents=True, exist_ok=True)
+        staged.mkdir()  # default permissions (umask), unlike tempfile.mkdtemp
+    except OSError as exc:
+        raise write_error(out_dir, exc) from exc
     try:
         names = [_write(staged, rel, data).relative_to(staged) for rel, data in contents.items()]
         for scene in (SCENE_FILE, MJX_SCENE_FILE):
@@ -166,6 +174,12 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
             target = staged / thumbnail_file(assembly.name)
             names.append(render_thumbnail(model, target, camera).relative_to(staged))
         _swap_into_place(staged, out_dir, model_name)
+    except (OSError, WriteError) as exc:  # a full disk: the folder stays as it was
+        shutil.rmtree(staged, ignore_errors=True)
+        cause = exc if isinstance(exc, OSError) else exc.__cause__
+        reason = cause.strerror if isinstance(cause, OSError) and cause.strerror else str(exc)
+        raise WriteError(f"cannot write the model folder {shown(out_dir)} ({reason}); it is left as it "
+                         "was") from exc
     except BaseException:
         shutil.rmtree(staged, ignore_errors=True)
         raise
