@@ -379,12 +379,12 @@ def test_export_refuses_a_folder_with_other_files_before_any_work(tmp_path: Path
     assert sorted(p.name for p in tmp_path.iterdir()) == ["important.txt", "sm465.xml"]
 
 
-@pytest.mark.parametrize("resolution", ["0.5", "82.5", "1000"])
+@pytest.mark.parametrize("resolution", ["0.1", "82.5", "1000"])
 def test_a_resolution_the_geometry_cannot_certify_is_refused_before_planning(
         capsys: pytest.CaptureFixture[str], tmp_path: Path, resolution: str) -> None:
     code, out, err = _main(capsys, "plan", "--seed", "1", "--resolution", resolution, "--out-dir", str(tmp_path))
     assert code == 2 and out == ""
-    assert err.count("\n") == 1 and "pass a --resolution from 1 to 82 mm" in err
+    assert err.count("\n") == 1 and "pass a --resolution from 0.166 to 82 mm" in err
     assert not any(tmp_path.iterdir())
 
 

@@ -173,4 +173,4 @@ def test_the_countershaft_inside_a_grown_shaft_collides() -> None:
     placement = SM465.static[0].placement  # the countershaft's
     over = np.concatenate([placement.position, placement.rotation()[:, 2]])
     assert not c.is_free(over)
-    assert c._hits(c._coarse, over)
+    assert c._hits(c._probe(c.settings.levels()[0]), over)

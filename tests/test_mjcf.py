@@ -473,8 +473,12 @@ def test_a_convex_mesh_is_its_own_exact_piece() -> None:
         assert result.exact and result.error_mm == 0.0
         assert [(p.name, p.is_box) for p in result.pieces] == [("part_00", is_box)]
         np.testing.assert_array_equal(result.pieces[0].mesh.vertices, mesh.vertices)
-    with pytest.raises(InputError, match="not closed"):
-        decompose(trimesh.Trimesh(box.vertices, box.faces[:-2], process=False), "open")
+    # An open box (two triangles short) is a surface: slabs, with their half thickness as error.
+    opened = decompose(trimesh.Trimesh(box.vertices, box.faces[:-2], process=False), "open")
+    assert not opened.exact and len(opened.pieces) == 10
+    assert opened.error_mm == pytest.approx(1e-4 * float(np.linalg.norm([10.0, 20.0, 30.0])))
+    with pytest.raises(InputError, match="no triangle with area"):
+        decompose(trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1, 2]], process=False), "flat")
 
 
 def test_hausdorff_estimate_against_known_distances() -> None:

@@ -94,7 +94,7 @@ def twin_checkers(sm465, sm465_space):
     fast = AssemblyChecker(sm465, sm465_space, CollisionSettings())
     plain = fast.fresh()
     plain._pieces = None
-    assert fast._pieces is not None and fast._fine.stack is not None
+    assert fast._pieces is not None and fast._probe(fast.settings.clearance).stack is not None
     return fast, plain
 
 
@@ -124,13 +124,14 @@ def test_the_precheck_gives_the_verdicts_of_fcl_near_contact(sm465, sm465_space,
     rng = np.random.default_rng(11)
     states = _near_contact_states(sm465, sm465_space, plain, rng, 1500)
     hits = 0
-    for probe_name in ("_true", "_fine", "_coarse"):
+    for margin in (0.0, *fast.settings.levels()):
         for q in states:
-            a = fast._hits(getattr(fast, probe_name), q)
-            b = plain._hits(getattr(plain, probe_name), q)
-            assert a == b, (probe_name, q)
+            a = fast._hits(fast._probe(margin), q)
+            b = plain._hits(plain._probe(margin), q)
+            assert a == b, (margin, q)
             hits += a
-    assert 0.1 * 3 * len(states) < hits < 0.9 * 3 * len(states)
+    probes = 1 + len(fast.settings.levels())
+    assert 0.1 * probes * len(states) < hits < 0.9 * probes * len(states)
     # The pre-check settled most of the queries: FCL judged the rest.
     assert fast.counters.exact < 0.5 * plain.counters.exact
 

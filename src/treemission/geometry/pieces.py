@@ -209,6 +209,10 @@ def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None =
     if key in _cache:
         _cache.move_to_end(key)
         return _cache[key]
+    if is_convex(mesh):  # one convex closed mesh: its own exact piece, as it is
+        result = Decomposition((ConvexPiece(f"{name_prefix}_00", mesh.copy(), is_box=fills_box(mesh)),), exact=True)
+        _cache[key] = result
+        return result
     solid = MeshSolid.from_mesh(mesh)
     found: list[tuple[trimesh.Trimesh, bool]] = []
     error = 0.0
