@@ -238,6 +238,8 @@ class AssemblyChecker:
         self._levels = s.levels()
         self._probes: dict[float, _Probe] = {}
         """Copies of the part grown by each margin in use, made when first needed."""
+        self._memo: dict[tuple[bytes, str], float] = {}
+        """Distances found during the motion being checked (emptied at each motion)."""
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
         self._orders: dict[int, NDArray[np.int64]] = {}
@@ -332,6 +334,8 @@ class AssemblyChecker:
         self.counters.exact += 1
         obj = probe.obj
         obj.setTransform(fcl.Transform(rotation, q[:3]))
+        if probe.margin > 0.0:  # the part's own mesh at a distance: exact distances, kept per state
+            return any(self._distance(probe, q, rotation, name) < probe.margin for name in names)
         req = self._request
         for name in names:
             if fcl.collide(obj, self._queried[name], req, fcl.CollisionResult()):
@@ -340,11 +344,27 @@ class AssemblyChecker:
             test = probe.nesting.get(name)
             if test is not None and test.nested(rotation, q[:3]):
                 return True
-        if probe.margin > 0.0:
-            dreq = fcl.DistanceRequest()
-            return any(fcl.distance(obj, self._queried[name], dreq, fcl.DistanceResult()) < probe.margin
-                       for name in names)
         return False
+
+    def _distance(self, probe: _Probe, q: Array, rotation: Array, name: str) -> float:
+        """The part's distance (mm) from obstacle ``name`` at ``q`` (0 when they touch or
+        one lies inside the other), with ``probe`` (the part's own mesh) placed there.
+        Kept for the motion being checked: its levels test a state at several margins."""
+        key = (q.tobytes(), name)
+        found = self._memo.get(key)
+        if found is not None:
+            return found
+        obstacle = self._queried[name]
+        if fcl.collide(probe.obj, obstacle, self._request, fcl.CollisionResult()):
+            found = 0.0
+        else:
+            test = probe.nesting.get(name)
+            if test is not None and test.nested(rotation, q[:3]):
+                found = 0.0
+            else:
+                found = float(fcl.distance(probe.obj, obstacle, fcl.DistanceRequest(), fcl.DistanceResult()))
+        self._memo[key] = found
+        return found
 
     def is_free(self, q: Array) -> bool:
         """True when the part itself (no margin) at ``q`` touches no obstacle."""
@@ -412,6 +432,7 @@ class AssemblyChecker:
         the first level's margin are sampled again, level by level (see the module
         docstring).
         """
+        self._memo = {}
         c = self.counters
         c.segments += 1
         space = self.space
