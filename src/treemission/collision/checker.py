@@ -294,7 +294,8 @@ class AssemblyChecker:
         in order, or -1. States after it are not tested. The pre-check runs over the
         states in one call until it meets one it cannot settle."""
         if probe.stack is None or self._pieces is None:
-            return next((k for k, q in enumerate(states) if self._hits(probe, q)), -1)
+            turns = self.space.rotations(states)  # one batch, not a call per state
+            return next((k for k, q in enumerate(states) if self._hits(probe, q, rotation=turns[k])), -1)
         axes = self.space.world_axes(states, probe.stack.axis)
         k = 0
         while k < len(states):
@@ -308,9 +309,11 @@ class AssemblyChecker:
             k += filled
         return -1
 
-    def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None) -> bool:
+    def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None,
+              rotation: Array | None = None) -> bool:
         """Does the copy ``probe`` at ``q`` touch anything? ``answers``: the pre-check's
-        row for ``q`` (made here when None and the part has one)."""
+        row for ``q`` (made here when None and the part has one); ``rotation``: the
+        state's rotation (3, 3), when the caller has it already."""
         self.counters.fcl += 1
         if answers is None:
             batch = self._answers(probe, q[None, :])
@@ -326,7 +329,7 @@ class AssemblyChecker:
             names = self._always + tuple(n for n, a in zip(self._pieces.names, answers[:-1], strict=True) if a == MAY)
             if not names and not floor:
                 return False
-        rotation = self.space.rotation(q)
+        rotation = self.space.rotation(q) if rotation is None else rotation
         if floor and probe.lowest(rotation, float(q[2])) <= self._floor_top + probe.margin:  # type: ignore[operator]
             return True
         if not names:
