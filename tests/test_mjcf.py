@@ -24,7 +24,15 @@ import treemission.sim.mjcf as mjcf
 from treemission.assemblies.sm465.geometry import Transmission
 from treemission.errors import InputError
 from treemission.geometry import pieces as decompose_module
-from treemission.geometry.pieces import THRESHOLD, decompose, decomposition_error, hausdorff_mm, is_convex
+from treemission.geometry.pieces import (
+    BOUND_FRACTION,
+    THRESHOLD,
+    decompose,
+    decomposition_error,
+    error_bound,
+    is_convex,
+    proven,
+)
 from treemission.model.assembly import (
     Assembly,
     Box,
@@ -481,19 +489,21 @@ def test_a_convex_mesh_is_its_own_exact_piece() -> None:
         decompose(trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1, 2]], process=False), "flat")
 
 
-def test_hausdorff_estimate_against_known_distances() -> None:
-    """Exact pieces measure 0; a single hull that fills the hole strays by the hole's
-    apothem (the axis is that far from the wall); pieces that miss half a block miss it
-    by the half's width."""
+def test_the_error_bound_against_known_distances() -> None:
+    """Exact pieces are proved exact (error 0); a single hull that fills the hole strays by
+    the hole's apothem (the axis is that far from the wall: the bound is at least that and
+    within its refinement tolerance of it); pieces that miss half a block miss it by the
+    half's width."""
     slab = trimesh.creation.box(bounds=((-30.0, -30.0, -10.0), (30.0, 30.0, 10.0)))
     halves = (ConvexPiece("a", trimesh.creation.box(bounds=((-30.0, -30.0, -10.0), (0.0, 30.0, 10.0)))),
               ConvexPiece("b", trimesh.creation.box(bounds=((0.0, -30.0, -10.0), (30.0, 30.0, 10.0)))))
-    assert hausdorff_mm(slab, halves, samples=2000) < 1e-6
-    assert hausdorff_mm(slab, halves[:1], samples=2000) == pytest.approx(30.0, abs=1e-6)
+    assert proven(slab, halves).exact and proven(slab, halves).error_mm == 0.0
+    tolerance = BOUND_FRACTION * float(np.linalg.norm([60.0, 60.0, 20.0]))
+    assert 30.0 - 1e-9 <= error_bound(slab, halves[:1]) <= 30.0 + tolerance
     holed = _block_with_hole()
     apothem = HOLE_RADIUS * math.cos(math.pi / 32)
-    filled = hausdorff_mm(holed, (ConvexPiece("hull", holed.convex_hull),), samples=20_000)
-    assert apothem - 0.7 < filled <= apothem + 1e-6
+    filled = error_bound(holed, (ConvexPiece("hull", holed.convex_hull),))
+    assert apothem - 1e-9 <= filled <= apothem + tolerance
 
 
 @pytest.fixture(scope="module")

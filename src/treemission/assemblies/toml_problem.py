@@ -7,8 +7,9 @@ optionally its axis of symmetry), ``[start]``, ``[goal]`` (a placement, or
 ``outside = {lower, upper}``), ``[volume]``, optionally ``[floor]``, ``[[camera]]`` and
 ``[planning]`` (the problem's default collision ``resolution`` and ``clearance``). A part may list
 ``pieces``: convex mesh files that together make up its solid, MuJoCo's collision
-pieces for it; their fidelity is measured (:func:`.decompose.hausdorff_mm`), and they
-count as exact only when the measurement says so.
+pieces for it; they count as exact only when manifold booleans prove their union is the
+part's solid, and otherwise carry a rigorous bound of their error
+(:func:`treemission.geometry.pieces.proven`).
 
 Every length in the file and in its meshes is in the file's unit and is stored in mm;
 angles are degrees; mesh paths are relative to the file. Every mistake (a missing key,
@@ -30,7 +31,7 @@ import trimesh
 
 from ..errors import InputError
 from ..geometry import rotations
-from ..geometry.pieces import fills_box, hausdorff_mm
+from ..geometry.pieces import fills_box, proven
 from ..geometry.revolution import revolution_hull
 from ..geometry.sphere import minimal_rotation
 from ..model.assembly import (
@@ -74,12 +75,6 @@ KEYS = {
 SYMMETRY_TOLERANCE = (0.1, 0.02)
 """A declared axis of symmetry is accepted when turning the part about it moves its
 surface by at most 0.1 mm + 2 % of its reach (room for a faceted round part)."""
-
-EXACT_MM = 1e-5
-"""Listed pieces count as exact when their measured two-sided Hausdorff distance from
-the collision mesh is at most this (mm, 10 nm): what rounding a mesh file's coordinates
-to single precision (STL, most PLY) moves a part some 100 mm across (the ring's pieces,
-read from float PLY in cm, measure 1.2e-6 mm)."""
 
 CONVEX_RTOL = 1e-6
 """A listed piece is convex when trimesh says so or its volume is its hull's to this
@@ -269,8 +264,7 @@ class _Reader:
             if align is not None and not np.array_equal(align, np.eye(3)):
                 piece = transformed(piece, align)
             pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=fills_box(piece, CONVEX_RTOL)))
-        error = hausdorff_mm(mesh, tuple(pieces))
-        return Decomposition(tuple(pieces), exact=error <= EXACT_MM, error_mm=error)
+        return proven(mesh, tuple(pieces))
 
     def static(self) -> tuple[StaticPart, ...]:
         parts = []
@@ -419,4 +413,4 @@ def read_toml_problem(path: Path) -> Assembly:
         raise InputError(f"{path.name}: {exc}") from None
 
 
-__all__ = ["EXACT_MM", "KEYS", "TABLES", "read_toml_problem"]
+__all__ = ["KEYS", "TABLES", "read_toml_problem"]

@@ -40,7 +40,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..geometry.solids import MeshSolid, Nesting
 from ..model.assembly import Assembly, MovingPart, Region
-from ..spaces import MotionSpace, sweep_bound
+from ..spaces import MAX_MOTION_TURN, MotionSpace, sweep_bound
 from .cylinders import CylinderStack, enclosing_stack
 from .separation import MAY, SURE, PieceSet, hull_vertices
 from .world import FLOOR, obstacle_meshes, placed
@@ -439,6 +439,8 @@ class AssemblyChecker:
         c = self.counters
         c.segments += 1
         space = self.space
+        if space.turn(a, b) > MAX_MOTION_TURN:
+            return False  # SLERP turns no defined way between (nearly) opposite orientations
         sweep = sweep_bound(space, a, b)
         n = self._coarse_samples(sweep)
         states = space.interpolate(a, b, np.arange(n + 1) / n)

@@ -6,11 +6,13 @@ not convex needs convex pieces. Parametric assemblies bring exact pieces of thei
 (:attr:`StaticPart.pieces`, :attr:`MovingPart.pieces`); for a part without them
 :func:`decompose` makes them: a convex mesh is its own single, exact piece, any other
 is split by CoACD (approximate convex decomposition, https://github.com/SarahWeiii/CoACD)
-and its fidelity is measured (:func:`hausdorff_mm`). FCL keeps planning on the original
-meshes; the pieces are only what MuJoCo proves a plan with.
+and its error is bounded (:func:`error_bound`, never sampled). Pieces a part brings count
+as exact only when manifold booleans prove them so (:func:`proven`). FCL keeps planning
+on the original meshes; the pieces are what MuJoCo proves a plan with, and what the
+planner's pre-check rests on where they are exact.
 
-Lengths mm. Deterministic: CoACD runs with a fixed seed, the surfaces are sampled with
-fixed seeds, and the same mesh gives the same pieces and the same error.
+Lengths mm. Deterministic: CoACD runs with a fixed seed, and the same mesh gives the same
+pieces and the same error.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ from scipy.spatial import ConvexHull
 
 from ..errors import InputError
 from ..model.assembly import Assembly, ConvexPiece, Decomposition, MovingPart, StaticPart
+from .fidelity import hausdorff_bound, prove_exact
 from .solids import MeshSolid
 
 Array = NDArray[np.float64]
@@ -36,12 +39,8 @@ THRESHOLD = 0.05
 within this concavity of its hull, measured with the mesh scaled to unit size, so for a
 part of largest extent L the hulls stray about THRESHOLD * L at most."""
 
-SAMPLES = 20_000
-"""Area-uniform random points drawn on each of the two surfaces by :func:`hausdorff_mm`
-(plus every vertex of both)."""
-
 SEED = 0
-"""Seed of CoACD and of the surface sampling."""
+"""Seed of CoACD."""
 
 _CONVEX_RTOL = 1e-9
 """A closed mesh whose volume is its hull's to this relative tolerance is convex."""
@@ -57,13 +56,12 @@ class Options:
     """How :func:`decompose` splits a mesh and measures the result.
 
     ``threshold``: CoACD's concavity threshold (smaller: more pieces, closer fit);
-    ``max_pieces``: CoACD's limit on the number of pieces (-1: none); ``samples``: points
-    per surface for the error estimate; ``seed``: CoACD's and the sampling's seed.
+    ``max_pieces``: CoACD's limit on the number of pieces (-1: none); ``seed``: CoACD's
+    seed.
     """
 
     threshold: float = THRESHOLD
     max_pieces: int = -1
-    samples: int = SAMPLES
     seed: int = SEED
     slab: float | None = None
     """mm an open surface's slab pieces reach to each side of it (None:
@@ -74,8 +72,6 @@ class Options:
             raise InputError(f"the decomposition threshold must be in (0, 1], got {self.threshold}")
         if self.max_pieces == 0 or self.max_pieces < -1:
             raise InputError(f"max_pieces must be -1 (no limit) or at least 1, got {self.max_pieces}")
-        if self.samples < 1:
-            raise InputError(f"samples must be at least 1, got {self.samples}")
         if self.slab is not None and not (0 < self.slab < float("inf")):
             raise InputError(f"an open surface's slab thickness must be a positive number of mm, got {self.slab}")
 
@@ -141,54 +137,33 @@ def _inside_any(points: Array, hulls: list[ConvexHull], tol: float) -> NDArray[n
     return inside
 
 
-def hausdorff_mm(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], samples: int = SAMPLES,
-                 seed: int = SEED) -> float:
-    """Estimated two-sided Hausdorff distance (mm) between the closed ``mesh`` and the
-    convex ``pieces`` (their hulls, as MuJoCo sees them), taken on the surfaces where
-    contacts happen.
+BOUND_FRACTION = 1e-3
+"""An error bound is refined until its upper and lower ends are within this fraction of
+the mesh's bounding-box diagonal of each other."""
 
-    One side: how far a point on the pieces' surface lies outside the mesh's solid (a
-    contact MuJoCo reports that deep where the mesh has none); the other: how far a
-    point on the mesh's surface lies outside every piece (a contact with the mesh that
-    MuJoCo misses by that much). A surface point inside the other solid counts 0, so the
-    seams where pieces meet inside the part (cracks of no width that nothing can enter)
-    do not count as error, as they would in a plain surface-to-surface distance. Each
-    side is taken over ``samples`` area-uniform random points (default 20 000) on that
-    surface together with all its vertices (fixed seeds).
 
-    It is an estimate from below: a bump between samples can be missed. Since distance
-    is 1-Lipschitz, the true value exceeds the estimate by at most the largest gap
-    between samples, which for random points on a surface of area A is a few times
-    sqrt(A / samples) (0.8 mm on a 60 mm block with a hole at the default count).
-    """
+def error_bound(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...]) -> float:
+    """A rigorous upper bound (mm) of the two-sided surface Hausdorff distance between the
+    closed ``mesh`` and the convex hulls of ``pieces``
+    (:func:`~treemission.geometry.fidelity.hausdorff_bound`): how far a point of the
+    pieces' surface lies outside the mesh's solid, and a point of the mesh's surface
+    outside every piece (a surface point inside the other solid counts 0)."""
     if not pieces:
         raise ValueError("a decomposition needs at least one piece")
-    scale = float(np.linalg.norm(np.ptp(np.asarray(mesh.vertices), axis=0)))
-    tol = _INSIDE_RTOL * scale
-    hull_meshes = [_hull_mesh(np.asarray(p.mesh.vertices, dtype=np.float64)) for p in pieces]
-    hulls = [ConvexHull(np.asarray(h.vertices)) for h in hull_meshes]
-    offsets = np.cumsum([0] + [len(h.vertices) for h in hull_meshes[:-1]])
-    skin = trimesh.Trimesh(vertices=np.vstack([h.vertices for h in hull_meshes]),
-                           faces=np.vstack([h.faces + k for h, k in zip(hull_meshes, offsets, strict=True)]),
-                           process=False)
+    bound = hausdorff_bound(mesh, [np.asarray(p.mesh.vertices, dtype=np.float64) for p in pieces],
+                            tolerance=BOUND_FRACTION * _diagonal(mesh))
+    return float(bound.upper)
 
-    # Pieces -> mesh: distance to the mesh surface of the piece points outside the mesh.
-    # (Only points off the mesh surface need the slower inside test.)
-    on_pieces = _sample(skin, samples, seed)
-    _, out_dist, _ = trimesh.proximity.closest_point(mesh, on_pieces)
-    off = np.flatnonzero(out_dist > tol)
-    off = off[~mesh.contains(on_pieces[off])] if len(off) else off
-    overshoot = float(np.max(out_dist[off], initial=0.0))
 
-    # Mesh -> pieces: distance to the nearest hull of the mesh points outside every hull
-    # (for such a point the nearest hull surface point is the nearest point of the union).
-    on_mesh = _sample(mesh, samples, seed + 1)
-    missed = on_mesh[~_inside_any(on_mesh, hulls, tol)]
-    shortfall = 0.0
-    if len(missed):
-        _, in_dist, _ = trimesh.proximity.closest_point(skin, missed)
-        shortfall = float(np.max(in_dist))
-    return max(overshoot, shortfall)
+def proven(mesh: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...]) -> Decomposition:
+    """``pieces`` standing for the closed ``mesh``, exact only when manifold booleans prove
+    it (:func:`~treemission.geometry.fidelity.prove_exact`: the union of the pieces and the
+    mesh's solid differ by no volume); otherwise carrying a rigorous bound of their error
+    (:func:`error_bound`)."""
+    proof = prove_exact(mesh, [np.asarray(p.mesh.vertices, dtype=np.float64) for p in pieces])
+    if proof.exact:
+        return Decomposition(pieces, exact=True)
+    return Decomposition(pieces, exact=False, error_mm=error_bound(mesh, pieces))
 
 
 def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None = None) -> Decomposition:
@@ -198,7 +173,7 @@ def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None =
     Each closed solid that is convex (:func:`is_convex`) is one exact piece, itself (a
     scene of overlapping closed boxes is its boxes). Any other solid is split by CoACD
     (``options``: threshold, piece limit, seed) into convex hulls, with its error
-    measured (:func:`hausdorff_mm`). An open surface is a surface with no inside; MuJoCo
+    bounded (:func:`error_bound`). An open surface is a surface with no inside; MuJoCo
     needs solids, so each of its triangles becomes a slab ``options.slab`` mm thick to
     each side, and the slabs' half thickness counts in the error. The result is exact
     only when every solid was convex and there is no open surface. Results are cached by
@@ -226,7 +201,7 @@ def decompose(mesh: trimesh.Trimesh, name_prefix: str, options: Options | None =
         if not parts:
             raise InputError(f"CoACD returned no convex pieces for {name_prefix!r}")
         hulls = tuple(ConvexPiece("", _hull_mesh(v)) for v in parts)
-        error = max(error, hausdorff_mm(body, hulls, options.samples, options.seed))
+        error = max(error, error_bound(body, hulls))
         found += [(h.mesh, False) for h in hulls]
     if len(solid.open_faces):
         half = options.slab if options.slab is not None else SLAB_FRACTION * _diagonal(mesh)
@@ -485,20 +460,20 @@ def simplify_pieces(decomposition: Decomposition, angle: float, max_face_vertice
 
 
 __all__ = [
-    "SAMPLES",
     "SEED",
     "THRESHOLD",
     "Options",
     "decompose",
     "decomposition_error",
     "decomposition_errors",
+    "error_bound",
     "fills_box",
-    "hausdorff_mm",
     "is_convex",
     "largest_face",
     "merge_pieces",
     "part_pieces",
     "pieces_options",
+    "proven",
     "simplify_piece",
     "simplify_pieces",
     "surface_slabs",

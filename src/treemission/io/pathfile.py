@@ -14,7 +14,10 @@ direction (sin theta cos phi, sin theta sin phi, cos theta) of its symmetry axis
 poses are (x, y, z, qw, qx, qy, qz), the origin and the unit quaternion of the part's
 orientation. ``assembly`` says which problem was planned: a built-in assembly with its
 settings, or a problem file with the SHA-256 of its bytes. Between consecutive waypoints
-the motion is the space's interpolation (linear in position, SLERP in orientation).
+the motion is the space's interpolation (linear in position, SLERP in orientation,
+along the shorter arc), and no motion turns by more than
+:data:`~treemission.spaces.MAX_MOTION_TURN` (nearly a half turn), so that it is one way
+for every reader.
 
 A ``treemission.path/1`` file is an R3xS2 path of the built-in SM-465.
 """
@@ -36,7 +39,7 @@ from ..geometry.sphere import Array
 from ..limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM
 from ..model.source import AssemblySource
 from ..planning.plan import Plan, PlanStats
-from ..spaces import SPACES
+from ..spaces import MAX_MOTION_TURN, SPACES
 
 FORMAT = "treemission.path/2"
 FORMAT_V1 = "treemission.path/1"
@@ -287,8 +290,17 @@ def load_path(source: Path) -> PathFile:
     _check_endpoints(poses, source)
     plan_stats, settings = _stats(stats)
     codec = SPACES[space]
-    plan = Plan(source=assembly, space=space, seed=seed, raw=codec.from_poses(poses["raw"]),
-                smoothed=codec.from_poses(poses["smoothed"]), stats=plan_stats, settings=settings)
+    states = {key: codec.from_poses(poses[key]) for key in ("raw", "smoothed")}
+    for key, waypoints in states.items():
+        if len(waypoints) > 1:
+            turns = codec.turns(waypoints[:-1], waypoints[1:])
+            if np.any(turns > MAX_MOTION_TURN):
+                i = int(np.argmax(turns))
+                raise PathFileError(f"{shown(source)}: '{key}'[{i}] to [{i + 1}] turns by {math.degrees(turns[i]):.4g} "
+                                    f"degrees, nearly a half turn, which SLERP turns no defined way; a motion may turn "
+                                    f"at most {math.degrees(MAX_MOTION_TURN):.4g} degrees")
+    plan = Plan(source=assembly, space=space, seed=seed, raw=states["raw"], smoothed=states["smoothed"],
+                stats=plan_stats, settings=settings)
     return PathFile(plan, source, hashlib.sha256(data).hexdigest())
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ..model.assembly import Assembly
 from .base import (
+    MAX_MOTION_TURN,
     MotionSpace,
     SpaceSettings,
     arc_lengths,
@@ -41,5 +42,5 @@ def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: s
     return space
 
 
-__all__ = ["SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths", "densify",
+__all__ = ["MAX_MOTION_TURN", "SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths", "densify",
            "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]

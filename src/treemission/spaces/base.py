@@ -158,6 +158,14 @@ class MotionSpace(Protocol):
         ...
 
 
+MAX_MOTION_TURN = math.pi - 1e-3
+"""rad: the largest turn one motion (between two consecutive states of a path) may make.
+SLERP is undefined between opposite orientations (antipodal axes in R3xS2, a half turn in
+SE3) and ill-conditioned next to them: two readers of the same numbers could turn
+different ways. So no motion turns by more than this; the checker rejects such a motion
+(a path keeps a waypoint between), and a path file holding one is refused."""
+
+
 def sweep_bound(space: MotionSpace, a: Array, b: Array) -> float:
     """Upper bound (mm) on how far any point of the part moves on the motion a -> b:
     the travel of the frame origin plus reach times the turn."""
@@ -220,5 +228,5 @@ def arc_lengths(space: MotionSpace, states: Array) -> tuple[Array, Array]:
     return travel, turn
 
 
-__all__ = ["MotionSpace", "SpaceSettings", "arc_lengths", "densify", "frame_count", "path_length",
+__all__ = ["MAX_MOTION_TURN", "MotionSpace", "SpaceSettings", "arc_lengths", "densify", "frame_count", "path_length",
            "segment_lengths", "sweep_bound"]

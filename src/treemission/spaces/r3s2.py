@@ -84,7 +84,8 @@ class R3S2Space(BoxSampledSpace):
         """Great-circle angle (rad) between the axes of two states (6,)."""
         return axis_angle(a[3:6], b[3:6])
 
-    def turns(self, a: Array, b: Array) -> Array:
+    @staticmethod
+    def turns(a: Array, b: Array) -> Array:
         """Great-circle angles (rad) between the axes of ``a`` and ``b`` (n, 6); (n,)."""
         return great_circle_angle(a[:, 3:6], b[:, 3:6])
 

@@ -74,7 +74,8 @@ class SE3Space(BoxSampledSpace):
         """Rotation angle (rad) from the orientation of ``a`` to that of ``b`` (7,)."""
         return rotations.angle_one(a[3:7], b[3:7])
 
-    def turns(self, a: Array, b: Array) -> Array:
+    @staticmethod
+    def turns(a: Array, b: Array) -> Array:
         """Rotation angles (rad) from the orientations of ``a`` to ``b`` (n, 7); (n,)."""
         return rotations.angle_between(a[:, 3:7], b[:, 3:7])
 

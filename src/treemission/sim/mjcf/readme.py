@@ -10,7 +10,7 @@ from importlib import resources
 import mujoco
 import numpy as np
 
-from ...geometry.pieces import SAMPLES, decomposition_errors, part_pieces
+from ...geometry.pieces import decomposition_errors, part_pieces
 from ...model.assembly import Assembly, MovingPart, Placement, StaticPart
 from ...units import mm_to_m
 from .contact import drop_test
@@ -86,8 +86,8 @@ def _fidelity(part: StaticPart | MovingPart) -> str:
     pieces = part_pieces(part)
     if pieces.exact:
         return "exact: the pieces' union is the collision mesh's solid"
-    return (f"CoACD, within {_g(pieces.error_mm, 3)} mm (estimated two-sided Hausdorff distance, "
-            f"{SAMPLES} samples per surface)")
+    return (f"within {_g(pieces.error_mm, 3)} mm (a rigorous bound of the two-sided Hausdorff distance between "
+            f"the pieces and the mesh)")
 
 
 def _keyframe_lines(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[str]:
