@@ -42,5 +42,5 @@ def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: s
     return space
 
 
-__all__ = ["MAX_MOTION_TURN", "SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths", "densify",
-           "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]
+__all__ = ["MAX_MOTION_TURN", "SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths",
+           "densify", "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]
