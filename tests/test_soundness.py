@@ -97,7 +97,7 @@ def test_a_cube_inside_two_overlapping_closed_boxes_is_in_collision(tmp_path: Pa
     shells = trimesh.util.concatenate([_box((-40, -40, -40), (10, 40, 40)), _box((-10, -40, -40), (40, 40, 40))])
     cube = _box((-3, -3, -3), (3, 3, 3))
     path = _problem(tmp_path, shells, cube, (0, 0, 0), (0, 0, 150))
-    with pytest.raises(PoseInCollisionError, match="start pose .* is in collision with the obstacle"):
+    with pytest.raises(PoseInCollisionError, match=r"start pose .* is in collision with the obstacle"):
         plan(load_problem(problem_source(path)), 1)
 
 
