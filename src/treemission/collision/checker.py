@@ -40,7 +40,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..geometry.solids import MeshSolid, Nesting
 from ..model.assembly import Assembly, MovingPart, Region
-from ..spaces import MotionSpace, sweep_bound
+from ..spaces import MAX_MOTION_TURN, MotionSpace, sweep_bound
 from .cylinders import CylinderStack, enclosing_stack
 from .separation import MAY, SURE, PieceSet, hull_vertices
 from .world import FLOOR, obstacle_meshes, placed
@@ -238,6 +238,8 @@ class AssemblyChecker:
         self._levels = s.levels()
         self._probes: dict[float, _Probe] = {}
         """Copies of the part grown by each margin in use, made when first needed."""
+        self._memo: dict[tuple[bytes, str], float] = {}
+        """Distances found during the motion being checked (emptied at each motion)."""
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
         self._orders: dict[int, NDArray[np.int64]] = {}
@@ -292,7 +294,8 @@ class AssemblyChecker:
         in order, or -1. States after it are not tested. The pre-check runs over the
         states in one call until it meets one it cannot settle."""
         if probe.stack is None or self._pieces is None:
-            return next((k for k, q in enumerate(states) if self._hits(probe, q)), -1)
+            turns = self.space.rotations(states)  # one batch, not a call per state
+            return next((k for k, q in enumerate(states) if self._hits(probe, q, rotation=turns[k])), -1)
         axes = self.space.world_axes(states, probe.stack.axis)
         k = 0
         while k < len(states):
@@ -306,9 +309,11 @@ class AssemblyChecker:
             k += filled
         return -1
 
-    def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None) -> bool:
+    def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None,
+              rotation: Array | None = None) -> bool:
         """Does the copy ``probe`` at ``q`` touch anything? ``answers``: the pre-check's
-        row for ``q`` (made here when None and the part has one)."""
+        row for ``q`` (made here when None and the part has one); ``rotation``: the
+        state's rotation (3, 3), when the caller has it already."""
         self.counters.fcl += 1
         if answers is None:
             batch = self._answers(probe, q[None, :])
@@ -324,7 +329,7 @@ class AssemblyChecker:
             names = self._always + tuple(n for n, a in zip(self._pieces.names, answers[:-1], strict=True) if a == MAY)
             if not names and not floor:
                 return False
-        rotation = self.space.rotation(q)
+        rotation = self.space.rotation(q) if rotation is None else rotation
         if floor and probe.lowest(rotation, float(q[2])) <= self._floor_top + probe.margin:  # type: ignore[operator]
             return True
         if not names:
@@ -332,6 +337,8 @@ class AssemblyChecker:
         self.counters.exact += 1
         obj = probe.obj
         obj.setTransform(fcl.Transform(rotation, q[:3]))
+        if probe.margin > 0.0:  # the part's own mesh at a distance: exact distances, kept per state
+            return any(self._distance(probe, q, rotation, name) < probe.margin for name in names)
         req = self._request
         for name in names:
             if fcl.collide(obj, self._queried[name], req, fcl.CollisionResult()):
@@ -340,11 +347,27 @@ class AssemblyChecker:
             test = probe.nesting.get(name)
             if test is not None and test.nested(rotation, q[:3]):
                 return True
-        if probe.margin > 0.0:
-            dreq = fcl.DistanceRequest()
-            return any(fcl.distance(obj, self._queried[name], dreq, fcl.DistanceResult()) < probe.margin
-                       for name in names)
         return False
+
+    def _distance(self, probe: _Probe, q: Array, rotation: Array, name: str) -> float:
+        """The part's distance (mm) from obstacle ``name`` at ``q`` (0 when they touch or
+        one lies inside the other), with ``probe`` (the part's own mesh) placed there.
+        Kept for the motion being checked: its levels test a state at several margins."""
+        key = (q.tobytes(), name)
+        found = self._memo.get(key)
+        if found is not None:
+            return found
+        obstacle = self._queried[name]
+        if fcl.collide(probe.obj, obstacle, self._request, fcl.CollisionResult()):
+            found = 0.0
+        else:
+            test = probe.nesting.get(name)
+            if test is not None and test.nested(rotation, q[:3]):
+                found = 0.0
+            else:
+                found = float(fcl.distance(probe.obj, obstacle, fcl.DistanceRequest(), fcl.DistanceResult()))
+        self._memo[key] = found
+        return found
 
     def is_free(self, q: Array) -> bool:
         """True when the part itself (no margin) at ``q`` touches no obstacle."""
@@ -412,9 +435,12 @@ class AssemblyChecker:
         the first level's margin are sampled again, level by level (see the module
         docstring).
         """
+        self._memo = {}
         c = self.counters
         c.segments += 1
         space = self.space
+        if space.turn(a, b) > MAX_MOTION_TURN:
+            return False  # SLERP turns no defined way between (nearly) opposite orientations
         sweep = sweep_bound(space, a, b)
         n = self._coarse_samples(sweep)
         states = space.interpolate(a, b, np.arange(n + 1) / n)
