@@ -82,7 +82,7 @@ def _refused(capsys: pytest.CaptureFixture[str], *args: str) -> str:
 
 
 def _plan(capsys: pytest.CaptureFixture[str], problem: Path, out: Path, *extra: str) -> Path:
-    code, out_text, err = _main(capsys, "plan", "--problem", str(problem), "--seed", "1", "--out-dir", str(out),
+    code, _out_text, err = _main(capsys, "plan", "--problem", str(problem), "--seed", "1", "--out-dir", str(out),
                                 "-q", *extra)
     assert code == 0, err
     return out / "path.json"

@@ -20,10 +20,9 @@ from pathlib import Path
 import pytest
 
 import treemission.files
+from test_problem_inputs import write_box_problem
 from treemission.cli import main
 from treemission.files import sha256_file
-
-from test_problem_inputs import write_box_problem
 
 
 class DiskFull:
