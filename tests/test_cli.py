@@ -246,7 +246,8 @@ def test_a_bad_output_location_fails_before_the_work(planned: Path, tmp_path: Pa
     (("--width", "4000"), "--width: must be an even whole number from 2 to 1920, got 4000"),
     (("--height", "1082"), "--height: must be an even whole number from 2 to 1080"),
     (("--fps", "1000"), "--fps: must be a whole number from 1 to 240"),
-    (("--goal", "0", "0", "512.5", "0", "1e300"), "--goal has an angle beyond +-1000 rad"),  # no path file holds it
+    (("--goal", "0", "0", "512.5", "0", "1e300"),   # no path file holds it
+     "--goal holds an angle of 1e+300 rad, beyond the limit |theta|, |phi| <= 1000 rad"),
 ])
 def test_every_setting_is_checked_before_planning(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                                   args: tuple[str, ...], message: str) -> None:

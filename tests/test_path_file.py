@@ -203,8 +203,9 @@ def test_a_v1_file_loads_as_an_sm465_path_in_r3s2(tmp_path: Path) -> None:
 
 
 def _se3_sample() -> Plan:
-    half = np.sqrt(0.5)
-    raw = np.array([[0, 0, 10, 1, 0, 0, 0], [5, 0, 20, half, half, 0, 0], [9, 1, 30, 0, 0, 1, 0]], dtype=float)
+    # turns of 60 degrees about x, then 120 degrees about y (no motion nears a half turn)
+    raw = np.array([[0, 0, 10, 1, 0, 0, 0], [5, 0, 20, np.sqrt(0.75), 0.5, 0, 0], [9, 1, 30, 0.5, 0, np.sqrt(0.75), 0]],
+                   dtype=float)
     return Plan(source=AssemblySource(problem=Path("/p/bent.cfg"), sha256="ab" * 32), space="SE3", seed=1,
                 raw=raw, smoothed=raw[[0, 2]])
 
@@ -226,7 +227,7 @@ def test_an_se3_path_round_trips_with_its_problem_file(tmp_path: Path) -> None:
     (lambda d: d["raw"][1].__setitem__(3, 2.0), r"'raw'\[1\] holds a quaternion of length"),
     (lambda d: d["raw"][1].pop(), r"'raw'\[1\] must hold 7 numbers \(x, y, z, qw, qx, qy, qz\)"),
     (lambda d: d.update(assembly=[1]), "'assembly' must be an object"),
-    (lambda d: d.update(goal=[9, 1, 30, 0, 0, -1, 0]), None),  # -q is the same orientation as q
+    (lambda d: d.update(goal=[9, 1, 30, -0.5, 0, -np.sqrt(0.75), 0]), None),  # -q is the same orientation as q
 ])
 def test_se3_path_files_are_validated(tmp_path: Path, change: object, message: str | None) -> None:
     doc = _doc(_se3_sample())

@@ -12,7 +12,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, TypeVar
 
 from ..errors import InputError, TreemissionError, VerificationFailedError
-from ..limits import MAX_ANGLE_RAD
 
 if TYPE_CHECKING:  # the stages are imported when used, so the parser stays light
     from ..io.pathfile import PathFile
@@ -126,11 +125,11 @@ def _pose(args: argparse.Namespace, problem: Problem, option: str) -> Placement 
     if len(values) != len(space.pose_layout):
         raise InputError(f"{option} needs {len(space.pose_layout)} numbers for the {space.name} space of "
                          f"{problem.assembly.moving.name} ({layout}), got {len(values)}")
-    if space.name == "R3xS2" and max(abs(values[3]), abs(values[4])) > MAX_ANGLE_RAD:
-        raise InputError(f"{option} has an angle beyond +-{MAX_ANGLE_RAD:g} rad")
-    if space.name == "SE3" and not np.linalg.norm(values[3:7]) > 0:
-        raise InputError(f"{option} has a zero quaternion")
-    state = space.from_poses(np.asarray([values], dtype=np.float64))[0]
+    poses = np.asarray([values], dtype=np.float64)
+    fault = space.pose_fault(poses, unit=False)
+    if fault is not None:
+        raise InputError(f"{option} holds {fault[1]}")
+    state = space.from_poses(poses)[0]
     quat = space.quaternions(state[None, :])[0]
     return Placement((float(state[0]), float(state[1]), float(state[2])),
                      (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3])))

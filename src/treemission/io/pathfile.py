@@ -48,7 +48,7 @@ from ..geometry.sphere import Array
 from ..limits import MAX_ANGLE_RAD, MAX_COORDINATE_MM
 from ..model.source import AssemblySource
 from ..planning.plan import Plan, PlanStats
-from ..spaces import MAX_MOTION_TURN, SPACES
+from ..spaces import MAX_MOTION_TURN, SPACES, SpaceClass
 
 FORMAT = "treemission.path/3"
 FORMAT_V2 = "treemission.path/2"
@@ -56,8 +56,6 @@ FORMAT_V1 = "treemission.path/1"
 FORMATS = (FORMAT, FORMAT_V2, FORMAT_V1)
 """The formats :func:`load_path` reads."""
 UNITS = {"length": "mm", "angle": "rad"}
-LAYOUTS = {"R3xS2": ("x", "y", "z", "theta", "phi"), "SE3": ("x", "y", "z", "qw", "qx", "qy", "qz")}
-"""The pose layout of each space's path-file poses."""
 
 MAX_PATH_FILE_BYTES = 256 * 2**20
 """A path file larger than this (bytes) is refused unread: the replay and video budgets
@@ -126,7 +124,7 @@ def plan_document(plan: Plan) -> dict[str, Any]:
         "format": FORMAT,
         "units": dict(UNITS),
         "space": plan.space,
-        "pose_layout": list(LAYOUTS[plan.space]),
+        "pose_layout": list(SPACES[plan.space].pose_layout),
         "assembly": plan.source.to_json(),
         "seed": int(plan.seed),
         "start": [float(v) for v in smoothed[0]],
@@ -149,10 +147,11 @@ def _number(value: object) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...]) -> Array:
+def _poses(doc: dict[str, Any], key: str, source: Path, space: SpaceClass) -> Array:
     """The poses under ``key`` as (k, n) floats, refusing anything but lists of n JSON
-    numbers within what any problem holds (:data:`MAX_COORDINATE_MM`; R3xS2 angles within
-    :data:`MAX_ANGLE_RAD`; SE3 quaternions of length near 1)."""
+    numbers within what any problem holds (:data:`MAX_COORDINATE_MM`) that name states of
+    ``space`` (its :meth:`~treemission.spaces.MotionSpace.pose_fault`)."""
+    layout = space.pose_layout
     n = len(layout)
     names = ", ".join(layout)
     if key not in doc:
@@ -183,49 +182,29 @@ def _poses(doc: dict[str, Any], key: str, source: Path, layout: tuple[str, ...])
         where = f"'{key}'" if single else f"'{key}'[{i}]"
         raise PathFileError(f"{shown(source)}: {where} holds a coordinate of {float(np.max(size)):g} mm, beyond "
                             f"any problem's working volume (|x|, |y|, |z| <= {MAX_COORDINATE_MM:g} mm)")
-    if n == 5:
-        size = np.abs(arr[:, 3:5])
-        if np.any(size > MAX_ANGLE_RAD):
-            i = int(np.argmax(np.max(size, axis=1)))
-            where = f"'{key}'" if single else f"'{key}'[{i}]"
-            raise PathFileError(f"{shown(source)}: {where} holds an angle of {float(np.max(size)):g} rad, beyond "
-                                f"the limit |theta|, |phi| <= {MAX_ANGLE_RAD:g} rad")
-    else:
-        norms = np.linalg.norm(arr[:, 3:7], axis=1)
-        bad = np.flatnonzero(np.abs(norms - 1.0) > 1e-6)
-        if bad.size:
-            where = f"'{key}'" if single else f"'{key}'[{int(bad[0])}]"
-            raise PathFileError(f"{shown(source)}: {where} holds a quaternion of length {norms[bad[0]]:.9g}, "
-                                "not a unit quaternion")
+    fault = space.pose_fault(arr)
+    if fault is not None:
+        where = f"'{key}'" if single else f"'{key}'[{fault[0]}]"
+        raise PathFileError(f"{shown(source)}: {where} holds {fault[1]}")
     return arr
 
 
-def _placement_of(pose: Array, n: int) -> tuple[Array, Array]:
-    """Position (3,) and a representation of the orientation to compare: the axis for
-    R3xS2 poses, the sign-fixed quaternion for SE3."""
-    if n == 5:
-        th, ph = float(pose[3]), float(pose[4])
-        return pose[:3], np.array([math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th)])
-    q = pose[3:7] / np.linalg.norm(pose[3:7])
-    return pose[:3], (q if q[np.argmax(np.abs(q))] > 0 else -q)
+def _same_pose(space: SpaceClass, a: Array, b: Array) -> bool:
+    """True when poses ``a`` and ``b`` of ``space`` place the part alike within
+    :data:`ENDPOINT_TOLERANCE` (mm relative to the larger position, rad of turn)."""
+    sa, sb = space.from_poses(np.stack([a, b]))
+    scale = max(1.0, float(np.linalg.norm(sa[:3])), float(np.linalg.norm(sb[:3])))
+    return (float(np.linalg.norm(sa[:3] - sb[:3])) <= ENDPOINT_TOLERANCE * scale
+            and float(space.turns(sa[None, :], sb[None, :])[0]) <= ENDPOINT_TOLERANCE)
 
 
-def _same_pose(a: Array, b: Array) -> bool:
-    """True when poses ``a`` and ``b`` place the part alike within :data:`ENDPOINT_TOLERANCE`
-    ((theta, phi) and (theta, phi + 2 pi) are one pose; q and -q are one orientation)."""
-    (pa, ra), (pb, rb) = _placement_of(a, len(a)), _placement_of(b, len(b))
-    scale = max(1.0, float(np.linalg.norm(pa)), float(np.linalg.norm(pb)))
-    return (float(np.linalg.norm(pa - pb)) <= ENDPOINT_TOLERANCE * scale
-            and float(np.linalg.norm(ra - rb)) <= ENDPOINT_TOLERANCE)
-
-
-def _check_endpoints(path: dict[str, Array], source: Path) -> None:
+def _check_endpoints(space: SpaceClass, path: dict[str, Array], source: Path) -> None:
     """Refuse a file whose ``start``/``goal`` are not the first/last waypoints of ``raw``
     and ``smoothed``: such a file describes two different motions."""
     start, goal = path["start"][0], path["goal"][0]
     for key, poses in (("smoothed", path["smoothed"]), ("raw", path["raw"])):
         for end, index, pose in (("start", 0, start), ("goal", -1, goal)):
-            if not _same_pose(pose, poses[index]):
+            if not _same_pose(space, pose, poses[index]):
                 waypoint = ", ".join(f"{v:g}" for v in poses[index])
                 given = ", ".join(f"{v:g}" for v in pose)
                 which = "first" if index == 0 else "last"
@@ -279,17 +258,18 @@ def load_path(source: Path) -> PathFile:
         space, assembly = "R3xS2", SM465
     else:
         named = doc.get("space")
-        if not isinstance(named, str) or named not in LAYOUTS:
-            raise PathFileError(f"{shown(source)}: 'space' must be one of {', '.join(LAYOUTS)}, got "
+        if not isinstance(named, str) or named not in SPACES:
+            raise PathFileError(f"{shown(source)}: 'space' must be one of {', '.join(SPACES)}, got "
                                 f"{json.dumps(named)[:40]}")
         space = named
-        if doc.get("pose_layout") != list(LAYOUTS[space]):
-            raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {list(LAYOUTS[space])}")
+        layout = list(SPACES[space].pose_layout)
+        if doc.get("pose_layout") != layout:
+            raise PathFileError(f"{shown(source)}: 'pose_layout' of a {space} path must be {layout}")
         try:
             assembly = AssemblySource.from_json(doc.get("assembly"), files=doc["format"] == FORMAT)
         except InputError as exc:
             raise PathFileError(f"{shown(source)}: {exc}") from None
-    layout = LAYOUTS[space]
+    codec = SPACES[space]
     if doc.get("units") != UNITS:
         raise PathFileError(f"{shown(source)}: units must be {UNITS}")
     seed = doc.get("seed")
@@ -298,10 +278,9 @@ def load_path(source: Path) -> PathFile:
     stats = doc.get("stats", {})
     if not isinstance(stats, dict):
         raise PathFileError(f"{shown(source)}: 'stats' must be an object")
-    poses = {key: _poses(doc, key, source, layout) for key in ("start", "goal", "raw", "smoothed")}
-    _check_endpoints(poses, source)
+    poses = {key: _poses(doc, key, source, codec) for key in ("start", "goal", "raw", "smoothed")}
+    _check_endpoints(codec, poses, source)
     plan_stats, settings = _stats(stats)
-    codec = SPACES[space]
     states = {key: codec.from_poses(poses[key]) for key in ("raw", "smoothed")}
     for key, waypoints in states.items():
         if len(waypoints) > 1:
@@ -316,5 +295,5 @@ def load_path(source: Path) -> PathFile:
     return PathFile(plan, source, hashlib.sha256(data).hexdigest())
 
 
-__all__ = ["FORMAT", "FORMATS", "FORMAT_V1", "FORMAT_V2", "LAYOUTS", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile",
+__all__ = ["FORMAT", "FORMATS", "FORMAT_V1", "FORMAT_V2", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile",
            "load_path", "plan_document", "save_path", "stats_document"]

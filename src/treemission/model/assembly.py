@@ -82,7 +82,7 @@ class Decomposition:
 
 RESOLUTION_FRACTION = 0.03
 """A problem's default collision resolution as a fraction of its moving part's reach
-(5 mm for a part that reaches 166 mm, as the SM-465's mainshaft)."""
+(5 mm for a part that reaches 166 mm)."""
 
 CLEARANCE_FRACTION = 0.006
 """A problem's default clearance as a fraction of its moving part's reach (1 mm for a part

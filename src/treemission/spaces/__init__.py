@@ -18,8 +18,11 @@ from .base import (
 from .r3s2 import R3S2Space
 from .se3 import SE3Space
 
-SPACES: dict[str, type[R3S2Space] | type[SE3Space]] = {"R3xS2": R3S2Space, "SE3": SE3Space}
-"""The spaces by the name a path file stores."""
+SpaceClass = type[R3S2Space] | type[SE3Space]
+"""A space's class: its pose layout and pose codec are class-level (static)."""
+
+SPACES: dict[str, SpaceClass] = {"R3xS2": R3S2Space, "SE3": SE3Space}
+"""The spaces by the name a path file stores: a new space is its module plus a line here."""
 
 
 def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: str | None = None) -> MotionSpace:
@@ -38,9 +41,9 @@ def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: s
         from ..errors import InputError
 
         raise InputError(f"unknown state space {kind!r}; spaces: {', '.join(SPACES)}")
-    space: MotionSpace = R3S2Space(settings, part.reach) if kind == "R3xS2" else SE3Space(settings, part.reach)
+    space: MotionSpace = SPACES[kind](settings, part.reach)
     return space
 
 
-__all__ = ["MAX_MOTION_TURN", "SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceSettings", "arc_lengths",
-           "densify", "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]
+__all__ = ["MAX_MOTION_TURN", "SPACES", "MotionSpace", "R3S2Space", "SE3Space", "SpaceClass", "SpaceSettings",
+           "arc_lengths", "densify", "frame_count", "path_length", "segment_lengths", "space_for", "sweep_bound"]

@@ -153,6 +153,13 @@ class MotionSpace(Protocol):
         """States (n, dim) of path-file poses (n, len(pose_layout))."""
         ...
 
+    def pose_fault(self, poses: Array, unit: bool = True) -> tuple[int, str] | None:
+        """The index of the first of the finite poses (n, len(pose_layout)) that does
+        not name a state, and what is wrong with it (for a message: "holds ..."), or
+        None when all do; ``unit``: orientations must be stored normalised (path files),
+        not merely nonzero (a pose typed on the command line)."""
+        ...
+
     def from_placement(self, placement: Placement) -> Array:
         """The state (dim,) of a placement."""
         ...

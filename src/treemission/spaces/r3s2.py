@@ -28,6 +28,7 @@ from ..geometry.sphere import (
     to_pose,
     transported_rotations,
 )
+from ..limits import MAX_ANGLE_RAD
 from ..model.assembly import Placement
 from .base import Array, BoxSampledSpace
 
@@ -131,6 +132,18 @@ class R3S2Space(BoxSampledSpace):
     def from_poses(poses: Array) -> Array:
         """States (n, 6) of (x, y, z, theta, phi) poses (n, 5)."""
         return to_axis_form(np.asarray(poses, dtype=np.float64))
+
+    @staticmethod
+    def pose_fault(poses: Array, unit: bool = True) -> tuple[int, str] | None:
+        """The first of the finite poses (n, 5) whose angles cannot be taken, and why
+        (|theta| or |phi| beyond :data:`~treemission.limits.MAX_ANGLE_RAD`), or None.
+        ``unit`` is for the protocol: any (theta, phi) is a unit axis."""
+        size = np.abs(np.asarray(poses, dtype=np.float64)[:, 3:5])
+        if not np.any(size > MAX_ANGLE_RAD):
+            return None
+        i = int(np.argmax(np.max(size, axis=1)))
+        return i, (f"an angle of {float(np.max(size[i])):g} rad, beyond the limit |theta|, |phi| <= "
+                   f"{MAX_ANGLE_RAD:g} rad")
 
     def from_placement(self, placement: Placement) -> Array:
         """The state of a placement: its position and where it turns the part's +z."""

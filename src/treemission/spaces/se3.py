@@ -19,6 +19,9 @@ from ..geometry import rotations
 from ..model.assembly import Placement
 from .base import Array, BoxSampledSpace
 
+UNIT_TOLERANCE = 1e-6
+"""How far from 1 the length of a stored unit quaternion may be."""
+
 
 class SE3Space(BoxSampledSpace):
     """Position + unit quaternion states (see the module docstring)."""
@@ -112,10 +115,25 @@ class SE3Space(BoxSampledSpace):
         p = np.array(poses, dtype=np.float64)
         return np.concatenate([p[:, :3], rotations.canonical(rotations.normalise(p[:, 3:7]))], axis=1)
 
+    @staticmethod
+    def pose_fault(poses: Array, unit: bool = True) -> tuple[int, str] | None:
+        """The first of the finite poses (n, 7) whose quaternion names no orientation, and
+        why, or None: a zero quaternion; with ``unit`` (a path file's poses) also one
+        whose length is not 1 within :data:`UNIT_TOLERANCE`."""
+        norms = np.linalg.norm(np.asarray(poses, dtype=np.float64)[:, 3:7], axis=1)
+        bad = np.flatnonzero(~(norms > 0))
+        if bad.size:
+            return int(bad[0]), "a zero quaternion"
+        if unit:
+            bad = np.flatnonzero(np.abs(norms - 1.0) > UNIT_TOLERANCE)
+            if bad.size:
+                return int(bad[0]), f"a quaternion of length {norms[bad[0]]:.9g}, not a unit quaternion"
+        return None
+
     def from_placement(self, placement: Placement) -> Array:
         """The state of a placement."""
         q = rotations.canonical(rotations.normalise(placement.quat))
         return np.concatenate([np.asarray(placement.position, dtype=np.float64), q])
 
 
-__all__ = ["SE3Space"]
+__all__ = ["UNIT_TOLERANCE", "SE3Space"]
