@@ -454,3 +454,22 @@ def test_counts_and_budgets_are_bounded_with_the_bound_named(tmp_path: Path, cap
     out, err = capsys.readouterr()
     assert code == 2 and err.count("\n") == 1 and message in err, (code, out, err)
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(("planner", "message"), [
+    ("prm", "unknown planner 'prm'; planners: rrt-connect, lazy-prm, ompl-rrt-connect; check --planner"),
+    ("lazy-prm:neighbors=3", "planner lazy-prm"),
+    ("ompl-rrt-connect", "--planner ompl-rrt-connect plans in SE3 only, and mainshaft is planned in R3xS2"),
+])
+def test_a_planner_that_cannot_plan_the_problem_is_refused_before_planning(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], planner: str, message: str) -> None:
+    assert main(["plan", "--planner", planner, "--out-dir", str(tmp_path), "-q"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err and "Traceback" not in err
+    assert not (tmp_path / "path.json").exists()
+
+
+def test_plan_takes_another_planner_and_records_it(tmp_path: Path) -> None:
+    assert main(["plan", "--planner", "lazy-prm", "--seed", "2", "--out-dir", str(tmp_path), "-q"]) == 0
+    doc = json.loads((tmp_path / "path.json").read_text())
+    assert doc["stats"]["planner"] == "lazy-prm" and doc["stats"]["settings"]["planner"] == "lazy-prm"

@@ -150,8 +150,23 @@ def plan_settings(args: argparse.Namespace, problem: Problem) -> PlanSettings:
         raise InputError(f"a clearance of {args.clearance:g} mm is more than half the resolution ({resolution:g} mm); "
                          f"pass a larger --resolution or a smaller --clearance")
     collision = advised(lambda: problem.collision_settings(args.resolution, args.clearance), advice)
-    return PlanSettings(budget=Budget(iterations=args.iterations), collision=collision,
-                        smoothing=SmoothingSettings(attempts=args.smooth_attempts))
+    return PlanSettings(planner=planner_spec(args, problem), budget=Budget(iterations=args.iterations),
+                        collision=collision, smoothing=SmoothingSettings(attempts=args.smooth_attempts))
+
+
+def planner_spec(args: argparse.Namespace, problem: Problem) -> str:
+    """``--planner`` (default :data:`~treemission.planning.DEFAULT_PLANNER`), checked: a
+    known planner, options it takes, and one that plans in the problem's space."""
+    from ..planning import DEFAULT_PLANNER, make_planner, planner_traits
+
+    spec: str = args.planner or DEFAULT_PLANNER
+    planner = advised(lambda: make_planner(spec), "check --planner")
+    space = planner_traits(planner).space
+    if space is not None and space != problem.space.name:
+        raise InputError(f"--planner {spec} plans in {space} only, and {problem.assembly.moving.name} is planned in "
+                         f"{problem.space.name}; choose another --planner, or compare it with 'treemission bench', "
+                         f"which plans the problem in {space} for it")
+    return spec
 
 
 def seed_of(args: argparse.Namespace) -> int:

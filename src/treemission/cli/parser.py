@@ -136,8 +136,11 @@ def _add_plan_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("planning")
     g.add_argument("--seed", type=_seed, default=None,
                    help="seed of the random generator (default: a random one, printed and saved)")
+    g.add_argument("--planner", type=_planner_spec, default=None, metavar="NAME[:KEY=VALUE,...]",
+                   help="the planner and its options, e.g. lazy-prm:neighbours=15 (default rrt-connect; "
+                        "'treemission bench --help' lists them)")
     g.add_argument("--iterations", type=_iterations, default=30_000,
-                   help=f"RRT-Connect iterations at most, up to {MAX_ITERATIONS:g} (default 30000)")
+                   help=f"iterations of the planner at most, up to {MAX_ITERATIONS:g} (default 30000)")
     g.add_argument("--start", type=_finite, nargs="+", metavar="N",
                    help="start pose in the space's layout: X Y Z THETA PHI (mm, rad) for a part with an axis of "
                         "symmetry, X Y Z QW QX QY QZ otherwise (default: the assembly's start; -v says why)")
