@@ -16,7 +16,7 @@ import pytest
 from matplotlib.image import imread
 
 import treemission.viz.figures as figures
-from treemission.errors import InputError
+from treemission.errors import InputError, WriteError
 from treemission.files import FolderSink
 from treemission.io.pathfile import load_path
 from treemission.model.assembly import Assembly
@@ -344,7 +344,7 @@ def test_a_failed_write_leaves_neither_target_nor_temporary(tmp_path: Path) -> N
         raise OSError("disk full")
 
     fig.savefig = broken  # type: ignore[method-assign]
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(WriteError, match="disk full"):
         save_png(fig, FolderSink(tmp_path), "x.png")
     assert list(tmp_path.iterdir()) == []
 

@@ -12,7 +12,7 @@ import pytest
 from treemission.collision import AssemblyChecker, CollisionSettings, max_resolution
 from treemission.errors import InputError, PoseInCollisionError
 from treemission.geometry.rotations import from_matrix
-from treemission.model.assembly import Assembly, Placement
+from treemission.model.assembly import Assembly, Box, Placement
 from treemission.model.source import AssemblySource
 from treemission.spaces import MotionSpace
 from treemission.workflow import PlanSettings, Problem, plan, verify
@@ -63,7 +63,10 @@ def _goal(space: MotionSpace, pose: tuple[float, ...]) -> Placement:
 @pytest.mark.parametrize("goal", [(0.0, 0.0, -300.0, 0.0, 0.0), (0.0, 250.0, 40.0, np.pi / 2, 0.0)])
 def test_a_goal_in_the_floor_is_refused(sm465: Assembly, sm465_space: MotionSpace,
                                         goal: tuple[float, ...]) -> None:
-    problem = Problem(SOURCE, replace(sm465, goal=_goal(sm465_space, goal)))
+    # the working volume reaches below the floor here, so that the floor is what refuses it
+    (x0, _, _), (x1, _, z1) = sm465.volume.lower, sm465.volume.upper
+    volume = Box((x0, -300.0, -400.0), (x1, 300.0, z1))
+    problem = Problem(SOURCE, replace(sm465, goal=_goal(sm465_space, goal), volume=volume))
     with pytest.raises(PoseInCollisionError, match="floor"):
         plan(problem, 1)
 
