@@ -885,6 +885,7 @@ def test_verify_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[st
 @_settings(15)
 @_known_arguments("render")
 @given(case=argument_lists("render"))
+@example(case=(["render", "in.json", "--out", "."], ["in.json"]))  # a folder with no name: its stills have none
 def test_render_takes_any_arguments(bases: None, capfd: pytest.CaptureFixture[str], case: tuple) -> None:
     _check_arguments("render", case, _BASES["short"], capfd)
 
@@ -1086,6 +1087,7 @@ def small_meshes(draw: st.DrawFn) -> tuple[str, bytes, str]:
         f = np.asarray(draw(st.lists(st.tuples(*[st.integers(0, n - 1)] * 3), min_size=1, max_size=12)))
     elif kind == "bad-index":
         f = f.copy()
+        # -2: OBJ reads "f -1" as the last vertex (a relative index), PLY as no vertex
         f[draw(st.integers(0, len(f) - 1)), 0] = draw(st.sampled_from([len(v), len(v) + 100, -2]))
     elif kind == "two-shells":
         v2, f2 = _cube(size, (size * draw(st.sampled_from([0.5, 2.0])), 0.0, 0.0))
@@ -1474,9 +1476,16 @@ def test_plan_reads_any_ompl_problem(bases: None, capfd: pytest.CaptureFixture[s
     _check_problem("p.cfg", *case, "plan", capfd)
 
 
+FLAT_BOX_OBJ = b"".join([
+    *(f"v {x} {y} 0.0\nv {x} {y} 0.0\n".encode() for x in (-1.0, 1.0) for y in (-1.0, 1.0)),
+    b"f 1 2 4\nf 1 4 3\nf 5 7 8\nf 5 8 6\nf 1 5 6\nf 1 6 2\nf 3 4 8\nf 3 8 7\nf 1 3 7\nf 1 7 5\nf 2 6 8\nf 2 8 4\n"])
+"""A closed box whose top and bottom vertices coincide: no volume."""
+
+
 @pytest.mark.slow
 @_settings(40)
 @given(mesh=small_meshes(), where=st.sampled_from(["mesh", "static", "pieces", "visual"]))
+@example(mesh=("flat", FLAT_BOX_OBJ, ".obj"), where="mesh")  # a closed box of no height: numpy warned
 def test_plan_reads_any_small_mesh(bases: None, capfd: pytest.CaptureFixture[str], mesh: tuple[str, bytes, str],
                                    where: str) -> None:
     kind, data, suffix = mesh
@@ -1490,7 +1499,11 @@ def test_plan_reads_any_small_mesh(bases: None, capfd: pytest.CaptureFixture[str
     else:
         doc["moving"][where] = [name] if where == "pieces" else name
     o = _check_problem("p.toml", toml_text(doc).encode(), {name: data}, "unknown", "plan", capfd)
-    if kind in ("nan", "empty", "bad-index") and where in ("mesh", "static"):
+    # STL holds corners, not indices: a bad index cannot be written there (its writer
+    # keeps the triangles it can), and OBJ's negative indices are relative ones
+    indexed = suffix == ".ply" or (suffix == ".obj" and b"f -" not in data)
+    broken = kind in ("nan", "empty") or (kind == "bad-index" and indexed)
+    if broken and where in ("mesh", "static"):
         assert o.code == 2, f"a {kind} mesh was not refused: exit {o.code}, stderr {o.err!r}"
 
 

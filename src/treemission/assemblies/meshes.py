@@ -35,6 +35,7 @@ import trimesh
 from ..errors import InputError
 from ..files import shown
 from ..geometry import rotations
+from ..geometry.pieces import hull_of
 from ..geometry.solids import MeshSolid
 from ..limits import (
     MAX_COORDINATE_MM,
@@ -266,8 +267,8 @@ def massive(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
     solid = MeshSolid.from_mesh(mesh)
     if solid.solid_count and float(solid.volumes.sum()) > 0:
         return trimesh.Trimesh(solid.vertices, solid.closed_faces, process=False)
-    hull: trimesh.Trimesh = mesh.convex_hull
-    return hull
+    hull = hull_of(mesh.vertices)
+    return mesh if hull is None else hull  # None: flat, no volume (mass_properties says so)
 
 
 def mass_properties(mesh: trimesh.Trimesh, *, density: float | None = None, mass: float | None = None
@@ -277,8 +278,9 @@ def mass_properties(mesh: trimesh.Trimesh, *, density: float | None = None, mass
     (kg m^2) about it and the principal axes' orientation in the mesh frame."""
     if (density is None) == (mass is None):
         raise ValueError("give exactly one of density and mass")
-    mesh = massive(mesh)
-    volume = float(mesh.volume)  # mm^3
+    with np.errstate(divide="ignore", invalid="ignore"):  # a flat mesh: no volume to divide by
+        mesh = massive(mesh)
+        volume = float(mesh.volume)  # mm^3
     if not volume > 0:
         raise InputError("the part encloses no volume to give it a mass")
     total = float(mass) if mass is not None else float(density) * volume / MM3_PER_M3  # type: ignore[arg-type]

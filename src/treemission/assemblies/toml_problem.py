@@ -32,7 +32,7 @@ import trimesh
 from ..errors import InputError
 from ..files import shown
 from ..geometry import rotations
-from ..geometry.pieces import fills_box, proven
+from ..geometry.pieces import fills_box, hull_volume, is_convex, proven
 from ..geometry.revolution import revolution_hull
 from ..geometry.sphere import minimal_rotation
 from ..limits import (
@@ -321,7 +321,7 @@ class _Reader:
             if not _convex(piece):
                 raise InputError(f"{table.where}: the piece {file.name} is not convex (its volume "
                                  f"{float(piece.volume):.6g} mm^3 is less than its hull's "
-                                 f"{float(piece.convex_hull.volume):.6g}); a piece must be one convex solid")
+                                 f"{hull_volume(piece):.6g}); a piece must be one convex solid")
             if align is not None and not np.array_equal(align, np.eye(3)):
                 piece = transformed(piece, align)
             pieces.append(ConvexPiece(f"{name}_{i:0{width}d}", piece, is_box=fills_box(piece, CONVEX_RTOL)))
@@ -446,11 +446,9 @@ def spun(part: MovingPart) -> MovingPart:
 
 
 def _convex(mesh: trimesh.Trimesh) -> bool:
-    """True when a closed mesh is convex: trimesh says so, or its volume is its hull's."""
-    if mesh.is_convex:
-        return True
-    hull = float(mesh.convex_hull.volume)
-    return hull > 0 and abs(float(mesh.volume) - hull) <= CONVEX_RTOL * hull
+    """True when a closed mesh is convex: trimesh says so, or its volume is its hull's
+    within :data:`CONVEX_RTOL` (:func:`~treemission.geometry.pieces.is_convex`)."""
+    return bool(mesh.is_convex) or is_convex(mesh, CONVEX_RTOL)
 
 
 def _aligned(placement: Placement, align: np.ndarray) -> Placement:

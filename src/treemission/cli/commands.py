@@ -407,6 +407,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     settings = render_settings(args)
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VIDEO_FILE)
+    check_outputs("--out", files=[out], inputs=[args.path_json])  # a file name, before its stills' names
     outputs = [out, out.with_name(still_name(out.name)), out.with_name(closeup_name(out.name))]
     check_outputs("--out", files=outputs, inputs=[args.path_json])
     problem = _path_problem(path, "--out", outputs, {VIDEO_FILE, still_name(VIDEO_FILE), closeup_name(VIDEO_FILE)})

@@ -88,13 +88,39 @@ def _fingerprint(mesh: trimesh.Trimesh) -> str:
     return digest.hexdigest()
 
 
-def is_convex(mesh: trimesh.Trimesh) -> bool:
+def hull_of(points: Array) -> trimesh.Trimesh | None:
+    """The convex hull of ``points`` (n, 3) as a closed, outward-facing mesh, or None when
+    they span no volume (fewer than four, or all on one plane, line or point, to within
+    1e-12 of their extent)."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(pts) < 4:
+        return None
+    spread = np.linalg.svd(pts - pts.mean(axis=0), compute_uv=False)
+    if not spread[2] > 1e-12 * spread[0]:
+        return None
+    from scipy.spatial import QhullError
+
+    try:
+        hull: trimesh.Trimesh = trimesh.convex.convex_hull(pts)
+    except QhullError:
+        return None
+    return hull if float(hull.volume) > 0 else None
+
+
+def hull_volume(mesh: trimesh.Trimesh) -> float:
+    """The volume of ``mesh``'s convex hull, mm^3 (0 for a flat mesh)."""
+    hull = hull_of(mesh.vertices)
+    return 0.0 if hull is None else float(hull.volume)
+
+
+def is_convex(mesh: trimesh.Trimesh, rtol: float = _CONVEX_RTOL) -> bool:
     """True when ``mesh`` is closed and bounds its own convex hull: its volume equals the
-    hull's (relative tolerance 1e-9), so MuJoCo's hull of it is exactly it."""
+    hull's (relative tolerance ``rtol``, 1e-9 by default), so MuJoCo's hull of it is
+    exactly it."""
     if len(mesh.faces) < 4 or not mesh.is_watertight:
         return False
-    hull_volume = float(mesh.convex_hull.volume)
-    return hull_volume > 0 and abs(float(mesh.volume) - hull_volume) <= _CONVEX_RTOL * hull_volume
+    volume = hull_volume(mesh)
+    return volume > 0 and abs(float(mesh.volume) - volume) <= rtol * volume
 
 
 def fills_box(mesh: trimesh.Trimesh, rtol: float = _CONVEX_RTOL) -> bool:
@@ -105,8 +131,11 @@ def fills_box(mesh: trimesh.Trimesh, rtol: float = _CONVEX_RTOL) -> bool:
 
 
 def _hull_mesh(points: Array) -> trimesh.Trimesh:
-    """The convex hull of ``points`` as a closed, outward-facing mesh."""
-    hull: trimesh.Trimesh = trimesh.convex.convex_hull(points)
+    """The convex hull of ``points`` (n, 3) spanning a volume, as a closed,
+    outward-facing mesh."""
+    hull = hull_of(points)
+    if hull is None:
+        raise ValueError("the points of a convex piece span no volume")
     return hull
 
 
@@ -468,6 +497,8 @@ __all__ = [
     "decomposition_errors",
     "error_bound",
     "fills_box",
+    "hull_of",
+    "hull_volume",
     "is_convex",
     "largest_face",
     "merge_pieces",
