@@ -10,7 +10,7 @@ Needs MJX and JAX, which treemission does not depend on::
 
     uv run --with mujoco-mjx --with 'jax[cpu]' python benchmarks/check_mjx.py [FOLDER] [--scene NAME ...]
 
-FOLDER defaults to ``models/sm465``; scenes default to ``mjx_scene.xml`` and ``scene.xml``.
+FOLDER defaults to ``models/sm465``; scenes default to ``scene_mjx.xml`` and ``scene.xml``.
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(measure(args.one, limit)), flush=True)
         return 0
     failed = False
-    for name in args.scene or ["mjx_scene.xml", "scene.xml"]:
+    for name in args.scene or ["scene_mjx.xml", "scene.xml"]:
         scene = args.folder / name
         proc = subprocess.run([sys.executable, __file__, "--one", str(scene), "--limit-gb", str(args.limit_gb)],
                               capture_output=True, text=True)

@@ -206,7 +206,7 @@ def test_folder_layout_is_menagerie_style(generated: Path) -> None:
     assert scene.find("include").get("file") == "sm465.xml"
     assert {c.get("name") for c in scene.iter("camera")} == {"overview", "side"}
     meshes = {m.get("file") for m in root.iter("mesh")}
-    mjx_meshes = {m.get("file") for m in ET.parse(generated / "mjx_sm465.xml").getroot().iter("mesh")}
+    mjx_meshes = {m.get("file") for m in ET.parse(generated / "sm465_mjx.xml").getroot().iter("mesh")}
     assert meshes | mjx_meshes == {f"assets/{p.name}" for p in (generated / "assets").iterdir()}
     readme = (generated / "README.md").read_text()
     assert "uv run treemission export" in readme
@@ -283,16 +283,16 @@ def test_collision_meshes_are_convex(model: mujoco.MjModel) -> None:
 def test_keyframes(model: mujoco.MjModel, sm465: Assembly, sm465_space: MotionSpace) -> None:
     """The keyframes are the start and goal, and MuJoCo's qpos turns the part as the
     planner's state space does."""
-    assert [model.key(k).name for k in range(model.nkey)] == ["start", "goal"]
+    assert [model.key(k).name for k in range(model.nkey)] == ["sm465_start", "sm465_goal"]
     states = sm465_space.from_poses(np.array([LIFTED, GOAL]))
     for key, state, quat in zip(("start", "goal"), states, sm465_space.quaternions(states), strict=True):
-        qpos = model.key(key).qpos
+        qpos = model.key(f"sm465_{key}").qpos
         np.testing.assert_allclose(qpos[:3], state[:3] * 1e-3, atol=1e-12)
         np.testing.assert_allclose(qpos[3:], quat, atol=1e-6)
         mat = np.empty(9)
         mujoco.mju_quat2Mat(mat, qpos[3:])
         np.testing.assert_allclose(mat.reshape(3, 3), sm465_space.rotation(state), atol=1e-6)
-    np.testing.assert_allclose(model.qpos0, model.key("start").qpos, atol=1e-6)
+    np.testing.assert_allclose(model.qpos0, model.key("sm465_start").qpos, atol=1e-6)
     assert set(default_keyframes(sm465)) == {"start", "goal"}
     outside = dataclasses.replace(sm465, goal=OutsideBox(Box((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))))
     assert list(default_keyframes(outside)) == ["start"]
@@ -357,7 +357,7 @@ def test_sm465_pieces_are_exact(sm465: Assembly) -> None:
 def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel, sm465: Assembly,
                                                     keys: dict[str, Placement]) -> None:
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("goal").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("sm465_goal").id)
     mujoco.mj_forward(model, data)
     assert data.ncon == 0  # although the floor touches the base plate's bottom face
     spec = build_spec(sm465, keys)
@@ -373,7 +373,7 @@ def test_static_geoms_never_collide_with_each_other(model: mujoco.MjModel, sm465
 def test_mainshaft_simulates_under_gravity(model: mujoco.MjModel, sm465_space: MotionSpace, start: str) -> None:
     data = mujoco.MjData(model)
     if start == "goal":
-        mujoco.mj_resetDataKeyframe(model, data, model.key("goal").id)
+        mujoco.mj_resetDataKeyframe(model, data, model.key("sm465_goal").id)
     else:  # tilted above the case, falls onto the walls and the countershaft
         state = sm465_space.from_poses(np.array([(20.0, 10.0, 432.5, 1.2, 0.4)]))
         data.qpos[:] = np.concatenate([state[0, :3] * 1e-3, sm465_space.quaternions(state)[0]])
@@ -400,7 +400,7 @@ def test_export_replaces_only_model_folders(tmp_path: Path, monkeypatch: pytest.
     out = tmp_path / "model"
     files = export_model(out, sm465, keys, thumbnail=False)
     assert files == sorted(files) and all(f.is_file() for f in files)
-    assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "mjx_sm465.xml", "mjx_scene.xml", "README.md",
+    assert {f.name for f in files} >= {"sm465.xml", "scene.xml", "sm465_mjx.xml", "scene_mjx.xml", "README.md",
                                        "LICENSE", "CHANGELOG.md", "mainshaft_gear_1st.stl"}
     assert {stat.S_IMODE(f.stat().st_mode) for f in files} == {0o644}
     (out / "assets" / "renamed_part.stl").write_bytes(b"an older export's mesh")
@@ -581,7 +581,7 @@ def test_model_of_an_imported_assembly(holed: Assembly, holed_pieces: tuple[Deco
     joint = model.joint("rod_free")
     assert joint.type[0] == mujoco.mjtJoint.mjJNT_FREE and joint.bodyid[0] == rod.id
     assert rod.mass[0] == pytest.approx(holed.moving.mass.mass, rel=1e-5)
-    np.testing.assert_allclose(model.key("start").qpos, [0.0, 0.0, 0.025, 1.0, 0.0, 0.0, 0.0])
+    np.testing.assert_allclose(model.key("holed_block_start").qpos, [0.0, 0.0, 0.025, 1.0, 0.0, 0.0, 0.0])
     assert model.geom("floor").pos[2] == 0.0 and model.camera("overview").id == 0
     assert len(_geom_ids(model, "block", COLLISION_GROUP)) == len(pieces.pieces)
     assert len(_geom_ids(model, "rod", COLLISION_GROUP)) == 1
@@ -594,7 +594,7 @@ def test_model_of_an_imported_assembly(holed: Assembly, holed_pieces: tuple[Deco
     assert image.reshape(-1, 3).std(axis=0).min() > 10
     # In the hole the rod stands free; dropped from above onto the block it comes to rest on it.
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("holed_block_start").id)
     mujoco.mj_forward(model, data)
     assert data.ncon == 0
     data.qpos[:] = [0.02, 0.0, 0.04, math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0]  # lying along y, above the top

@@ -22,7 +22,7 @@ from treemission.sim.mjcf.scene import default_keyframes
 ROOT = Path(__file__).parents[1]
 COMMITTED = ROOT / "models" / "sm465"
 PEG = ROOT / "problems" / "peg_in_hole" / "peg.toml"
-REQUIRED = ("README.md", "LICENSE", "CHANGELOG.md", "scene.xml", "mjx_scene.xml")
+REQUIRED = ("README.md", "LICENSE", "CHANGELOG.md", "scene.xml", "scene_mjx.xml")
 
 HOST = """<mujoco model="host">
   <compiler meshdir="meshes"/>
@@ -80,17 +80,17 @@ def _steps_one_second(model: mujoco.MjModel, key: int | None) -> None:
 def test_required_files_are_present(peg_folder: Path) -> None:
     for folder in _folders(peg_folder):
         name = _model_name(folder)
-        for file in (*REQUIRED, f"{name}.xml", f"mjx_{name}.xml"):
+        for file in (*REQUIRED, f"{name}.xml", f"{name}_mjx.xml"):
             assert (folder / file).is_file(), f"{folder.name} has no {file}"
         assert (folder / "assets").is_dir() and any((folder / "assets").glob("*.stl"))
         readme = (folder / "README.md").read_text()
-        for words in ("MuJoCo 3.3.6 or newer", "world coordinates", "## MJX variant", "## Contacts", "sinks"):
+        for words in ("Lowest supported:\nMuJoCo 3.3.6", "world coordinates", "## MJX variant", "## Contacts", "sinks"):
             assert words in readme, f"{folder.name}/README.md does not say {words!r}"
         assert (folder / "LICENSE").read_text().startswith("MIT License")
     assert (COMMITTED / "sm465.png").is_file() and not (COMMITTED / "thumbnail.png").exists()
 
 
-@pytest.mark.parametrize("scene", ["scene.xml", "mjx_scene.xml"])
+@pytest.mark.parametrize("scene", ["scene.xml", "scene_mjx.xml"])
 def test_every_scene_and_keyframe_steps_a_second_without_a_warning(
         peg_folder: Path, scene: str, capfd: pytest.CaptureFixture[str]) -> None:
     for folder in _folders(peg_folder):
@@ -104,7 +104,7 @@ def test_every_scene_and_keyframe_steps_a_second_without_a_warning(
 
 def test_the_mjx_variant_has_few_pairs_and_no_automatic_contacts(sm465: Assembly) -> None:
     full = mujoco.MjModel.from_xml_path(str(COMMITTED / "scene.xml"))
-    mjx = mujoco.MjModel.from_xml_path(str(COMMITTED / "mjx_scene.xml"))
+    mjx = mujoco.MjModel.from_xml_path(str(COMMITTED / "scene_mjx.xml"))
     moving = sm465.moving.name
 
     def colliding(model: mujoco.MjModel, body: int, inside: bool) -> list[int]:
@@ -139,7 +139,7 @@ def _stl(path: Path) -> None:
     trimesh.creation.box((0.02, 0.02, 0.02)).export(path)
 
 
-@pytest.mark.parametrize("variant", ["", "mjx_"])
+@pytest.mark.parametrize("variant", ["", "_mjx"])
 def test_included_from_another_folder_next_to_a_model_with_its_own_classes(
         tmp_path: Path, peg_folder: Path, variant: str, capfd: pytest.CaptureFixture[str]) -> None:
     for folder in _folders(peg_folder):
@@ -147,11 +147,11 @@ def test_included_from_another_folder_next_to_a_model_with_its_own_classes(
         shutil.copytree(folder, copy)
         host_dir = tmp_path / "elsewhere" / folder.name
         _stl(host_dir / "meshes" / "host.stl")
-        include = Path("..", "..", "menagerie", folder.name, f"{variant}{_model_name(folder)}.xml").as_posix()
+        include = Path("..", "..", "menagerie", folder.name, f"{_model_name(folder)}{variant}.xml").as_posix()
         (host_dir / "host.xml").write_text(HOST.format(include=include))
         model = mujoco.MjModel.from_xml_path(str(host_dir / "host.xml"))
         _no_output(capfd)
-        alone = mujoco.MjModel.from_xml_path(str(copy / f"{variant}{_model_name(folder)}.xml"))
+        alone = mujoco.MjModel.from_xml_path(str(copy / f"{_model_name(folder)}{variant}.xml"))
         assert model.nmesh == alone.nmesh + 1 and model.nbody == alone.nbody + 1
         arm = [g for g in range(model.ngeom) if model.geom_bodyid[g] == model.body("host_arm").id]
         assert [int(model.geom_group[g]) for g in arm] == [1, 4]  # the host's own classes, untouched

@@ -1,6 +1,8 @@
 <mujoco model="sm465 scene">
   <include file="sm465.xml"/>
 
+  <option integrator="implicitfast"/>
+
   <statistic center="0 0 0.3175" extent="0.4093"/>
 
   <visual>

@@ -8,7 +8,9 @@
 
 Names other modules rely on: the moving body is ``assembly.moving.name`` with the free
 joint :func:`free_joint_name` (``f"{moving.name}_free"``); each static body is named as
-its part; the floor is the plane geom ``floor`` of ``scene.xml``. The default classes are
+its part; all bodies lie in one root frame named as the assembly (at the identity, so
+world poses are unchanged); keyframes are ``{assembly.name}_{key}`` (``sm465_start``);
+the floor is the plane geom ``floor`` of ``scene.xml``. The default classes are
 :func:`class_names` (nested under a class named as the assembly). Parts without convex
 pieces of their own are decomposed by :mod:`treemission.geometry.pieces`.
 

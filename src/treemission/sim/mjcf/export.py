@@ -21,18 +21,26 @@ from ...files import check_folder, shown, write_bytes_atomic, write_error
 from ...geometry.pieces import with_pieces
 from ...model.assembly import Assembly, Placement
 from .readme import changelog_text, license_text, readme_text
-from .scene import MJX_SCENE_FILE, SCENE_FILE, compile_files, model_file, model_files, scene_cameras
-from .spec import MESHDIR, MJX_PREFIX
-from .thumbnail import THUMBNAIL_FILE, render_thumbnail, thumbnail_file
+from .scene import (
+    LEGACY_MJX_PREFIX,
+    MJX_SCENE_FILE,
+    SCENE_FILE,
+    compile_files,
+    model_file,
+    model_files,
+    scene_cameras,
+)
+from .spec import MESHDIR, MJX_SUFFIX, key_name
+from .thumbnail import THUMBNAIL_FILE, THUMBNAIL_KEY, render_thumbnail, thumbnail_file
 
 README_FILE = "README.md"
 LICENSE_FILE = "LICENSE"
 CHANGELOG_FILE = "CHANGELOG.md"
 FIXED_FILES = (SCENE_FILE, MJX_SCENE_FILE, README_FILE, LICENSE_FILE, CHANGELOG_FILE)
 """The files an export writes at the top of every folder, besides ``{assembly.name}.xml``,
-``mjx_{assembly.name}.xml`` and the thumbnail ``{assembly.name}.png``; the meshes go to
+``{assembly.name}_mjx.xml`` and the thumbnail ``{assembly.name}.png``; the meshes go to
 ``assets/*.stl``."""
-LEGACY_FILES = (THUMBNAIL_FILE,)
+LEGACY_FILES = (THUMBNAIL_FILE, f"{LEGACY_MJX_PREFIX}{SCENE_FILE}")
 """Files earlier exports wrote, which a new export may replace."""
 MESH_SUFFIX = ".stl"
 _SHOWN = 5
@@ -63,7 +71,8 @@ def foreign_entries(out_dir: Path, model: str | None = None) -> list[str]:
     out_dir = Path(out_dir)
     names = {m[:-len(".xml")] for m in (model, _included_model(out_dir)) if m}
     top = set(FIXED_FILES) | set(LEGACY_FILES)
-    top |= {f for n in names for f in (f"{n}.xml", f"{MJX_PREFIX}{n}.xml", thumbnail_file(n))}
+    top |= {f for n in names
+            for f in (f"{n}.xml", f"{n}{MJX_SUFFIX}.xml", f"{LEGACY_MJX_PREFIX}{n}.xml", thumbnail_file(n))}
     found: list[str] = []
     for entry in sorted(out_dir.iterdir()):
         if entry.name == MESHDIR and entry.is_dir() and not entry.is_symlink():
@@ -127,14 +136,17 @@ def _swap_into_place(staged: Path, out_dir: Path, model: str) -> None:
 
 
 def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Placement],
-                 thumbnail: bool = True, inputs: Sequence[Path] = ()) -> list[Path]:
+                 thumbnail: bool = True, inputs: Sequence[Path] = (),
+                 densities: Mapping[str, float] | None = None) -> list[Path]:
     """Write ``{assembly.name}.xml``, ``scene.xml``, their MJX variants
-    ``mjx_{assembly.name}.xml`` and ``mjx_scene.xml``, ``assets/*.stl``, ``README.md``,
+    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, ``assets/*.stl``, ``README.md``,
     ``LICENSE``, ``CHANGELOG.md`` and (optionally) the thumbnail ``{assembly.name}.png``
     into ``out_dir``; returns the written files (sorted).
 
     ``keyframes`` are placements of the moving part by name, e.g. ``{"start":
-    assembly.start, "goal": assembly.goal}``. Parts without convex pieces are decomposed
+    assembly.start, "goal": assembly.goal}``; the model names them ``{assembly.name}_start``
+    and so on. ``densities``: kg/m^3 of static parts by name (default
+    :data:`.spec.STATIC_DENSITY`), which their mass is made from. Parts without convex pieces are decomposed
     first (:func:`treemission.geometry.pieces.with_pieces`); the README states each
     part's decomposition error. The thumbnail shows the ``start`` keyframe from the
     scene's first camera.
@@ -149,11 +161,11 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
     model_name = model_file(assembly)
     check_export_folder(out_dir, assembly, inputs)
     assembly = with_pieces(assembly)
-    files = model_files(assembly, keyframes)
+    files = model_files(assembly, keyframes, densities=densities)
     model = compile_files(files)
     contents = dict(files.files)
     mjx_model = compile_files(files, MJX_SCENE_FILE)
-    contents[README_FILE] = readme_text(model, mjx_model, assembly, keyframes).encode("utf-8")
+    contents[README_FILE] = readme_text(model, mjx_model, assembly, keyframes, densities).encode("utf-8")
     contents[LICENSE_FILE] = license_text().encode("utf-8")
     contents[CHANGELOG_FILE] = changelog_text().encode("utf-8")
     staged = _sibling(out_dir, "new")
@@ -172,7 +184,8 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
         if thumbnail:
             camera = scene_cameras(assembly)[0].name
             target = staged / thumbnail_file(assembly.name)
-            names.append(render_thumbnail(model, target, camera).relative_to(staged))
+            key = key_name(assembly, THUMBNAIL_KEY)
+            names.append(render_thumbnail(model, target, camera, key).relative_to(staged))
         _swap_into_place(staged, out_dir, model_name)
     except (OSError, WriteError) as exc:  # a full disk: the folder stays as it was
         shutil.rmtree(staged, ignore_errors=True)

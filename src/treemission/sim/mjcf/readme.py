@@ -14,22 +14,29 @@ from ...geometry.pieces import decomposition_errors, part_pieces
 from ...model.assembly import Assembly, MovingPart, Placement, StaticPart
 from ...units import mm_to_m
 from .contact import drop_test
-from .scene import MJX_OPTION, MJX_SCENE_FILE, SCENE_FILE, model_file, scene_cameras
+from .scene import INTEGRATOR_OPTION, MJX_OPTION, MJX_SCENE_FILE, NO_FLOOR_OPTION, SCENE_FILE, model_file, scene_cameras
 from .spec import (
     COLLISION_GROUP,
     CONTACT_SOLREF,
+    GOAL_BOX_SUFFIX,
     MESHDIR,
     MJX_TOLERANCE,
+    SITE_GROUP,
+    STATIC_DENSITY,
+    STATIC_MATERIAL,
     VISUAL_GROUP,
     class_names,
     free_joint_name,
+    key_name,
     model_pieces,
+    static_densities,
 )
 from .thumbnail import THUMBNAIL_KEY, thumbnail_file
 
 MUJOCO_NEEDED = "3.3.6"
-"""The oldest MuJoCo the folder is written for (the project's own lower bound; the tests
-load it with the installed one)."""
+"""The oldest MuJoCo the folder is written for: the project's own lower bound (pyproject),
+which ``tests/mujoco_lowest.py`` loads and steps every committed XML with. The README
+states it beside the version that wrote the folder (``mujoco.__version__`` at export)."""
 
 
 
@@ -93,7 +100,7 @@ def _fidelity(part: StaticPart | MovingPart) -> str:
 def _keyframe_lines(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[str]:
     lines = []
     for name, placement in keyframes.items():
-        line = f"- `{name}`: {_placement_text(placement)}"
+        line = f"- `{key_name(assembly, name)}`: {_placement_text(placement)}"
         note = assembly.note(name)
         if note:
             line += f". {note[0].upper()}{note[1:]}"
@@ -117,8 +124,20 @@ def _pair_count(model: mujoco.MjModel, body: str) -> int:
     return sum(1 for a in mine for b in others if (ct[a] & ca[b]) or (ct[b] & ca[a]))
 
 
+def _static_mass_lines(model: mujoco.MjModel, assembly: Assembly,
+                       densities: Mapping[str, float] | None) -> list[str]:
+    given = set(densities or {})
+    lines = []
+    for part, density in zip(assembly.static, static_densities(assembly, densities).values(), strict=True):
+        body = model.body(part.name)
+        source = "stated by the caller" if part.name in given else f"{STATIC_MATERIAL}, the default"
+        lines.append(f"- `{part.name}`: {_g(body.mass[0])} kg ({_g(density)} kg/m^3, {source}), principal moments "
+                     f"{_vec(body.inertia)} kg m^2.")
+    return lines
+
+
 def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Assembly,
-                keyframes: Mapping[str, Placement]) -> str:
+                keyframes: Mapping[str, Placement], densities: Mapping[str, float] | None = None) -> str:
     """README.md for the folder holding ``{assembly.name}.xml``, ``scene.xml``, their MJX
     variants and ``assets/``; ``model`` and ``mjx_model`` are the two scenes compiled.
 
@@ -154,8 +173,10 @@ def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Asse
     mass = moving.mass
     body = model.body(moving.name)
     first_key = next(iter(keyframes), None)
-    key_snippet = (f'mujoco.mj_resetDataKeyframe(model, data, model.key("{first_key}").id)\n'
+    key_snippet = (f'mujoco.mj_resetDataKeyframe(model, data, model.key("{key_name(assembly, first_key)}").id)\n'
                    if first_key else "")
+    last_key = list(keyframes)[-1] if keyframes else None
+    example_key = key_name(assembly, last_key) if last_key else None
     description = assembly.description.strip() or f"The {assembly.name} assembly."
     note = assembly.note("model")
     model_note = f"\n{note.strip()}\n" if note else ""
@@ -166,6 +187,25 @@ def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Asse
                 for part in parts]
     mjx_error = max((0.0 if d.exact else d.error_mm) for d in (model_pieces(p, True) for p in parts))
     drop = drop_test(assembly)
+    mjx_file = model_file(assembly, True)
+    at_start = ", ".join(f"`{key_name(assembly, k)}`" for k, v in keyframes.items() if v == assembly.start) or "none"
+    elsewhere = ", ".join(f"`{key_name(assembly, k)}`" for k, v in keyframes.items() if v != assembly.start) or "none"
+    gravity = ("" if assembly.floor is not None else
+               f"\nThere is no floor, so `{SCENE_FILE}` and `{MJX_SCENE_FILE}` switch gravity off "
+               f"(`<option {NO_FLOOR_OPTION}/>`): nothing holds the free part up.\n")
+    goal_box = (f" and the box site `{name}{GOAL_BOX_SUFFIX}`, the goal region's box the part must end wholly outside"
+                if f"{name}{GOAL_BOX_SUFFIX}" in {model.site(i).name for i in range(model.nsite)} else "")
+    site_recipe = ("" if example_key is None else f"""
+After moving the root, put the part at a keyframe's pose from that keyframe's site:
+
+```python
+mujoco.mj_kinematics(model, data)  # the sites' world poses
+site = data.site("{example_key}")
+qpos = np.concatenate([site.xpos, np.zeros(4)])
+mujoco.mju_mat2Quat(qpos[3:], site.xmat)
+data.joint("{free}").qpos = qpos  # with a prefix: data.joint("a_{free}"), data.site("a_{example_key}")
+```
+""")
     return f"""# {assembly.name}: MuJoCo model
 
 ![{assembly.name}, start]({thumb})
@@ -183,12 +223,14 @@ Generated by `uv run treemission export` (`treemission.sim.mjcf.export_model`, b
 - `{model_file(assembly)}`: the assembly (compiler, default classes, assets, worldbody, keyframes).
 - `{SCENE_FILE}`: includes `{model_file(assembly)}`; adds {"the floor, " if assembly.floor else ""}lights \
 and the cameras {", ".join(f"`{c.name}`" for c in cameras)}.
-- `mjx_{name}.xml`, `{MJX_SCENE_FILE}`: the variant for MJX and MuJoCo Warp (below).
+- `{mjx_file}`, `{MJX_SCENE_FILE}`: the variant for MJX and MuJoCo Warp (below).
 - `{MESHDIR}/`: binary STL meshes of both variants, in metres.
 - `{thumb}`: offscreen render of the `{THUMBNAIL_KEY}` keyframe from `{cameras[0].name}`.
 - `LICENSE`, `CHANGELOG.md`.
 
-MuJoCo {MUJOCO_NEEDED} or newer (as treemission; tested with {mujoco.__version__}).
+Tested with MuJoCo {mujoco.__version__} (the version that wrote this folder). Lowest supported:
+MuJoCo {MUJOCO_NEEDED} (treemission's own lower bound; its tests load and step every XML of the
+committed folder with it).
 
 ## Loading
 
@@ -205,29 +247,57 @@ or look at it with `python -m mujoco.viewer --mjcf={SCENE_FILE}` (collision geom
 
 ## Using it in another scene
 
-`{model_file(assembly)}` holds no floor, light or global option, so it can be added to any scene:
-
-- `<include file="path/to/{model_file(assembly)}"/>` from any folder: mesh files are named
-  `{MESHDIR}/...` relative to the model file and there is no compiler `meshdir`
-  (MuJoCo resolves an included file's paths from its own folder but ignores its meshdir).
-- `spec.attach(mujoco.MjSpec.from_file("{model_file(assembly)}"), prefix="a_", frame=...)`
-  through MjSpec, as many copies as wanted, each with its own prefix.
-
+`{model_file(assembly)}` holds no floor, light, camera or global option (the scenes set
+`<option {INTEGRATOR_OPTION}/>`, Menagerie's choice; an option in the model file would be
+ignored when attached, with a warning on MuJoCo 3.3.6). Every body and site lies
+in one frame `{name}` at the origin: moving that frame places the whole model.
 Its default classes are `{top}` and, nested under it, `{visual_class}` and `{collision_class}`,
-so they clash with no other model's `visual` or `collision` class. The free joint's
-keyframes are in world coordinates (a free joint's qpos is the body's world pose): a copy
-attached under a moved frame, or included into a scene that moves it, needs its keyframes
-moved with it.
+and its keyframes are named `{name}_...`, so two treemission models, or a robot, load together
+without a clash. Mesh files are named `{MESHDIR}/...` relative to the model file with no compiler
+`meshdir` (MuJoCo resolves an included file's paths from its own folder but ignores its meshdir).
 
+- Include, in place (the folder's `{SCENE_FILE}` does this): `<include file="path/to/{model_file(assembly)}"/>`
+  directly under `<mujoco>`. An include cannot move it; attach it to move it.
+- Attach in XML, as many copies as wanted, each with its own prefix:
+
+  ```xml
+  <asset><model name="{name}" file="path/to/{model_file(assembly)}"/></asset>
+  <worldbody>
+    <frame pos="0.5 0 0.8" quat="0.7071068 0 0 0.7071068"><attach model="{name}" prefix="a_"/></frame>
+  </worldbody>
+  ```
+
+- Attach through MjSpec:
+
+  ```python
+  spec = mujoco.MjSpec.from_file("robot.xml")
+  frame = spec.worldbody.add_frame(pos=[0.5, 0, 0.8])
+  spec.attach(mujoco.MjSpec.from_file("{model_file(assembly)}"), prefix="a_", frame=frame)
+  model = spec.compile()
+  ```
+
+What holds after the root is moved (by the frame it is attached to, or by editing the
+`{name}` frame): every static body and site moves with it, and so does the free part's
+pose in the XML (qpos0, `mj_resetData`), which is the start. So does every keyframe at the
+start ({at_start}): it is written without a qpos of its own, and MuJoCo fills
+it with qpos0. Any other keyframe ({elsewhere}) holds the free joint's qpos,
+which is the body's world pose, and MuJoCo copies keyframes unchanged when attaching
+(prefixing their names): it puts the part where it would be with the root at the origin,
+not relative to a moved root. Each keyframe therefore has a site of the same name (group
+{SITE_GROUP}) at the pose it gives the part frame, which does move with the root.
+{site_recipe}
 ## Units and frames
 
 SI: metres, kilograms, seconds, radians (the planner works in mm; the conversion is
 `treemission.units`; this README gives lengths in mm where it says so). World frame: z up;
 {floor}. The working volume of the moving part's frame origin
 is {_vec(lo)} to {_vec(hi)} mm.
+{gravity}
 Every body frame is its part's frame: a static body sits at its part's placement, and
 the free joint's qpos is the moving part frame's origin (m) followed by its orientation
 as a unit quaternion (w, x, y, z).
+
+Both scenes set `<option {INTEGRATOR_OPTION}/>`.
 
 ## Bodies and geoms
 
@@ -245,7 +315,12 @@ as a unit quaternion (w, x, y, z).
 {model_note}
 Moving part `{moving.name}`: mass {_g(body.mass[0])} kg, centre of mass {_vec(mass.com)} mm in its frame,
 principal moments {_vec(mass.inertia)} kg m^2 about axes at quaternion {_vec(mass.frame)}.
-The static bodies carry no mass.
+
+The static bodies are welded to the world, so their mass moves nothing; it is there so that a
+user who frees one (gives it a joint) gets a body MuJoCo can move. Each is its collision solid
+at a uniform density ({_g(STATIC_DENSITY)} kg/m^3, {STATIC_MATERIAL}, unless the exporter was given another):
+
+{chr(10).join(_static_mass_lines(model, assembly, densities))}
 
 ## Collision pieces and their fidelity
 
@@ -270,7 +345,7 @@ reports is a real overlap of the convex pieces.
 
 ## MJX variant
 
-`{MJX_SCENE_FILE}` includes `mjx_{name}.xml`, for MJX and MuJoCo Warp, which pay for every
+`{MJX_SCENE_FILE}` includes `{mjx_file}`, for MJX and MuJoCo Warp, which pay for every
 candidate geom pair: the same bodies, keyframes and visual geoms, but each part's
 collision pieces merged where the merged hull stays within {_g(MJX_TOLERANCE)} mm of the part
 (`treemission.geometry.pieces.merge_pieces`; largest overshoot {_g(mjx_error, 3)} mm, so it is
@@ -293,8 +368,9 @@ mx = mjx.put_model(model)
 
 ## Keyframes
 
-The free joint's qpos per keyframe (placements of the moving part's frame, in world
-coordinates: the free joint's qpos is the body's world pose):
+The free joint's qpos per keyframe (placements of the moving part's frame, in world coordinates
+with the root frame `{name}` at the origin: the free joint's qpos is the body's world pose).
+Each has a sphere site of the same name (group {SITE_GROUP}, hidden by default) at that pose{goal_box}.
 
 {chr(10).join(_keyframe_lines(assembly, keyframes))}
 

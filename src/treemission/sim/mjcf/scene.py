@@ -1,10 +1,11 @@
 """``scene.xml``: an assembly's model plus floor, lights and cameras, Menagerie style.
 
 The scene is small text around an ``<include file="{assembly.name}.xml"/>``
-(``mjx_scene.xml`` the same around ``mjx_{assembly.name}.xml``, with the floor's contact
+(``scene_mjx.xml`` the same around ``{assembly.name}_mjx.xml``, with the floor's contact
 pairs and solver settings for MJX); its numbers
-follow from the assembly: the floor plane ``floor`` at the floor's height (none without
-a floor), the cameras (:func:`scene_cameras`), and the view statistics and lights from
+follow from the assembly: the floor plane ``floor`` at the floor's height (without a
+floor, no plane and gravity off, so the free part stays where a keyframe puts it), the
+cameras (:func:`scene_cameras`), and the view statistics and lights from
 the working volume. :func:`build_model` compiles the scene in memory from exactly the
 texts and bytes that :mod:`.export` writes, so the in-memory model and the one loaded
 from the folder are the same model.
@@ -22,10 +23,18 @@ import numpy as np
 from ...errors import InputError
 from ...model.assembly import Assembly, Camera, Placement
 from ...units import mm_to_m
-from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_PREFIX, build_spec, model_pieces, spec_xml
+from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_SUFFIX, build_spec, model_pieces, spec_xml
 
 SCENE_FILE = "scene.xml"
-MJX_SCENE_FILE = f"{MJX_PREFIX}{SCENE_FILE}"
+MJX_SCENE_FILE = f"scene{MJX_SUFFIX}.xml"
+"""``scene_mjx.xml``, Menagerie's name for the MJX scene."""
+LEGACY_MJX_PREFIX = "mjx_"
+"""Folder formats 2 and 3 named the MJX files ``mjx_scene.xml`` and ``mjx_{name}.xml``."""
+NO_FLOOR_OPTION = 'gravity="0 0 0"'
+"""The scene option of an assembly with no floor: nothing to rest on, so no gravity."""
+INTEGRATOR_OPTION = 'integrator="implicitfast"'
+"""Both scenes' integrator (Menagerie's choice). It is in the scenes, not the model file:
+an attached model's options are ignored, and MuJoCo 3.3.6 warns of the conflict."""
 MJX_OPTION = 'iterations="4" ls_iterations="8"'
 """The MJX scene's solver settings (fewer iterations than MuJoCo's defaults of 100 and
 50, as Menagerie's MJX scenes have)."""
@@ -41,11 +50,11 @@ _LIGHTS = (
 
 
 def model_file(assembly: Assembly, mjx: bool = False) -> str:
-    """The model file's name, ``{assembly.name}.xml`` (``mjx_{assembly.name}.xml``)."""
-    if f"{assembly.name}.xml" in (SCENE_FILE, MJX_SCENE_FILE) or assembly.name.startswith(MJX_PREFIX):
+    """The model file's name, ``{assembly.name}.xml`` (``{assembly.name}_mjx.xml``)."""
+    if assembly.name == "scene" or f"{assembly.name}.xml" == MJX_SCENE_FILE:
         raise InputError(f"an assembly may not be named {assembly.name!r}: its model files would clash with the "
                          f"scene files")
-    return f"{MJX_PREFIX if mjx else ''}{assembly.name}.xml"
+    return f"{assembly.name}{MJX_SUFFIX if mjx else ''}.xml"
 
 
 def default_keyframes(assembly: Assembly) -> dict[str, Placement]:
@@ -139,9 +148,11 @@ def scene_xml(assembly: Assembly, mjx: bool = False) -> str:
                  f'material="{FLOOR_MATERIAL}"{bits}/>\n')
     cameras = "\n".join(f"    {_camera_xml(cam)}" for cam in scene_cameras(assembly))
     repeat = _fmt([max(1, round(2.0 / extent))] * 2)
-    option = f"\n  <option {MJX_OPTION}/>\n" if mjx else ""
+    options = [INTEGRATOR_OPTION, *([MJX_OPTION] if mjx else []),
+               *([NO_FLOOR_OPTION] if assembly.floor is None else [])]
+    option = f"\n  <option {' '.join(options)}/>\n"
     contact = _floor_pairs(assembly) if mjx else ""
-    return f"""<mujoco model="{MJX_PREFIX if mjx else ''}{assembly.name} scene">
+    return f"""<mujoco model="{assembly.name}{MJX_SUFFIX if mjx else ''} scene">
   <include file="{model_file(assembly, mjx)}"/>
 {option}
   <statistic center="{_fmt(centre)}" extent="{_fmt([extent])}"/>
@@ -173,17 +184,19 @@ reflectance="0"/>
 class ModelFiles:
     """Everything the model folder holds except README, thumbnail, LICENSE and CHANGELOG:
     relative path -> bytes (``{assembly.name}.xml``, ``scene.xml``, their MJX variants
-    ``mjx_{assembly.name}.xml`` and ``mjx_scene.xml``, ``assets/*.stl``)."""
+    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, ``assets/*.stl``)."""
 
     files: dict[str, bytes]
 
 
-def model_files(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = True) -> ModelFiles:
+def model_files(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = True,
+                densities: Mapping[str, float] | None = None) -> ModelFiles:
     """Build the specs and render the model XMLs, the scene XMLs and the mesh files
-    (without ``mjx``, only the model and scene MuJoCo itself uses)."""
+    (without ``mjx``, only the model and scene MuJoCo itself uses); ``densities`` of the
+    static parts as :func:`.spec.build_spec` takes them."""
     files: dict[str, bytes] = {}
     for variant in (False, True) if mjx else (False,):
-        spec = build_spec(assembly, keyframes, mjx=variant)
+        spec = build_spec(assembly, keyframes, mjx=variant, densities=densities)
         files[model_file(assembly, variant)] = spec_xml(spec).encode("utf-8")
         files[MJX_SCENE_FILE if variant else SCENE_FILE] = scene_xml(assembly, variant).encode("utf-8")
         files.update((path, bytes(data)) for path, data in spec.assets.items())
@@ -191,7 +204,7 @@ def model_files(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: boo
 
 
 def compile_files(files: ModelFiles, scene: str = SCENE_FILE) -> mujoco.MjModel:
-    """Compile ``scene`` (``scene.xml`` or ``mjx_scene.xml``) from in-memory files, as
+    """Compile ``scene`` (``scene.xml`` or ``scene_mjx.xml``) from in-memory files, as
     loading the folder would."""
     assets = {path: data for path, data in files.files.items() if path != scene}
     return mujoco.MjModel.from_xml_string(files.files[scene].decode("utf-8"), assets)
@@ -206,7 +219,10 @@ def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = 
 
 __all__ = [
     "DEFAULT_CAMERA",
+    "INTEGRATOR_OPTION",
+    "LEGACY_MJX_PREFIX",
     "MJX_SCENE_FILE",
+    "NO_FLOOR_OPTION",
     "SCENE_FILE",
     "ModelFiles",
     "build_model",

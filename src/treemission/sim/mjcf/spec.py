@@ -11,10 +11,14 @@ model's ``visual`` or ``collision``; mesh files are named ``assets/{mesh}.stl`` 
 its meshdir), so ``{name}.xml`` loads when ``<include>``\ d from any folder and when
 attached through MjSpec; no ``<size nkey>`` is written (it warns on every attach).
 
-Bodies (names other modules rely on):
+Bodies (names other modules rely on), all in one root frame named as the assembly, at the
+identity (a free joint must be a child of the world, so the root is a frame, not a body;
+moving the frame, or the frame the model is attached to, places the whole model):
 
 - one static body per :class:`~treemission.model.assembly.StaticPart`, named as the
-  part, a child of the world without joints, at the part's placement;
+  part, a child of the world without joints, at the part's placement, with the explicit
+  inertial of its collision solid at a density (:data:`STATIC_DENSITY` unless stated),
+  so that a user who frees it gets a body MuJoCo can move;
 - the moving part's body, named ``assembly.moving.name``, with a free joint named
   ``f"{moving.name}_free"`` and the part's mass properties as an explicit inertial,
   placed at the assembly's start (so qpos0 is the start).
@@ -25,7 +29,7 @@ visual mesh, or its collision mesh) and one collision geom per convex piece of i
 decomposition (class ``{name}_collision``, group 3), named as the piece: a box geom for a
 box piece (turned by a ``quat`` when not axis-aligned), a mesh geom otherwise.
 
-The MJX variant (``mjx=True``, ``mjx_{name}.xml``) has the same bodies, keyframes and
+The MJX variant (``mjx=True``, ``{name}_mjx.xml``) has the same bodies, keyframes and
 visual geoms; its collision geoms are each part's pieces merged within
 :data:`MJX_TOLERANCE` (:func:`treemission.geometry.pieces.merge_pieces`), they collide
 through no contype/conaffinity bits, and an explicit ``<pair>`` joins each collision geom
@@ -34,13 +38,17 @@ decomposed here (:func:`treemission.geometry.pieces.part_pieces`). The floor is 
 part of this file: the scene adds it (:mod:`.scene`).
 
 Keyframes are passed in by name (``{"start": assembly.start, "goal": ...}``), each a
-placement of the moving part. Mesh geometry is carried in ``spec.assets`` (file name ->
+placement of the moving part, and written as ``{name}_{key}`` (:func:`key_name`), so two
+models' keyframes never clash; each has a sphere site of the same name in the root frame
+at that placement, and a goal region's box is the box site ``{name}_goal_box`` (sites in
+group :data:`SITE_GROUP`). Mesh geometry is carried in ``spec.assets`` (file name ->
 binary STL bytes), so the spec compiles in memory and :mod:`.export` writes the same
 bytes.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -49,11 +57,21 @@ import mujoco
 import numpy as np
 import trimesh
 
+from ...assemblies.meshes import mass_properties
 from ...errors import InputError
 from ...geometry.pieces import fills_box, merge_pieces, part_pieces, simplify_pieces
 from ...limits import OFFSCREEN_HEIGHT, OFFSCREEN_WIDTH
-from ...model.assembly import Assembly, ConvexPiece, Decomposition, MovingPart, Placement, StaticPart
-from ...units import mm_to_m
+from ...model.assembly import (
+    Assembly,
+    ConvexPiece,
+    Decomposition,
+    MassProperties,
+    MovingPart,
+    OutsideBox,
+    Placement,
+    StaticPart,
+)
+from ...units import STEEL_DENSITY, mm_to_m
 from .meshes import stl_bytes
 
 MESHDIR = "assets"
@@ -63,7 +81,23 @@ VISUAL_CLASS = "visual"
 COLLISION_CLASS = "collision"
 """Suffix of the collision class: ``f"{assembly.name}_{COLLISION_CLASS}"``."""
 MJX_PREFIX = "mjx_"
-"""The MJX variant's model file is ``f"{MJX_PREFIX}{assembly.name}.xml"``."""
+"""Prefix of the MJX variant's merged collision pieces (and their meshes)."""
+MJX_SUFFIX = "_mjx"
+"""The MJX variant's model is ``f"{assembly.name}{MJX_SUFFIX}"`` (file ``NAME_mjx.xml``, Menagerie's name)."""
+STATIC_DENSITY = STEEL_DENSITY
+"""kg/m^3 of a static part whose density the caller does not state (steel): its mass and
+inertia are its collision mesh's at this density, so a user who frees it gets a body MuJoCo
+can move."""
+STATIC_MATERIAL = "steel"
+"""What :data:`STATIC_DENSITY` is the density of."""
+SITE_GROUP = 4
+"""Group of the keyframe and goal-region sites (hidden by default in MuJoCo's viewer)."""
+SITE_RGBA = (0.95, 0.85, 0.1, 0.4)
+"""Yellow, for when site group 4 is switched on."""
+MARKER_RADIUS_MM = 5.0
+"""Radius (mm) of the sphere site that marks a keyframe's part-frame origin."""
+GOAL_BOX_SUFFIX = "_goal_box"
+"""The goal region's box site is ``f"{assembly.name}{GOAL_BOX_SUFFIX}"``."""
 MJX_TOLERANCE = 2.0
 """mm a merged collision piece of the MJX variant may reach outside its part's collision
 mesh (:func:`treemission.geometry.pieces.merge_pieces`)."""
@@ -95,6 +129,12 @@ REFERENCE_GRID_MM = 0.1
 """Mesh files are written relative to a reference point on this grid (mm), near the
 mesh's centre: the geom's ``pos`` then prints exactly in the XML, and MuJoCo's own
 recentring of the mesh adds no rounding noise to the written model."""
+
+
+def key_name(assembly: Assembly, key: str) -> str:
+    """A keyframe's (and its site's) name in the model: ``f"{assembly.name}_{key}"``, so two
+    models' keyframes never clash (``sm465_start``)."""
+    return f"{assembly.name}_{key}"
 
 
 def free_joint_name(assembly: Assembly) -> str:
@@ -237,22 +277,49 @@ def model_pieces(part: StaticPart | MovingPart, mjx: bool = False) -> Decomposit
     return simplify_pieces(merged, MJX_FACE_ANGLE, MJX_FACE_VERTICES)
 
 
-def _add_static(spec: mujoco.MjSpec, part: StaticPart, classes: _Classes, mjx: bool) -> None:
-    pos, quat = _placement_pos_quat(part.placement)
-    body = spec.worldbody.add_body(name=part.name, pos=pos, quat=quat)
+def static_mass(part: StaticPart, density: float = STATIC_DENSITY) -> MassProperties:
+    """A static part's mass properties: its collision mesh's solid at ``density`` (kg/m^3),
+    or, when that encloses no volume MuJoCo can move, its convex hull's."""
+    try:
+        return mass_properties(part.collision, density=density)
+    except InputError:
+        try:
+            return mass_properties(part.collision.convex_hull, density=density)
+        except InputError as exc:
+            raise InputError(f"static part {part.name!r} at {density:g} kg/m^3: {exc}") from None
+
+
+def _set_inertial(body: mujoco.MjsBody, mass: MassProperties) -> None:
+    body.explicitinertial = True
+    body.mass = float(mass.mass)
+    body.ipos = mm_to_m(mass.com)
+    body.iquat = np.asarray(mass.frame, dtype=np.float64) / np.linalg.norm(mass.frame)
+    body.inertia = np.asarray(mass.inertia, dtype=np.float64)
+
+
+def _add_body(spec: mujoco.MjSpec, root: mujoco.MjsFrame, name: str, placement: Placement) -> mujoco.MjsBody:
+    """A child of the world inside the root frame (a free joint must be top level)."""
+    pos, quat = _placement_pos_quat(placement)
+    body = spec.worldbody.add_body(name=name, pos=pos, quat=quat)
+    body.set_frame(root)
+    return body
+
+
+def _add_static(spec: mujoco.MjSpec, root: mujoco.MjsFrame, part: StaticPart, classes: _Classes, mjx: bool,
+                density: float) -> None:
+    """A static body with the explicit inertia of its part at ``density`` (it is welded
+    to the world, so the mass matters only to whoever frees it)."""
+    body = _add_body(spec, root, part.name, part.placement)
+    _set_inertial(body, static_mass(part, density))
     _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
 
 
-def _add_moving(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes, mjx: bool) -> None:
+def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, classes: _Classes,
+                mjx: bool) -> None:
     """The moving body with its free joint and explicit inertia, placed at the start."""
     part = assembly.moving
-    pos, quat = _placement_pos_quat(assembly.start)
-    body = spec.worldbody.add_body(name=part.name, pos=pos, quat=quat)
-    body.explicitinertial = True
-    body.mass = float(part.mass.mass)
-    body.ipos = mm_to_m(part.mass.com)
-    body.iquat = np.asarray(part.mass.frame, dtype=np.float64) / np.linalg.norm(part.mass.frame)
-    body.inertia = np.asarray(part.mass.inertia, dtype=np.float64)
+    body = _add_body(spec, root, part.name, assembly.start)
+    _set_inertial(body, part.mass)
     body.add_freejoint(name=free_joint_name(assembly))
     _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
 
@@ -264,6 +331,11 @@ def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly) -> None:
         for other in model_pieces(static, True).pieces:
             for mine in moving:
                 spec.add_pair(name=f"{mine}-{other.name}", geomname1=mine, geomname2=other.name)
+
+
+def _site_names(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[str]:
+    names = [key_name(assembly, k) for k in keyframes]
+    return names + ([f"{assembly.name}{GOAL_BOX_SUFFIX}"] if isinstance(assembly.goal, OutsideBox) else [])
 
 
 def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool) -> None:
@@ -278,6 +350,7 @@ def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bo
             raise InputError(f"{name!r} cannot name a part, piece or keyframe of a MuJoCo model: use letters, digits, "
                              "'_', '.' and '-' (not first)")
     for kind, names in (("geom", [*geoms, FLOOR_GEOM]), ("keyframe", list(keyframes)),
+                        ("site", _site_names(assembly, keyframes)),
                         ("material", [*bodies[1:], FLOOR_MATERIAL])):
         seen: set[str] = set()
         for name in names:
@@ -286,23 +359,63 @@ def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bo
             seen.add(name)
 
 
-def _add_keyframes(spec: mujoco.MjSpec, keyframes: Iterable[tuple[str, Placement]]) -> None:
+def _add_keyframes(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly,
+                   keyframes: Iterable[tuple[str, Placement]]) -> None:
+    """One keyframe ``{assembly.name}_{key}`` per placement, and a sphere site of the same
+    name in the root frame at the placement (it moves with the root; the keyframe's qpos,
+    a free joint's world pose, does not)."""
     for name, placement in keyframes:
         if not isinstance(placement, Placement):
             raise InputError(f"keyframe {name!r} must be a placement of the moving part, got "
                              f"{type(placement).__name__}")
-        spec.add_key(name=name, qpos=placement_qpos(placement))
+        full = key_name(assembly, name)
+        spec.add_key(name=full, qpos=placement_qpos(placement))
+        pos, quat = _placement_pos_quat(placement)
+        site = spec.worldbody.add_site(name=full, pos=pos, quat=quat, size=[float(mm_to_m(MARKER_RADIUS_MM)), 0, 0],
+                                       group=SITE_GROUP, rgba=SITE_RGBA)
+        site.set_frame(root)
 
 
-def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = False) -> mujoco.MjSpec:
+def _add_goal_box(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly) -> None:
+    """A goal region's box as a box site ``{assembly.name}_goal_box`` in the root frame."""
+    if not isinstance(assembly.goal, OutsideBox):
+        return
+    lo, hi = (np.asarray(v, dtype=np.float64) for v in (assembly.goal.box.lower, assembly.goal.box.upper))
+    site = spec.worldbody.add_site(name=f"{assembly.name}{GOAL_BOX_SUFFIX}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                                   pos=mm_to_m((lo + hi) / 2.0), size=mm_to_m((hi - lo) / 2.0),
+                                   group=SITE_GROUP, rgba=SITE_RGBA)
+    site.set_frame(root)
+
+
+def static_densities(assembly: Assembly, densities: Mapping[str, float] | None = None) -> dict[str, float]:
+    """kg/m^3 per static part: ``densities[name]`` where given, else :data:`STATIC_DENSITY`.
+    Raises :class:`InputError` for a name that is no static part or a density that is not
+    a positive number."""
+    given = dict(densities or {})
+    names = [p.name for p in assembly.static]
+    unknown = sorted(set(given) - set(names))
+    if unknown:
+        raise InputError(f"a density is given for {unknown[0]!r}, which is no static part of {assembly.name!r}")
+    for name, value in given.items():
+        if not (math.isfinite(value) and value > 0.0):
+            raise InputError(f"the density of {name!r} must be a positive number of kg/m^3, got {value!r}")
+    return {name: float(given.get(name, STATIC_DENSITY)) for name in names}
+
+
+def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = False,
+               densities: Mapping[str, float] | None = None) -> mujoco.MjSpec:
     """The assembly's model (``{assembly.name}.xml``, or with ``mjx`` the MJX variant
-    ``mjx_{assembly.name}.xml``) as an MjSpec, mesh bytes in ``spec.assets`` keyed by
-    their file paths (``assets/{mesh}.stl``), with one keyframe per entry of
-    ``keyframes`` (placements of the moving part, in order). Raises :class:`InputError`
-    for names MuJoCo or a file system cannot take."""
+    ``{assembly.name}_mjx.xml``) as an MjSpec, mesh bytes in ``spec.assets`` keyed by
+    their file paths (``assets/{mesh}.stl``), with one keyframe ``{assembly.name}_{key}``
+    per entry of ``keyframes`` (placements of the moving part, in order). Every body and
+    site lies in one frame named as the assembly, at the identity: moving it places the
+    whole model. Static parts weigh their collision solid at ``densities`` (kg/m^3 by part
+    name; :func:`static_densities`). Raises :class:`InputError` for names MuJoCo or a file
+    system cannot take."""
     _check_names(assembly, keyframes, mjx)
+    density = static_densities(assembly, densities)
     spec = mujoco.MjSpec()
-    spec.modelname = f"{MJX_PREFIX}{assembly.name}" if mjx else assembly.name
+    spec.modelname = f"{assembly.name}{MJX_SUFFIX}" if mjx else assembly.name
     spec.compiler.degree = False
     spec.compiler.autolimits = True
     spec.visual.global_.offwidth = OFFSCREEN_WIDTH
@@ -311,12 +424,14 @@ def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool
     parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
     for part in parts:
         spec.add_material(name=part.name, rgba=part.rgba, specular=0.5, shininess=0.6)
+    root = spec.worldbody.add_frame(name=assembly.name)
     for static in assembly.static:
-        _add_static(spec, static, classes, mjx)
-    _add_moving(spec, assembly, classes, mjx)
+        _add_static(spec, root, static, classes, mjx, density[static.name])
+    _add_moving(spec, root, assembly, classes, mjx)
+    _add_keyframes(spec, root, assembly, keyframes.items())
+    _add_goal_box(spec, root, assembly)
     if mjx:
         _add_pairs(spec, assembly)
-    _add_keyframes(spec, keyframes.items())
     return spec
 
 
@@ -335,15 +450,23 @@ __all__ = [
     "COLLISION_GROUP",
     "FLOOR_GEOM",
     "FLOOR_MATERIAL",
+    "GOAL_BOX_SUFFIX",
     "MESHDIR",
     "MJX_PREFIX",
+    "MJX_SUFFIX",
     "MJX_TOLERANCE",
+    "SITE_GROUP",
+    "STATIC_DENSITY",
+    "STATIC_MATERIAL",
     "VISUAL_CLASS",
     "VISUAL_GROUP",
     "build_spec",
     "class_names",
     "free_joint_name",
+    "key_name",
     "model_pieces",
     "placement_qpos",
     "spec_xml",
+    "static_densities",
+    "static_mass",
 ]

@@ -1,7 +1,7 @@
-<mujoco model="mjx_sm465 scene">
-  <include file="mjx_sm465.xml"/>
+<mujoco model="sm465_mjx scene">
+  <include file="sm465_mjx.xml"/>
 
-  <option iterations="4" ls_iterations="8"/>
+  <option integrator="implicitfast" iterations="4" ls_iterations="8"/>
 
   <statistic center="0 0 0.3175" extent="0.4093"/>
 
