@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -75,7 +76,8 @@ def test_static_parts_weigh_their_collision_solid(sm465: Assembly) -> None:
     for part in sm465.static:
         body = model.body(part.name)
         volume_m3 = float(part.collision.volume) * 1e-9
-        assert body.mass[0] == pytest.approx(volume_m3 * STATIC_DENSITY, rel=1e-5)  # the XML keeps 6 digits
+        density = STATIC_DENSITY if part.density is None else part.density
+        assert body.mass[0] == pytest.approx(volume_m3 * density, rel=1e-5)  # the XML keeps 6 digits
         a, b, c = sorted(body.inertia)
         assert a > 1e-6 and a + b >= c
         assert model.body_weldid[body.id] == 0  # still welded to the world
@@ -98,22 +100,35 @@ def test_a_freed_static_part_simulates(sm465: Assembly, keys: dict[str, Placemen
 
 
 def test_stated_densities(sm465: Assembly, keys: dict[str, Placement]) -> None:
-    case = sm465.static[0].name
-    default = build_spec(sm465, keys).compile().body(case).mass[0]
-    cast_iron = build_spec(sm465, keys, densities={case: 7200.0}).compile().body(case).mass[0]
-    assert cast_iron == pytest.approx(default * 7200.0 / STATIC_DENSITY, rel=1e-9)
+    part = sm465.static[0]
+    assert part.density is not None  # the SM-465 states its materials (the case is cast iron)
+    own = build_spec(sm465, keys).compile().body(part.name).mass[0]
+    assert own == pytest.approx(float(part.collision.volume) * 1e-9 * part.density, rel=1e-5)
+    other = build_spec(sm465, keys, densities={part.name: 2700.0}).compile().body(part.name).mass[0]
+    assert other == pytest.approx(own * 2700.0 / part.density, rel=1e-9)
     with pytest.raises(InputError, match="no static part"):
         build_spec(sm465, keys, densities={"nothing": 7200.0})
     with pytest.raises(InputError, match="positive number"):
-        build_spec(sm465, keys, densities={case: 0.0})
+        build_spec(sm465, keys, densities={part.name: 0.0})
 
 
-def test_a_problem_files_static_parts_have_mass() -> None:
+def test_a_problem_files_static_parts_have_mass(tmp_path: Path) -> None:
     assembly = read_toml_problem(PEG)
     model = build_model(assembly)
     for part in assembly.static:
+        assert part.density is None
         assert model.body(part.name).mass[0] == pytest.approx(float(part.collision.volume) * 1e-9 * STATIC_DENSITY,
                                                               rel=1e-5)
+    folder = tmp_path / "peg"
+    shutil.copytree(PEG.parent, folder)
+    text = (folder / PEG.name).read_text(encoding="utf-8")
+    (folder / PEG.name).write_text(text.replace('name = "block"\n', 'name = "block"\ndensity = 2700\n', 1),
+                                   encoding="utf-8")
+    stated = read_toml_problem(folder / PEG.name)
+    block = stated.static[0]
+    assert block.density == 2700.0
+    assert build_model(stated).body(block.name).mass[0] == pytest.approx(
+        float(block.collision.volume) * 1e-9 * 2700.0, rel=1e-5)
 
 
 def test_readme_states_the_installed_and_the_lowest_version(folder: Path) -> None:

@@ -57,7 +57,7 @@
         <geom name="countershaft_counter_drive" class="sm465_collision" pos="0 0 0.1225" quat="1 0 0 0" type="mesh" mesh="countershaft_counter_drive"/>
       </body>
       <body name="case">
-        <inertial pos="0.00583836 0 0.144044" quat="0.036091 -0.036091 -0.706185 -0.706185" mass="62.2596" diaginertia="1.06929 1.17339 1.48573"/>
+        <inertial pos="0.00583836 0 0.144044" quat="0.036091 -0.036091 -0.706185 -0.706185" mass="57.1044" diaginertia="0.980747 1.07623 1.36271"/>
         <geom name="case_visual" class="sm465_visual" pos="0 0 0.1625" quat="1 0 0 0" type="mesh" material="case" mesh="case_visual"/>
         <geom name="case_base" class="sm465_collision" size="0.14 0.105 0.0125" pos="0 0 0.0125" type="box"/>
         <geom name="case_end_px_counter_00" class="sm465_collision" size="0.0039759 0.00867091 0.0125" pos="0.1525 0.039645 0.142195" quat="-0.392847 -0.587938 0.392847 0.587938" type="box"/>

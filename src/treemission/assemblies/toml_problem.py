@@ -76,7 +76,7 @@ TABLES = ("problem", "static", "moving", "start", "goal", "volume", "floor", "ca
 
 KEYS = {
     "problem": ("name", "description", "unit"),
-    "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba"),
+    "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba", "density"),
     "moving": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba"),
     "start": ("position", "quaternion", "rotation", "note"),
     "goal": ("position", "quaternion", "rotation", "outside", "note"),
@@ -337,7 +337,9 @@ class _Reader:
             parts.append(StaticPart(
                 name=name, collision=mesh, visual=self._visual(table), pieces=self._pieces(table, name, mesh),
                 placement=_placement(table, self.scale, required=False),
-                rgba=_rgba(table, (0.6, 0.6, 0.65, 1.0))))
+                rgba=_rgba(table, (0.6, 0.6, 0.65, 1.0)),
+                density=(table.number("density", within=(MIN_DENSITY, MAX_DENSITY), unit=" kg/m^3")
+                         if table.has("density") else None)))
         return tuple(parts)
 
     def moving(self) -> tuple[MovingPart, np.ndarray]:

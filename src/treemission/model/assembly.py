@@ -97,7 +97,9 @@ class StaticPart:
     """A part that does not move, placed at ``placement``: ``collision`` (closed mesh, mm,
     part frame) is what the planner checks against; ``visual`` is for pictures (the
     collision mesh if None); ``pieces`` the convex decomposition for MuJoCo (made by the
-    MJCF writer if None); ``regions`` name where on it a contact is."""
+    MJCF writer if None); ``regions`` name where on it a contact is; ``density``
+    (kg/m^3) of its material, for the mass a model gives it (None: the exporter's
+    default)."""
 
     name: str
     collision: trimesh.Trimesh
@@ -106,6 +108,7 @@ class StaticPart:
     pieces: Decomposition | None = None
     regions: tuple[Region, ...] = ()
     rgba: RGBA = (0.6, 0.6, 0.65, 1.0)
+    density: float | None = None
 
 
 @dataclass(frozen=True)

@@ -37,7 +37,7 @@ from ...model.assembly import (
     Region,
     StaticPart,
 )
-from ...units import m_to_mm
+from ...units import STEEL_DENSITY, m_to_mm
 from .geometry import PLATE_LABELS, Transmission, TransmissionSpec, planning_shaft, plate_boxes
 from .geometry.spec import CaseSpec
 from .inertia import shaft_inertia
@@ -92,6 +92,9 @@ MODEL_NOTE = (
 GOAL_CLEARANCE = 22.5
 """mm between the top of the case (walls, or lid) and the lower end face of the upright
 goal pose."""
+
+CAST_IRON_DENSITY = 7200.0
+"""kg/m^3 of the case (grey cast iron), for the mass a model gives it; the shafts are steel."""
 
 VOLUME = Box((-250.0, -200.0, 62.5), (250.0, 200.0, 572.5))
 """Working volume of the mainshaft's axis midpoint (mm) for the open case; a lid raises
@@ -172,7 +175,7 @@ def _case_part(tr: Transmission) -> StaticPart:
                    for p in tr.case_pieces)
     regions = tuple(Region(PLATE_LABELS[key], lo, hi) for key, (lo, hi) in plate_boxes(tr.spec.case).items())
     return StaticPart("case", tr.case, visual=tr.case, pieces=Decomposition(pieces, exact=True), regions=regions,
-                      rgba=_RGBA["case"])
+                      rgba=_RGBA["case"], density=CAST_IRON_DENSITY)
 
 
 def _mainshaft(tr: Transmission) -> MovingPart:
@@ -223,7 +226,7 @@ def sm465_assembly(spec: TransmissionSpec | None = None) -> Assembly:
     s = tr.spec
     counter = StaticPart("countershaft", tr.countershaft, placement=_placement(s.countershaft_pose),
                          visual=tr.countershaft_detailed, pieces=_prisms("countershaft", tr),
-                         rgba=_RGBA["countershaft"])
+                         rgba=_RGBA["countershaft"], density=STEEL_DENSITY)
     start, reason = derived_start(s)
     play = s.case.bearing_radius - s.mainshaft.core_radius
     # Less play than the derived start's full lift: the first steps out of the bearing

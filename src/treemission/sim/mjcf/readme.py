@@ -130,7 +130,8 @@ def _static_mass_lines(model: mujoco.MjModel, assembly: Assembly,
     lines = []
     for part, density in zip(assembly.static, static_densities(assembly, densities).values(), strict=True):
         body = model.body(part.name)
-        source = "stated by the caller" if part.name in given else f"{STATIC_MATERIAL}, the default"
+        source = ("stated by the caller" if part.name in given else "the problem's" if part.density is not None
+                  else f"{STATIC_MATERIAL}, the default")
         lines.append(f"- `{part.name}`: {_g(body.mass[0])} kg ({_g(density)} kg/m^3, {source}), principal moments "
                      f"{_vec(body.inertia)} kg m^2.")
     return lines
@@ -318,7 +319,7 @@ principal moments {_vec(mass.inertia)} kg m^2 about axes at quaternion {_vec(mas
 
 The static bodies are welded to the world, so their mass moves nothing; it is there so that a
 user who frees one (gives it a joint) gets a body MuJoCo can move. Each is its collision solid
-at a uniform density ({_g(STATIC_DENSITY)} kg/m^3, {STATIC_MATERIAL}, unless the exporter was given another):
+at a uniform density (the problem's for each part, else {_g(STATIC_DENSITY)} kg/m^3, {STATIC_MATERIAL}):
 
 {chr(10).join(_static_mass_lines(model, assembly, densities))}
 

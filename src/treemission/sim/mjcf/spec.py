@@ -388,7 +388,8 @@ def _add_goal_box(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly
 
 
 def static_densities(assembly: Assembly, densities: Mapping[str, float] | None = None) -> dict[str, float]:
-    """kg/m^3 per static part: ``densities[name]`` where given, else :data:`STATIC_DENSITY`.
+    """kg/m^3 per static part: ``densities[name]`` where given, else the part's own
+    ``density``, else :data:`STATIC_DENSITY`.
     Raises :class:`InputError` for a name that is no static part or a density that is not
     a positive number."""
     given = dict(densities or {})
@@ -399,7 +400,8 @@ def static_densities(assembly: Assembly, densities: Mapping[str, float] | None =
     for name, value in given.items():
         if not (math.isfinite(value) and value > 0.0):
             raise InputError(f"the density of {name!r} must be a positive number of kg/m^3, got {value!r}")
-    return {name: float(given.get(name, STATIC_DENSITY)) for name in names}
+    own = {p.name: p.density for p in assembly.static if p.density is not None}
+    return {name: float(given.get(name, own.get(name, STATIC_DENSITY))) for name in names}
 
 
 def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = False,
