@@ -224,6 +224,7 @@ class AssemblyChecker:
         # at or below the floor's top: tested from the part's convex hull, not by FCL.
         self._floor_top = None if assembly.floor is None else float(assembly.floor.height)
         self._queried = {name: o for name, o in self._obstacles.items() if name != FLOOR}
+        self._queried_names = tuple(self._queried)
         solids = {name: MeshSolid.from_mesh(m) for name, m in meshes.items() if name != FLOOR}
         self._axis = None if part.axis is None else np.asarray(part.axis, dtype=np.float64)
         # Obstacles with exact convex pieces get the cylinder pre-check (a part with an
@@ -242,6 +243,7 @@ class AssemblyChecker:
         """Distances found during the motion being checked (emptied at each motion)."""
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
+        self._distance_request = fcl.DistanceRequest()
         self._orders: dict[int, NDArray[np.int64]] = {}
         self.reach = space.reach
 
@@ -315,10 +317,10 @@ class AssemblyChecker:
         row for ``q`` (made here when None and the part has one); ``rotation``: the
         state's rotation (3, 3), when the caller has it already."""
         self.counters.fcl += 1
-        if answers is None:
+        if answers is None and probe.stack is not None and self._pieces is not None:
             batch = self._answers(probe, q[None, :])
             answers = None if batch is None else batch[0]
-        names: tuple[str, ...] = tuple(self._queried)
+        names: tuple[str, ...] = self._queried_names
         floor = self._floor_top is not None
         if answers is not None and self._pieces is not None:
             if (answers == SURE).any():
@@ -365,7 +367,9 @@ class AssemblyChecker:
             if test is not None and test.nested(rotation, q[:3]):
                 found = 0.0
             else:
-                found = float(fcl.distance(probe.obj, obstacle, fcl.DistanceRequest(), fcl.DistanceResult()))
+                # A request is only settings, so one serves every query; a result keeps
+                # the least distance it was given, so each query needs its own.
+                found = float(fcl.distance(probe.obj, obstacle, self._distance_request, fcl.DistanceResult()))
         self._memo[key] = found
         return found
 

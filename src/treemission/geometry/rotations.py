@@ -25,10 +25,26 @@ def normalise(q: ArrayLike) -> Array:
 def canonical(q: ArrayLike) -> Array:
     """The sign of each quaternion (..., 4) that has w >= 0 (ties: first non-zero > 0)."""
     a = np.asarray(q, dtype=np.float64)
-    first = np.take_along_axis(a, np.argmax(a != 0.0, axis=-1)[..., None], -1)
-    flip = (a[..., :1] < 0.0) | ((a[..., :1] == 0.0) & (first < 0.0))
-    out: Array = np.where(flip, -a, a)
+    if a.shape == (4,):
+        w, x, y, z = a.tolist()
+        return -a if _flips(w, x, y, z) else a.copy()
+    w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    # The first non-zero component decides on a tie (w = 0; -0.0 counts as zero; NaN
+    # as non-zero, and never negative).
+    flip = (w < 0.0) | ((w == 0.0) & ((x < 0.0) | ((x == 0.0) & ((y < 0.0) | ((y == 0.0) & (z < 0.0))))))
+    out: Array = np.where(flip[..., None], -a, a)
     return out
+
+
+def _flips(w: float, x: float, y: float, z: float) -> bool:
+    """Does :func:`canonical` flip the quaternion (w, x, y, z)?"""
+    if w != 0.0:
+        return w < 0.0
+    if x != 0.0:
+        return x < 0.0
+    if y != 0.0:
+        return y < 0.0
+    return z < 0.0
 
 
 def multiply(p: ArrayLike, q: ArrayLike) -> Array:
@@ -47,6 +63,8 @@ def multiply(p: ArrayLike, q: ArrayLike) -> Array:
 def to_matrix(q: ArrayLike) -> Array:
     """Rotation matrices (..., 3, 3) of unit quaternions (..., 4)."""
     a = np.asarray(q, dtype=np.float64)
+    if a.shape == (4,):
+        return matrix_one(*a.tolist())
     w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
     r = np.empty((*a.shape[:-1], 3, 3))
     r[..., 0, 0] = 1 - 2 * (y * y + z * z)
@@ -59,6 +77,16 @@ def to_matrix(q: ArrayLike) -> Array:
     r[..., 2, 1] = 2 * (y * z + w * x)
     r[..., 2, 2] = 1 - 2 * (x * x + y * y)
     return r
+
+
+def matrix_one(w: float, x: float, y: float, z: float) -> Array:
+    """:func:`to_matrix` of one quaternion given as floats: the same operations in plain
+    floats (the same bits), (3, 3)."""
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
 
 
 def from_matrix(r: ArrayLike) -> Array:
@@ -98,10 +126,20 @@ def angle_between(p: ArrayLike, q: ArrayLike) -> Array:
 
 def angle_one(p: Array, q: Array) -> float:
     """:func:`angle_between` of two (4,) quaternions, in plain floats."""
-    d = float(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3])
-    s = -1.0 if d < 0.0 else 1.0
-    diff = sum((float(p[i]) - s * float(q[i])) ** 2 for i in range(4))
-    summ = sum((float(p[i]) + s * float(q[i])) ** 2 for i in range(4))
+    return angle_floats(p.tolist(), q.tolist())
+
+
+def angle_floats(p: list[float], q: list[float]) -> float:
+    """:func:`angle_one` of two quaternions given as lists of four floats."""
+    p0, p1, p2, p3 = p
+    q0, q1, q2, q3 = q
+    d = p0 * q0 + p1 * q1 + p2 * q2 + p3 * q3
+    if d < 0.0:
+        diff = (p0 + q0) ** 2 + (p1 + q1) ** 2 + (p2 + q2) ** 2 + (p3 + q3) ** 2
+        summ = (p0 - q0) ** 2 + (p1 - q1) ** 2 + (p2 - q2) ** 2 + (p3 - q3) ** 2
+    else:
+        diff = (p0 - q0) ** 2 + (p1 - q1) ** 2 + (p2 - q2) ** 2 + (p3 - q3) ** 2
+        summ = (p0 + q0) ** 2 + (p1 + q1) ** 2 + (p2 + q2) ** 2 + (p3 + q3) ** 2
     return 4.0 * math.atan2(math.sqrt(diff), math.sqrt(summ))
 
 
@@ -113,6 +151,8 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Array:
     """
     a, b = np.asarray(p, dtype=np.float64), np.asarray(q, dtype=np.float64)
     ts = np.asarray(t, dtype=np.float64)
+    if ts.ndim == 0 and a.shape == (4,) and b.shape == (4,):
+        return np.array(slerp_floats(a, b, float(ts)))
     tt = ts[..., None]
     sign = -1.0 if float(np.dot(a, b)) < 0.0 else 1.0
     bb = sign * b
@@ -126,6 +166,41 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Array:
     out = np.where(tt == 0.0, a, out)
     pinned: Array = np.where(tt == 1.0, b, out)
     return pinned
+
+
+def slerp_floats(a: Array, b: Array, t: float, angle: float | None = None) -> list[float]:
+    """:func:`slerp` of two (4,) quaternions at one fraction ``t``, as four floats: the
+    same operations as the general path, in plain floats, so the same bits. ``angle``:
+    :func:`angle_one` (a, b), when the caller has it."""
+    pa: list[float] = a.tolist()
+    pb: list[float] = b.tolist()
+    if t == 0.0:
+        return pa
+    if t == 1.0:
+        return pb
+    a0, a1, a2, a3 = pa
+    if float(np.dot(a, b)) < 0.0:  # the same dot product as the general path
+        b0, b1, b2, b3 = -pb[0], -pb[1], -pb[2], -pb[3]
+    else:
+        b0, b1, b2, b3 = pb
+    omega = (angle_floats(pa, pb) if angle is None else angle) / 2.0
+    u = 1.0 - t
+    if omega < 1e-9:
+        o0, o1, o2, o3 = u * a0 + t * b0, u * a1 + t * b1, u * a2 + t * b2, u * a3 + t * b3
+    else:
+        so = math.sin(omega)
+        # numpy's sine, as the general path (math.sin may differ in the last bit)
+        sa, sb = _sin_pair(u * omega, t * omega)
+        o0, o1 = (sa * a0 + sb * b0) / so, (sa * a1 + sb * b1) / so
+        o2, o3 = (sa * a2 + sb * b2) / so, (sa * a3 + sb * b3) / so
+    n = math.sqrt(o0 * o0 + o1 * o1 + o2 * o2 + o3 * o3)
+    return [o0 / n, o1 / n, o2 / n, o3 / n]
+
+
+def _sin_pair(u: float, v: float) -> tuple[float, float]:
+    """np.sin of two floats, as floats."""
+    s = np.sin(np.array((u, v)))
+    return float(s[0]), float(s[1])
 
 
 def uniform(rng: np.random.Generator, n: int | None = None) -> Array:
@@ -144,5 +219,5 @@ def from_axis_angle(axis: ArrayLike, angle: float) -> Array:
     return np.concatenate([[math.cos(half)], math.sin(half) * u])
 
 
-__all__ = ["angle_between", "angle_one", "canonical", "from_axis_angle", "from_matrix", "multiply",
-           "normalise", "slerp", "to_matrix", "uniform"]
+__all__ = ["angle_between", "angle_floats", "angle_one", "canonical", "from_axis_angle", "from_matrix",
+           "matrix_one", "multiply", "normalise", "slerp", "slerp_floats", "to_matrix", "uniform"]

@@ -60,18 +60,35 @@ class SE3Space(BoxSampledSpace):
             t = s.step_size / dp
         if da > s.step_size_rot:
             t = min(t, s.step_size_rot / da)
-        return b.copy() if t >= 1.0 else self.interpolate(a, b, t)
+        return b.copy() if t >= 1.0 else self._interpolate_one(a, b, t, da)
 
     def interpolate(self, a: Array, b: Array, t: float | Array) -> Array:
         """Linear in position, SLERP on the shorter arc; (7,) or (k, 7). The end states
         are reproduced exactly; intermediate quaternions are kept with qw >= 0."""
         ts = np.asarray(t, dtype=np.float64)
+        if ts.ndim == 0:
+            return self._interpolate_one(a, b, float(ts))
         pos = a[:3] + ts[..., None] * (b[:3] - a[:3])
         pos = np.where(ts[..., None] == 1.0, b[:3], pos)
         quat = rotations.slerp(a[3:7], b[3:7], ts)
         inner = (ts[..., None] != 0.0) & (ts[..., None] != 1.0)
         quat = np.where(inner, rotations.canonical(quat), quat)
         return np.concatenate([pos, quat], axis=-1)
+
+    @staticmethod
+    def _interpolate_one(a: Array, b: Array, t: float, turn: float | None = None) -> Array:
+        """:meth:`interpolate` at one fraction ``t``, in plain floats (the same
+        operations, so the same bits); ``turn``: the angle from ``a`` to ``b``, when the
+        caller has it."""
+        if t == 1.0:
+            return np.array(b, dtype=np.float64)
+        x0, y0, z0 = a[:3].tolist()
+        x1, y1, z1 = b[:3].tolist()
+        pos = [x0 + t * (x1 - x0), y0 + t * (y1 - y0), z0 + t * (z1 - z0)]
+        w, x, y, z = quat = rotations.slerp_floats(a[3:7], b[3:7], t, turn)
+        if t != 0.0 and rotations._flips(w, x, y, z):
+            quat = [-w, -x, -y, -z]
+        return np.array(pos + quat)
 
     def turn(self, a: Array, b: Array) -> float:
         """Rotation angle (rad) from the orientation of ``a`` to that of ``b`` (7,)."""
@@ -84,7 +101,10 @@ class SE3Space(BoxSampledSpace):
 
     def rotation(self, q: Array) -> Array:
         """Rotation (3, 3) of one state."""
-        return rotations.to_matrix(q[3:7] / np.linalg.norm(q[3:7]))
+        u = q[3:7]
+        n = math.sqrt(float(u.dot(u)))  # np.linalg.norm of a vector, the same bits
+        w, x, y, z = u.tolist()
+        return rotations.matrix_one(w / n, x / n, y / n, z / n)
 
     def rotations(self, states: Array) -> Array:
         """Rotations (n, 3, 3)."""
