@@ -220,3 +220,22 @@ def test_rotation_of_a_state_equals_the_old_one() -> None:
         for scale in (1.0, 1.0 + 1e-9, 0.999):
             state = np.concatenate([rng.uniform(-5, 5, 3), scale * q])
             assert _same(SPACE.rotation(state), _old_rotation(state))
+
+
+def test_distances_equal_the_old_ones() -> None:
+    rng = np.random.default_rng(10)
+    pairs = _states(rng, 100)
+    states = np.array([a for a, _ in pairs] + [b for _, b in pairs])
+    for q in states[::17]:
+        dp = np.sqrt(np.sum((states[:, :3] - q[:3]) ** 2, axis=1))
+        dot = np.clip(np.abs(states[:, 3:7] @ q[3:7]), 0.0, 1.0)
+        assert _same(SPACE.distances(states, q), dp + SPACE.settings.w_rot * 2.0 * np.arccos(dot))
+
+
+def test_interpolate_at_no_fractions_and_at_repeated_ends() -> None:
+    rng = np.random.default_rng(11)
+    for a, b in _states(rng, 20):
+        assert SPACE.interpolate(a, b, np.zeros(0)).shape == (0, 7)
+        ts = np.array([1.0, 0.0, 1.0, 0.0, 0.5])
+        assert _same(SPACE.interpolate(a, b, ts), _old_interpolate(a, b, ts))
+        assert _same(rot.slerp(a[3:7], b[3:7], np.zeros(0)), _old_slerp(a[3:7], b[3:7], np.zeros(0)))

@@ -66,16 +66,13 @@ def to_matrix(q: ArrayLike) -> Array:
     if a.shape == (4,):
         return matrix_one(*a.tolist())
     w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    r = np.empty((*a.shape[:-1], 3, 3))
-    r[..., 0, 0] = 1 - 2 * (y * y + z * z)
-    r[..., 0, 1] = 2 * (x * y - w * z)
-    r[..., 0, 2] = 2 * (x * z + w * y)
-    r[..., 1, 0] = 2 * (x * y + w * z)
-    r[..., 1, 1] = 1 - 2 * (x * x + z * z)
-    r[..., 1, 2] = 2 * (y * z - w * x)
-    r[..., 2, 0] = 2 * (x * z - w * y)
-    r[..., 2, 1] = 2 * (y * z + w * x)
-    r[..., 2, 2] = 1 - 2 * (x * x + y * y)
+    # Each product once: the same products and sums as written out entry by entry.
+    xx, yy, zz, xy, xz, yz, wx, wy, wz = x * x, y * y, z * z, x * y, x * z, y * z, w * x, w * y, w * z
+    r: Array = np.stack([
+        1 - 2 * (yy + zz), 2 * (xy - wz), 2 * (xz + wy),
+        2 * (xy + wz), 1 - 2 * (xx + zz), 2 * (yz - wx),
+        2 * (xz - wy), 2 * (yz + wx), 1 - 2 * (xx + yy),
+    ], axis=-1).reshape(*a.shape[:-1], 3, 3)
     return r
 
 
@@ -153,6 +150,8 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Array:
     ts = np.asarray(t, dtype=np.float64)
     if ts.ndim == 0 and a.shape == (4,) and b.shape == (4,):
         return np.array(slerp_floats(a, b, float(ts)))
+    if ts.ndim == 1 and a.shape == (4,) and b.shape == (4,):
+        return _slerp_many(a, b, ts)
     tt = ts[..., None]
     sign = -1.0 if float(np.dot(a, b)) < 0.0 else 1.0
     bb = sign * b
@@ -166,6 +165,25 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Array:
     out = np.where(tt == 0.0, a, out)
     pinned: Array = np.where(tt == 1.0, b, out)
     return pinned
+
+
+def _slerp_many(a: Array, b: Array, ts: Array) -> Array:
+    """:func:`slerp` of two (4,) quaternions at fractions ``ts`` (k,): the same
+    operations with fewer numpy calls (one sine call for both weights; the norm as
+    np.linalg.norm computes it)."""
+    bb = -b if float(np.dot(a, b)) < 0.0 else b  # sign * b, exactly
+    omega = angle_one(a, b) / 2.0
+    tt = ts[:, None]
+    if omega < 1e-9:
+        out = (1.0 - tt) * a + tt * bb
+    else:
+        k = len(ts)
+        sines = np.sin(np.concatenate([(1.0 - ts) * omega, ts * omega]))[:, None]
+        out = (sines[:k] * a + sines[k:] * bb) / math.sin(omega)
+    out = out / np.sqrt(np.add.reduce(out * out, axis=-1, keepdims=True))
+    out[ts == 0.0] = a
+    out[ts == 1.0] = b
+    return out
 
 
 def slerp_floats(a: Array, b: Array, t: float, angle: float | None = None) -> list[float]:

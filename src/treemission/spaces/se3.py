@@ -37,8 +37,9 @@ class SE3Space(BoxSampledSpace):
 
     def distances(self, states: Array, q: Array) -> Array:
         """Metric from each of ``states`` (n, 7) to ``q`` (7,), mm; (n,)."""
-        dp = np.sqrt(np.sum((states[:, :3] - q[:3]) ** 2, axis=1))
-        dot = np.clip(np.abs(states[:, 3:7] @ q[3:7]), 0.0, 1.0)
+        # np.sum and np.clip as their ufuncs (the same results: |dot| >= 0 or NaN)
+        dp = np.sqrt(np.add.reduce((states[:, :3] - q[:3]) ** 2, axis=1))
+        dot = np.minimum(np.abs(states[:, 3:7] @ q[3:7]), 1.0)
         total: Array = dp + self.settings.w_rot * 2.0 * np.arccos(dot)
         return total
 
@@ -68,12 +69,27 @@ class SE3Space(BoxSampledSpace):
         ts = np.asarray(t, dtype=np.float64)
         if ts.ndim == 0:
             return self._interpolate_one(a, b, float(ts))
+        if ts.ndim == 1:
+            return self._interpolate_many(a, b, ts)
         pos = a[:3] + ts[..., None] * (b[:3] - a[:3])
         pos = np.where(ts[..., None] == 1.0, b[:3], pos)
         quat = rotations.slerp(a[3:7], b[3:7], ts)
         inner = (ts[..., None] != 0.0) & (ts[..., None] != 1.0)
         quat = np.where(inner, rotations.canonical(quat), quat)
         return np.concatenate([pos, quat], axis=-1)
+
+    @staticmethod
+    def _interpolate_many(a: Array, b: Array, ts: Array) -> Array:
+        """:meth:`interpolate` at fractions ``ts`` (k,): the same operations, written
+        into one array."""
+        out = np.empty((len(ts), 7))
+        out[:, :3] = a[:3] + ts[:, None] * (b[:3] - a[:3])
+        out[:, 3:] = rotations.canonical(rotations.slerp(a[3:7], b[3:7], ts))
+        ends = ts == 0.0
+        out[ends, 3:] = a[3:7]
+        ends = ts == 1.0
+        out[ends] = b
+        return out
 
     @staticmethod
     def _interpolate_one(a: Array, b: Array, t: float, turn: float | None = None) -> Array:
