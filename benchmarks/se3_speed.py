@@ -3,14 +3,19 @@
 Run: ``uv run python benchmarks/se3_speed.py [--base REV] [--seeds 1 2 3] [--problem FILE ...]``.
 
 The old code is ``src/`` of ``REV`` (default ``ce77ac8``, before the SE(3) fast paths),
-exported to a temporary folder and put first on ``PYTHONPATH`` of a worker process; the
-new code is this tree's ``src/``. For each problem and seed the two run one after the
-other in fresh processes, old and new alternating which goes first, so that the load of
-a shared machine falls on both alike (never trust one absolute time). Each worker plans
-one seed (``workflow.plan``, the CLI's defaults) and reports plan and smoothing seconds,
-iterations, motion checks and a hash of the raw and smoothed paths. The script prints,
-per problem, the medians of both and their ratio, the time per motion check (plan
-seconds / motion checks), and whether old and new gave the same paths (bit for bit).
+exported to a temporary folder; the new code is this tree's ``src/``. Timings on a
+shared machine vary with its load, so old and new always run side by side, alternating
+which goes first (never trust one absolute time):
+
+* by default in one process: the old package is imported under the name
+  ``treemission_old`` (its imports are relative). Per problem and seed both plan
+  (``workflow.plan``, the defaults of ``treemission plan``); the script prints the
+  medians of plan and smoothing time, the median of the per-seed ratios, and whether
+  the raw and smoothed paths are the same to the bit. Then every motion the new
+  planner checked for the first seed is checked again, on a fresh checker of each,
+  in interleaved rounds: the median time per motion check.
+* ``--processes``: each plan in a fresh process (the old code first on
+  ``PYTHONPATH``), for figures free of any sharing between the two packages.
 
 ``--profile`` instead plans the seeds once on the new code under cProfile and prints the
 top of the cumulative and own-time tables.
@@ -20,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import importlib
 import json
 import os
 import statistics
@@ -35,13 +41,13 @@ DEFAULT_PROBLEMS = ("problems/bent_rod/bent_rod.cfg", "problems/ring_on_hook/rin
 DEFAULT_BASE = "ce77ac8"
 
 
-def plan_once(problem_file: str, seed: int) -> dict[str, object]:
-    """Plan ``seed`` on ``problem_file`` with the code on the path; figures and path hashes."""
+def plan_once(problem_file: str, seed: int, package: str = "treemission") -> dict[str, object]:
+    """Plan ``seed`` on ``problem_file`` with ``package``; figures and path hashes."""
     import numpy as np
 
-    from treemission.assemblies.source import problem_source
-    from treemission.workflow import load_problem
-    from treemission.workflow.stages import plan
+    problem_source = importlib.import_module(f"{package}.assemblies.source").problem_source
+    load_problem = importlib.import_module(f"{package}.workflow").load_problem
+    plan = importlib.import_module(f"{package}.workflow.stages").plan
 
     problem = load_problem(problem_source(Path(problem_file)))
     t0 = time.perf_counter()
@@ -68,6 +74,7 @@ def worker(problem_file: str, seed: int) -> None:
 
 def export(rev: str, into: Path) -> Path:
     """``src/`` of revision ``rev``, written under ``into``."""
+    into.mkdir(parents=True, exist_ok=True)
     archive = into / "src.tar"
     with archive.open("wb") as f:
         subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], stdout=f, check=True)
@@ -84,6 +91,96 @@ def run_worker(src: Path, problem_file: str, seed: int) -> dict[str, object]:
     if Path(str(result["code"])) != (src / "treemission").resolve():
         raise RuntimeError(f"the worker ran the code in {result['code']}, not {src}")
     return result
+
+
+def export_as(rev: str, into: Path, name: str) -> None:
+    """``src/treemission`` of ``rev`` as the package ``name`` under ``into``."""
+    src = export(rev, into / "export")
+    (src / "treemission").rename(into / name)
+
+
+def motions_of(problem_file: str, seed: int) -> tuple[object, list[tuple[object, object]]]:
+    """The new code's problem and every motion (a, b) its planner checks for ``seed``."""
+    from treemission.assemblies.source import problem_source
+    from treemission.collision.checker import AssemblyChecker
+    from treemission.workflow import load_problem
+    from treemission.workflow.stages import plan
+
+    problem = load_problem(problem_source(Path(problem_file)))
+    seen: list[tuple[object, object]] = []
+    original = AssemblyChecker.is_motion_valid
+
+    def record(self: AssemblyChecker, a: object, b: object) -> bool:
+        seen.append((a.copy(), b.copy()))  # type: ignore[attr-defined]
+        return original(self, a, b)  # type: ignore[arg-type]
+
+    AssemblyChecker.is_motion_valid = record  # type: ignore[method-assign]
+    try:
+        plan(problem, seed)
+    finally:
+        AssemblyChecker.is_motion_valid = original  # type: ignore[method-assign]
+    return problem, seen
+
+
+def check_rounds(problem_file: str, seed: int, rounds: int) -> None:
+    """Median seconds per motion check, old and new, over the motions of one plan."""
+    old_source = importlib.import_module("treemission_old.assemblies.source")
+    old_problem = importlib.import_module("treemission_old.workflow").load_problem(
+        old_source.problem_source(Path(problem_file)))
+    problem, motions = motions_of(problem_file, seed)
+    checkers = {"old": old_problem.checker(old_problem.collision_settings()),
+                "new": problem.checker(problem.collision_settings())}  # type: ignore[attr-defined]
+    times: dict[str, list[float]] = {"old": [], "new": []}
+    answers: dict[str, list[bool]] = {}
+    for r in range(rounds):
+        for which in (("old", "new") if r % 2 == 0 else ("new", "old")):
+            checker = checkers[which].fresh()
+            t0 = time.perf_counter()
+            answers[which] = [checker.is_motion_valid(a, b) for a, b in motions]
+            times[which].append((time.perf_counter() - t0) / len(motions))
+    a, b = statistics.median(times["old"]), statistics.median(times["new"])
+    same = "the same answers" if answers["old"] == answers["new"] else "DIFFERENT ANSWERS"
+    print(f"  {len(motions)} motion checks of seed {seed}, {rounds} rounds each: {a * 1e3:.3f} -> {b * 1e3:.3f} ms "
+          f"per check  x{b / a:.3f} ({same})", flush=True)
+
+
+def in_process(base: str, problems: list[str], seeds: list[int], rounds: int) -> None:
+    print(f"load average {os.getloadavg()[0]:.2f}; old = {base} (as treemission_old), new = this tree; one process")
+    with tempfile.TemporaryDirectory() as tmp:
+        export_as(base, Path(tmp), "treemission_old")
+        sys.path.insert(0, tmp)
+        import treemission.workflow.stages  # noqa: F401
+        importlib.import_module("treemission_old.workflow.stages")
+        for problem in problems:
+            old: list[dict[str, object]] = []
+            new: list[dict[str, object]] = []
+            for k, seed in enumerate(seeds):
+                order = (("treemission_old", old), ("treemission", new))
+                for package, rows in (order if k % 2 == 0 else order[::-1]):
+                    rows.append(plan_once(problem, seed, package))
+                o, n = old[-1], new[-1]
+                same = o["raw"] == n["raw"] and o["smoothed"] == n["smoothed"]
+                print(f"  {Path(problem).name} seed {seed}: plan {o['plan_seconds']:.2f} -> {n['plan_seconds']:.2f} s, "
+                      f"{n['iterations']} iterations, {n['motion_checks']} motion checks, paths "
+                      f"{'identical' if same else 'DIFFER'}", flush=True)
+            summary(problem, old, new)
+            check_rounds(problem, seeds[0], rounds)
+
+
+def summary(problem: str, old: list[dict[str, object]], new: list[dict[str, object]]) -> None:
+    print(f"{Path(problem).name}: medians over {len(old)} seeds (old -> new, new/old)")
+    for key in ("plan_seconds", "smooth_seconds"):
+        a, b = median(old, key), median(new, key)
+        print(f"  {key:15s} {a:8.3f} -> {b:8.3f} s   x{b / a:.3f}")
+    per_old = statistics.median(float(r["plan_seconds"]) / float(r["motion_checks"]) for r in old)  # type: ignore[arg-type]
+    per_new = statistics.median(float(r["plan_seconds"]) / float(r["motion_checks"]) for r in new)  # type: ignore[arg-type]
+    print(f"  plan seconds per motion check {per_old * 1e3:8.3f} -> {per_new * 1e3:8.3f} ms  x{per_new / per_old:.3f}")
+    ratios = [float(n["plan_seconds"]) / float(o["plan_seconds"]) for o, n in zip(old, new, strict=True)]  # type: ignore[arg-type]
+    print(f"  median of the per-seed ratios of plan time (new/old): x{statistics.median(ratios):.3f}")
+    print(f"  iterations {median(old, 'iterations'):.0f} -> {median(new, 'iterations'):.0f}, motion checks "
+          f"{median(old, 'motion_checks'):.0f} -> {median(new, 'motion_checks'):.0f}")
+    same = sum(o["raw"] == n["raw"] and o["smoothed"] == n["smoothed"] for o, n in zip(old, new, strict=True))
+    print(f"  identical paths: {same} of {len(old)} seeds")
 
 
 def median(rows: list[dict[str, object]], key: str) -> float:
@@ -106,22 +203,14 @@ def compare(base: str, problems: list[str], seeds: list[int]) -> None:
                 print(f"  {Path(problem).name} seed {seed}: plan {o['plan_seconds']:.2f} -> {n['plan_seconds']:.2f} s, "
                       f"{n['iterations']} iterations, {n['motion_checks']} motion checks, paths "
                       f"{'identical' if same else 'DIFFER'}", flush=True)
-            print(f"{Path(problem).name}: medians over {len(seeds)} seeds (old -> new, new/old)")
-            for key in ("plan_seconds", "smooth_seconds"):
-                a, b = median(old, key), median(new, key)
-                print(f"  {key:15s} {a:8.3f} -> {b:8.3f} s   x{b / a:.3f}")
-            per_old = statistics.median(float(r["plan_seconds"]) / float(r["motion_checks"]) for r in old)  # type: ignore[arg-type]
-            per_new = statistics.median(float(r["plan_seconds"]) / float(r["motion_checks"]) for r in new)  # type: ignore[arg-type]
-            print(f"  per motion check {per_old * 1e3:8.3f} -> {per_new * 1e3:8.3f} ms  x{per_new / per_old:.3f}")
-            print(f"  iterations {median(old, 'iterations'):.0f} -> {median(new, 'iterations'):.0f}, motion checks "
-                  f"{median(old, 'motion_checks'):.0f} -> {median(new, 'motion_checks'):.0f}")
-            same = sum(o["raw"] == n["raw"] and o["smoothed"] == n["smoothed"] for o, n in zip(old, new, strict=True))
-            print(f"  identical paths: {same} of {len(seeds)} seeds")
+            summary(problem, old, new)
 
 
 def profile(problems: list[str], seeds: list[int]) -> None:
     import cProfile
     import pstats
+
+    import treemission.workflow.stages  # noqa: F401  (imports are not what is profiled)
 
     prof = cProfile.Profile()
     for problem in problems:
@@ -141,6 +230,8 @@ def main() -> None:
     parser.add_argument("--problem", action="append", help="SE(3) problem file (repeatable)")
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
     parser.add_argument("--profile", action="store_true", help="profile the new code instead")
+    parser.add_argument("--processes", action="store_true", help="each plan in a process of its own")
+    parser.add_argument("--rounds", type=int, default=5, help="rounds of the motion-check replay")
     args = parser.parse_args()
     if args.worker:
         worker(args.worker[0], int(args.worker[1]))
@@ -148,8 +239,10 @@ def main() -> None:
     problems = args.problem or list(DEFAULT_PROBLEMS)
     if args.profile:
         profile(problems, args.seeds)
-    else:
+    elif args.processes:
         compare(args.base, problems, args.seeds)
+    else:
+        in_process(args.base, problems, args.seeds, args.rounds)
 
 
 if __name__ == "__main__":
