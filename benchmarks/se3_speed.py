@@ -27,6 +27,7 @@ import argparse
 import hashlib
 import importlib
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -50,15 +51,15 @@ def plan_once(problem_file: str, seed: int, package: str = "treemission") -> dic
     plan = importlib.import_module(f"{package}.workflow.stages").plan
 
     problem = load_problem(problem_source(Path(problem_file)))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     planned = plan(problem, seed)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     s = planned.stats
 
     def digest(a: object) -> str:
         return hashlib.sha256(np.ascontiguousarray(a, dtype=np.float64).tobytes()).hexdigest()[:16]
 
-    return {"plan_seconds": s.plan_seconds, "smooth_seconds": s.smooth_seconds, "wall": wall,
+    return {"plan_seconds": s.plan_seconds, "smooth_seconds": s.smooth_seconds, "wall": wall, "cpu": cpu,
             "iterations": s.iterations, "motion_checks": s.plan_motion_checks,
             "collision_checks": s.plan_collision_checks, "fcl": s.plan_fcl_queries,
             "raw": digest(planned.raw), "smoothed": digest(planned.smoothed)}
@@ -135,13 +136,40 @@ def check_rounds(problem_file: str, seed: int, rounds: int) -> None:
     for r in range(rounds):
         for which in (("old", "new") if r % 2 == 0 else ("new", "old")):
             checker = checkers[which].fresh()
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             answers[which] = [checker.is_motion_valid(a, b) for a, b in motions]
-            times[which].append((time.perf_counter() - t0) / len(motions))
-    a, b = statistics.median(times["old"]), statistics.median(times["new"])
+            times[which].append((time.process_time() - t0) / len(motions))
+    a, b = min(times["old"]), min(times["new"])
     same = "the same answers" if answers["old"] == answers["new"] else "DIFFERENT ANSWERS"
-    print(f"  {len(motions)} motion checks of seed {seed}, {rounds} rounds each: {a * 1e3:.3f} -> {b * 1e3:.3f} ms "
-          f"per check  x{b / a:.3f} ({same})", flush=True)
+    print(f"  {len(motions)} motion checks of seed {seed}, {rounds} rounds each, best: {a * 1e3:.3f} -> "
+          f"{b * 1e3:.3f} ms CPU per check  x{b / a:.3f} ({same})", flush=True)
+    space_calls(problem.space, old_problem.space, motions)  # type: ignore[attr-defined]
+
+
+def space_calls(new: object, old: object, motions: list[tuple[object, object]]) -> None:
+    """CPU microseconds per call of the space's operations, old and new, best of 7
+    interleaved repeats over the first 300 motions."""
+    import numpy as np
+
+    pairs = motions[:300]
+    ts = np.arange(9) / 8
+    work = {
+        "steer": lambda sp: [sp.steer(a, b) for a, b in pairs],
+        "interpolate (9 fractions)": lambda sp: [sp.interpolate(a, b, ts) for a, b in pairs],
+        "interpolate (one fraction)": lambda sp: [sp.interpolate(a, b, 0.3) for a, b in pairs],
+        "turn": lambda sp: [sp.turn(a, b) for a, b in pairs],
+        "rotation": lambda sp: [sp.rotation(a) for a, _ in pairs],
+        "rotations (9 states)": lambda sp: [sp.rotations(np.stack([a] * 9)) for a, _ in pairs],
+    }
+    for name, fn in work.items():
+        best = {"old": math.inf, "new": math.inf}
+        for r in range(7):
+            for which, sp in (("old", old), ("new", new)) if r % 2 == 0 else (("new", new), ("old", old)):
+                t0 = time.process_time()
+                fn(sp)
+                best[which] = min(best[which], (time.process_time() - t0) / len(pairs))
+        o, n = best["old"], best["new"]
+        print(f"    {name:27s} {o * 1e6:7.1f} -> {n * 1e6:7.1f} us  x{n / o:.3f}")
 
 
 def in_process(base: str, problems: list[str], seeds: list[int], rounds: int) -> None:
@@ -169,7 +197,7 @@ def in_process(base: str, problems: list[str], seeds: list[int], rounds: int) ->
 
 def summary(problem: str, old: list[dict[str, object]], new: list[dict[str, object]]) -> None:
     print(f"{Path(problem).name}: medians over {len(old)} seeds (old -> new, new/old)")
-    for key in ("plan_seconds", "smooth_seconds"):
+    for key in ("plan_seconds", "cpu", "smooth_seconds"):
         a, b = median(old, key), median(new, key)
         print(f"  {key:15s} {a:8.3f} -> {b:8.3f} s   x{b / a:.3f}")
     per_old = statistics.median(float(r["plan_seconds"]) / float(r["motion_checks"]) for r in old)  # type: ignore[arg-type]

@@ -239,3 +239,35 @@ def test_interpolate_at_no_fractions_and_at_repeated_ends() -> None:
         ts = np.array([1.0, 0.0, 1.0, 0.0, 0.5])
         assert _same(SPACE.interpolate(a, b, ts), _old_interpolate(a, b, ts))
         assert _same(rot.slerp(a[3:7], b[3:7], np.zeros(0)), _old_slerp(a[3:7], b[3:7], np.zeros(0)))
+
+
+def test_distances_kept_by_placement_are_what_fcl_answers() -> None:
+    """A checker that keeps distances by placement answers every motion as a checker
+    that keeps none: the same verdicts and the same distances."""
+    from pathlib import Path
+
+    from treemission.assemblies.source import problem_source
+    from treemission.collision import checker as module
+    from treemission.workflow import load_problem
+
+    problem = load_problem(problem_source(Path(__file__).parent.parent / "problems/bent_rod/bent_rod.cfg"))
+    keeping = problem.checker(problem.collision_settings())
+    forgetting = keeping.fresh()
+    forgetting._known = _Forgetful()
+    rng = np.random.default_rng(12)
+    space = problem.space
+    nodes = [space.from_placement(problem.assembly.start)]
+    for _ in range(120):
+        a = nodes[int(rng.integers(len(nodes)))]
+        b = space.steer(a, space.sample(rng))
+        assert keeping.is_motion_valid(a, b) == forgetting.is_motion_valid(a, b)
+        assert keeping._memo == forgetting._memo
+        nodes.append(b)
+    assert len(keeping._known) > 0 and len(keeping._known) < module.KNOWN_PLACEMENTS
+
+
+class _Forgetful(dict):  # type: ignore[type-arg]
+    """A store that keeps nothing."""
+
+    def __setitem__(self, key: object, value: object) -> None:
+        pass

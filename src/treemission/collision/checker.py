@@ -53,6 +53,10 @@ MIN_RESOLUTION_FRACTION = 1e-3
 sampling makes the check no sounder (the margins certify any spacing) and the work
 grows without bound."""
 
+KNOWN_PLACEMENTS = 1 << 14
+"""How many exact distances by placement the checker keeps at most (see
+``AssemblyChecker._known``)."""
+
 FLOOR_FRACTION = 1.0 / 128.0
 """At clearance 0 the levels of margins end at this fraction of the resolution: a motion
 that passes nearer to an obstacle than that is rejected (sound, if less complete)."""
@@ -241,6 +245,11 @@ class AssemblyChecker:
         """Copies of the part grown by each margin in use, made when first needed."""
         self._memo: dict[tuple[bytes, str], float] = {}
         """Distances found during the motion being checked (emptied at each motion)."""
+        self._known: dict[tuple[bytes, bytes, str], float] = {}
+        """Distances by the exact placement they were computed at (state, rotation and
+        obstacle): FCL's answer is a function of these, so a placement met again (a tree
+        node that starts many motions) is answered from here with the same number.
+        Emptied when it holds :data:`KNOWN_PLACEMENTS`."""
         self._regions = {p.name: (p.placement, p.regions) for p in assembly.static if p.regions}
         self._request = fcl.CollisionRequest()
         self._distance_request = fcl.DistanceRequest()
@@ -251,8 +260,8 @@ class AssemblyChecker:
         """A checker on the same prepared geometry with counters of its own.
 
         What the two share is read only, or caches of exact answers (the containment
-        grids) that never depend on the order of queries: so a query through one never
-        changes an answer of the other. Not for use from two threads at once."""
+        grids, the distances by placement) that never depend on the order of queries:
+        so a query through one never changes an answer of the other. Not for use from two threads at once."""
         twin = copy.copy(self)
         twin.counters = CheckCounters()
         return twin
@@ -359,6 +368,11 @@ class AssemblyChecker:
         found = self._memo.get(key)
         if found is not None:
             return found
+        placement = (key[0], rotation.tobytes(), name)
+        found = self._known.get(placement)
+        if found is not None:
+            self._memo[key] = found
+            return found
         obstacle = self._queried[name]
         if fcl.collide(probe.obj, obstacle, self._request, fcl.CollisionResult()):
             found = 0.0
@@ -371,6 +385,9 @@ class AssemblyChecker:
                 # the least distance it was given, so each query needs its own.
                 found = float(fcl.distance(probe.obj, obstacle, self._distance_request, fcl.DistanceResult()))
         self._memo[key] = found
+        if len(self._known) >= KNOWN_PLACEMENTS:
+            self._known.clear()
+        self._known[placement] = found
         return found
 
     def is_free(self, q: Array) -> bool:
