@@ -136,6 +136,8 @@ def check_rounds(problem_file: str, seed: int, rounds: int) -> None:
     for r in range(rounds):
         for which in (("old", "new") if r % 2 == 0 else ("new", "old")):
             checker = checkers[which].fresh()
+            if hasattr(checker, "_known"):
+                checker._known = {}  # each round starts with no distances kept, as a plan does
             t0 = time.process_time()
             answers[which] = [checker.is_motion_valid(a, b) for a, b in motions]
             times[which].append((time.process_time() - t0) / len(motions))

@@ -65,15 +65,22 @@ def to_matrix(q: ArrayLike) -> Array:
     a = np.asarray(q, dtype=np.float64)
     if a.shape == (4,):
         return matrix_one(*a.tolist())
-    w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    # Each product once: the same products and sums as written out entry by entry.
-    xx, yy, zz, xy, xz, yz, wx, wy, wz = x * x, y * y, z * z, x * y, x * z, y * z, w * x, w * y, w * z
-    r: Array = np.stack([
-        1 - 2 * (yy + zz), 2 * (xy - wz), 2 * (xz + wy),
-        2 * (xy + wz), 1 - 2 * (xx + zz), 2 * (yz - wx),
-        2 * (xz - wy), 2 * (yz + wx), 1 - 2 * (xx + yy),
-    ], axis=-1).reshape(*a.shape[:-1], 3, 3)
-    return r
+    # The entries 1 - 2 (yy + zz), 2 (xy - wz), ... as the same products, sums and
+    # doublings in a few calls: the products (xx, yy, zz, xy, xz, yz, wx, wy, wz), then
+    # for each entry one product plus or minus another (adding a negated product is
+    # subtracting it, exactly), doubled, and 1 minus that on the diagonal.
+    p = a[..., _LEFT] * a[..., _RIGHT]
+    r = 2 * (p[..., _FIRST] + _SIGNS * p[..., _SECOND])
+    r[..., _DIAGONAL] = 1 - r[..., _DIAGONAL]
+    out: Array = r.reshape(*a.shape[:-1], 3, 3)
+    return out
+
+
+_LEFT, _RIGHT = [1, 2, 3, 1, 1, 2, 0, 0, 0], [1, 2, 3, 2, 3, 3, 1, 2, 3]
+"""Factors of the products xx, yy, zz, xy, xz, yz, wx, wy, wz."""
+_FIRST, _SECOND = [1, 3, 4, 3, 0, 5, 4, 5, 0], [2, 8, 7, 8, 2, 6, 7, 6, 1]
+_SIGNS = np.array([1.0, -1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0])
+_DIAGONAL = [0, 4, 8]
 
 
 def matrix_one(w: float, x: float, y: float, z: float) -> Array:
