@@ -122,6 +122,8 @@ def test_canonical_fast_paths_equal_the_old_one() -> None:
         assert _same(rot.canonical(q), _old_canonical(q)), q
     batch = np.array(qs)
     assert _same(rot.canonical(batch), _old_canonical(batch))
+    assert _same(rot.canonical(batch[:300]), _old_canonical(batch[:300]))  # no ties (w = 0)
+    assert not (batch[:300, 0] == 0).any()
     stacked = batch[:330].reshape(-1, 3, 4)
     assert _same(rot.canonical(stacked), _old_canonical(stacked))
 

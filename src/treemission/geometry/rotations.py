@@ -31,7 +31,10 @@ def canonical(q: ArrayLike) -> Array:
     w, x, y, z = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
     # The first non-zero component decides on a tie (w = 0; -0.0 counts as zero; NaN
     # as non-zero, and never negative).
-    flip = (w < 0.0) | ((w == 0.0) & ((x < 0.0) | ((x == 0.0) & ((y < 0.0) | ((y == 0.0) & (z < 0.0))))))
+    flip = w < 0.0
+    tie = w == 0.0
+    if tie.any():
+        flip = flip | (tie & ((x < 0.0) | ((x == 0.0) & ((y < 0.0) | ((y == 0.0) & (z < 0.0))))))
     out: Array = np.where(flip[..., None], -a, a)
     return out
 
