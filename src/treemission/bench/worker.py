@@ -33,7 +33,7 @@ from ..planning import SIMPLIFY_SECONDS, Budget, make_planner, planner_traits
 from ..planning.plan import Plan, PlanStats
 from ..planning.smoothing import SmoothingSettings
 from ..spaces import MotionSpace, arc_lengths, path_length, space_for
-from ..workflow import PlanSettings, plan
+from ..workflow import PlanSettings, plan, replay_resolution
 from ..workflow.endpoints import goal_state
 from ..workflow.problem import Problem, load_problem
 from .rows import BenchJob, BenchRow
@@ -105,12 +105,15 @@ class World:
         goal = Placement(tuple(float(v) for v in g[:3]), tuple(float(v) for v in quat))  # type: ignore[arg-type]
         return SpaceView(own, view.space, dataclasses.replace(self.assembly, goal=goal))
 
-    def verify(self, space: MotionSpace, states: np.ndarray) -> tuple[str, float, float]:
-        """Replay waypoints (k, dim) of ``space`` in MuJoCo: (verdict, min clearance mm, s)."""
-        from ..sim.replay import verify_path
+    def verify(self, space: MotionSpace, states: np.ndarray, collision: CollisionSettings
+               ) -> tuple[str, float, float]:
+        """Replay waypoints (k, dim) of ``space`` in MuJoCo, frames as far apart as a path
+        planned with ``collision`` needs (:func:`~treemission.workflow.replay_resolution`):
+        (verdict, min clearance mm, s)."""
+        from ..sim.replay import ReplaySettings, verify_path
 
         t0 = time.perf_counter()
-        report = verify_path(states, space, self.problem.model,
+        report = verify_path(states, space, self.problem.model, ReplaySettings(resolution=replay_resolution(collision)),
                              decomposition_error_mm=self.problem.decomposition_error)
         return report.verdict, float(report.min_clearance), time.perf_counter() - t0
 
@@ -169,7 +172,8 @@ class BenchWorker:
         else:
             row = _solved(job, problem.space, planned)
             if job.verify:
-                verdict, clearance, seconds = world.verify(problem.space, planned.smoothed)
+                verdict, clearance, seconds = world.verify(problem.space, planned.smoothed,
+                                                           problem.collision_settings(job.resolution))
                 row = replace(row, verdict=verdict, min_clearance_mm=clearance, verify_seconds=seconds)
         if job.sweep:
             row = replace(row, sweep_name=job.sweep[0], sweep_value=job.sweep[1])

@@ -288,7 +288,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     """``run``: plan, verify, draw, film, write the page."""
     from ..io.runfolder import RunFolder
     from ..sim.replay import ReplaySettings
-    from ..workflow import RUN_RESOLUTION, RunObserver, RunSettings, run
+    from ..workflow import RunObserver, RunSettings, replay_resolution, run
 
     t0 = time.perf_counter()
     out_dir: Path = args.out_dir
@@ -309,8 +309,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     problem = load(args)
     inputs = problem_inputs(problem.source)
     check_outputs("--out-dir", out_dir, [out_dir / name for name in files], inputs)
-    settings = RunSettings(plan=plan_settings(args, problem), verify=not args.no_verify,
-                           replay=ReplaySettings(resolution=RUN_RESOLUTION), viz=not args.no_viz)
+    planning = plan_settings(args, problem)
+    assert planning.collision is not None  # plan_settings always gives them
+    settings = RunSettings(plan=planning, verify=not args.no_verify,
+                           replay=ReplaySettings(resolution=replay_resolution(planning.collision)),
+                           viz=not args.no_viz)
     if render is not None:
         _check_video(problem, render)
     seed = seed_of(args)

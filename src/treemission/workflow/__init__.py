@@ -2,7 +2,7 @@
 (:func:`plan`, :func:`verify`, :func:`draw`, :func:`film`, :func:`run`)."""
 
 from .problem import Problem, load_problem
-from .settings import RUN_RESOLUTION, PlanSettings, RunSettings
+from .settings import RUN_RESOLUTION, PlanSettings, RunSettings, replay_resolution
 from .stages import (
     RunObserver,
     RunResult,
@@ -18,4 +18,5 @@ from .stages import (
 )
 
 __all__ = ["RUN_RESOLUTION", "PlanSettings", "Problem", "RunObserver", "RunResult", "RunSettings", "RunSink",
-           "check_film", "check_plan", "check_replay", "draw", "film", "load_problem", "plan", "run", "verify"]
+           "check_film", "check_plan", "check_replay", "draw", "film", "load_problem", "plan", "replay_resolution",
+           "run", "verify"]

@@ -10,7 +10,20 @@ from ..planning.smoothing import SmoothingSettings
 from ..sim.replay import ReplaySettings
 
 RUN_RESOLUTION = 0.5
-"""mm: how far any point of the part moves between the frames of ``run``'s replay."""
+"""mm: how far any point of the part moves between the frames of ``run``'s replay, at
+most (:func:`replay_resolution`)."""
+
+
+def replay_resolution(collision: CollisionSettings) -> float:
+    """mm between the frames of a replay that can prove free a path planned with
+    ``collision``: :data:`RUN_RESOLUTION`, or half the clearance the planner keeps when
+    that is less. The replay proves the motion between two frames free only when their
+    clearances add up to more than the frames' spacing, so frames farther apart than the
+    path's clearance cannot prove a path that keeps only that (a part a few mm across
+    keeps hundredths of a mm). At clearance 0 no spacing can: :data:`RUN_RESOLUTION`."""
+    if collision.clearance <= 0.0:
+        return RUN_RESOLUTION
+    return min(RUN_RESOLUTION, collision.clearance / 2.0)
 
 
 @dataclass(frozen=True)
@@ -36,4 +49,4 @@ class RunSettings:
     viz: bool = True
 
 
-__all__ = ["RUN_RESOLUTION", "PlanSettings", "RunSettings"]
+__all__ = ["RUN_RESOLUTION", "PlanSettings", "RunSettings", "replay_resolution"]
