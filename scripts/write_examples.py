@@ -23,9 +23,9 @@ pieces (``pieces = [...]``, one mesh file each under ``{part}_pieces/``) so that
 collides the solids themselves rather than an approximate decomposition. The peg is
 convex, its own exact piece.
 
-Every output is deterministic (no time stamps, no random ids): ``python -m
-treemission.assembly.examples [FOLDER]`` writes the same bytes every time (default
-folder ``problems``). Lengths are mm in this module.
+Every output is deterministic (no time stamps, no random ids): ``uv run python
+scripts/write_examples.py [FOLDER]`` writes the same bytes every time (default folder
+``problems``). Lengths are mm in this module.
 """
 
 from __future__ import annotations
@@ -460,9 +460,10 @@ rrtconnect =
 
 README = """# Example problems
 
-Three small removal problems, made by `python -m treemission.assembly.examples problems`
-(src/treemission/assembly/examples.py, which says how each is built); the test suite
-checks that these files are what the script writes. They are this project's own work,
+Three small removal problems, made by `uv run python scripts/write_examples.py problems`
+(which says how each is built), and six problems of the kinds of OMPL.app's published
+rigid-body benchmarks, made by `uv run python scripts/write_problems.py problems`; the
+test suite checks that these files are what the scripts write. They are this project's own work,
 under its licence; no OMPL.app mesh is here (those may not be redistributed).
 
 - `peg_in_hole/peg.toml` (TOML, mm, STL meshes; R3xS2): a peg 20 mm across and 40 mm long
@@ -479,6 +480,70 @@ The peg's mouth leaves exactly the checker's default clearance margin (1 mm), so
 and the ring come with exact convex pieces for MuJoCo (the `*_pieces/` folders). Try one
 with
 `treemission plan --problem problems/bent_rod/bent_rod.cfg`.
+
+## Six problems of OMPL.app's kinds
+
+`window`, `cubicles`, `twist`, `tubes`, `house` and `maze` are problems of the kinds of
+OMPL.app's six published rigid-body benchmarks (Easy, cubicles, Twistycool, alpha-1.5,
+Home and Abstract), this project's own (scripts/write_problems.py says how each is
+built; tests/test_problem_analogs.py checks the bytes, the meshes' kinds and the paths).
+Each folder holds
+
+- `NAME.cfg` in OMPL.app's format (with `[benchmark]` and `[planner] rrtconnect =`) and
+  its meshes `NAME_env.dae` and `NAME_robot.dae`, written as users' files are: Z-up
+  COLLADA, several `<geometry>` elements, triangle soups (every triangle its own three
+  vertices and one flat normal), a zero-area triangle in each geometry, lengths in no
+  stated unit (treemission reads them as mm; the scales run from tens to thousands);
+- `NAME.toml` with `NAME_env.obj` and `NAME_robot.ply`: the same problem in treemission's
+  format, in the Y-up frame OMPL.app plans in (assimp turns a Z-up file's (x, y, z) into
+  (x, z, -y)), the robot's mesh centred on the mean of its vertices as OMPL.app centres
+  it;
+- `witness.json`: a path from the start to the goal, SE3 poses `x y z qw qx qy qz` in that
+  Y-up frame with linear and SLERP motions between them, free at zero clearance on
+  `scripts/witness.py`'s dense check: python-fcl's triangle test at steps where no point
+  of the robot moves more than a twentieth of its thinnest part, and no vertex of either
+  solid inside a closed box of the other.
+
+Like users' files, the meshes need not enclose solids: the walls of `window`, `cubicles`
+and `twist` are single open quads of no thickness; the closed boxes of `tubes`, `house`
+and `maze` overlap, so their union is no manifold. Every robot is made of closed boxes
+that overlap.
+
+- `window` (OMPL.app's Easy; scale: tens): a wall 120 across of four open quads round a
+  19 x 15 window, a closed sill box under it; an L of two overlapping boxes, 12 x 9 x 3,
+  passes through, turning on the way. 22 and 26 triangles (environment, robot).
+- `cubicles` (cubicles; thousands): an office 9000 x 6000 all of open quads: a floor,
+  outer walls 2000 high and six cubicles 3000 x 2500 of partitions 1500 high, each with a
+  1500 wide opening onto an aisle; a chair of five overlapping boxes, 600 x 600 x 960,
+  goes from the south-west cubicle to the north middle one, the volume keeping it below
+  the partitions' tops. 45 and 64 triangles.
+- `twist` (Twistycool; hundreds): a wall 1200 across of open quads with a 155 x 62 slot,
+  closed posts at its ends; a bar 200 long of 20 square section with two crosspieces 80
+  long at right angles to each other, one near each end: the back one passes only after
+  a quarter turn about the bar with the bar in the slot. 34 and 38 triangles.
+- `tubes` (alpha-1.5; tens): two linked rings of square tube 4 thick, each of overlapping
+  closed boxes; the static one, 36 across, is split by a gap of 6.2 (1.55 tubes), the
+  moving one, a closed ring 18 across, hangs tilted round the split side's lower stub. It
+  turns upright, slides to the gap and passes its own tube through. 62 and 50 triangles.
+- `house` (Home; thousands): a house 10000 x 8000 x 2600 of 21 closed boxes overlapping at
+  every corner: floor and ceiling slabs, outer walls, two crossing inner walls with four
+  doorways 1075 x 2000, furniture; a table of a top and four legs (overlapping boxes),
+  1600 x 900 x 760, is carried lengthwise through two doors from the south-west room to
+  the north-east one. 255 and 62 triangles.
+- `maze` (Abstract; hundreds): a 5 x 5 x 5 block maze, each solid cell a closed box 2
+  larger on every side than its 100 cell (neighbours overlap), in a shell of six
+  overlapping slabs; one winding passage of 53 cells, touching itself nowhere, turns 22
+  times about every axis. An L of two boxes 24 thick, arms 110 and 80, longer than a cell
+  is wide, goes from one end to the other. 938 and 26 triangles.
+
+The maze's witness was found by `scripts/find_witness.py` (OMPL's RRTConnect between
+states lying along each straight run of the passage, under the dense check, then
+shortcuts). The maze's slabs reach out by different amounts so that no two share an
+edge: with one extent their outer faces meet edge to edge in a closed cube that is no
+box's, and treemission's solid finder takes that cube for a solid (the test suite keeps
+that case as an expected failure). Try one with
+`treemission plan --problem problems/twist/twist.cfg`; the README's table "Measured on
+the six analogues" gives what treemission and OMPL make of them.
 """
 """problems/README.md."""
 
@@ -494,7 +559,7 @@ def write_examples(root: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m treemission.assembly.examples [FOLDER]``."""
+    """``uv run python scripts/write_examples.py [FOLDER]``."""
     args = sys.argv[1:] if argv is None else argv
     for path in write_examples(Path(args[0] if args else "problems")):
         print(path)
