@@ -26,9 +26,10 @@ import numpy as np
 if __package__ in (None, ""):  # run as a script: the repository root on the path, for ``scripts``
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from scripts import witness  # noqa: E402
-from scripts import write_problems as wp  # noqa: E402
-from treemission.geometry import rotations  # noqa: E402
+from scripts import witness
+from scripts import write_problems as wp
+
+from treemission.geometry import rotations
 
 
 def _read(s: object) -> np.ndarray:

@@ -34,9 +34,10 @@ import numpy as np
 if __package__ in (None, ""):  # run as a script: the repository root on the path, for ``scripts``
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from scripts import write_problems  # noqa: E402  (the generator beside this file)
-from treemission.assemblies.ompl_cfg import UP_AXIS_TO_Y_UP, parse_cfg, read_collada  # noqa: E402
-from treemission.geometry import rotations  # noqa: E402
+from scripts import write_problems
+
+from treemission.assemblies.ompl_cfg import UP_AXIS_TO_Y_UP, parse_cfg, read_collada
+from treemission.geometry import rotations
 
 STEPS_PER_FEATURE = 20
 """A motion is checked at steps of at most the robot's smallest feature over this."""

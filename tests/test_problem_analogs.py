@@ -3,8 +3,9 @@ the committed files are what scripts/write_problems.py writes; their meshes hold
 real files hold (several geometries, triangle soups, zero-area triangles, open quads,
 overlapping closed boxes, Z-up, no unit); each .cfg reads as OMPL.app reads it and its
 TOML file is the same problem; starts, goals and witness paths are free at zero
-clearance on scripts/witness.py's dense check (each in about a second: none is marked
-slow)."""
+clearance on scripts/witness.py's dense check; treemission reads each .cfg and its TOML
+file as one problem, and a path it plans (seed 1) is free on the same dense check. Each
+test takes about a second or less; the slower ones are marked slow."""
 
 from __future__ import annotations
 
@@ -15,10 +16,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
-
 from scripts import witness, write_problems
-from treemission.assemblies.ompl_cfg import UP_AXIS_TO_Y_UP, parse_cfg, read_collada
+
+from treemission.assemblies.ompl_cfg import UP_AXIS_TO_Y_UP, parse_cfg, read_collada, read_ompl_cfg
+from treemission.assemblies.source import problem_source
+from treemission.assemblies.toml_problem import read_toml_problem
 from treemission.geometry import rotations
+from treemission.geometry.solids import MeshSolid
+from treemission.model.assembly import Assembly, Placement
+from treemission.planning import Budget
+from treemission.workflow import PlanSettings, load_problem, plan
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = ROOT / "problems"
@@ -206,10 +213,97 @@ def test_the_dense_check_sees_touching_and_containment(worlds: dict[str, witness
     assert not maze.touches(buried) and maze.contained(buried) and maze.collides(buried)
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n == "maze" else n for n in NAMES])
 def test_the_witness_is_free_on_the_dense_check(name: str, worlds: dict[str, witness.World]) -> None:
+    """(The maze's, 68 poses and 10 000 dense steps, takes a few seconds: slow.)"""
     world = worlds[name]
     path = witness.read_witness(PROBLEMS / name / "witness.json")
     assert witness.same_state(path[0], world.start) and witness.same_state(path[-1], world.goal)
     assert all(world.in_volume(s) for s in path)
     assert world.first_collision(path) is None
+
+
+def _placement_state(p: Placement) -> np.ndarray:
+    return np.array([*p.position, *p.quat], dtype=np.float64)
+
+
+def _triangles(mesh: trimesh.Trimesh) -> np.ndarray:
+    return np.asarray(mesh.vertices)[np.asarray(mesh.faces)]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_treemission_reads_the_cfg_and_the_toml_file_as_one_problem(name: str) -> None:
+    """Through treemission's own readers (which take open quads, soups, zero-area and
+    overlapping closed triangles as they are), the .cfg and the TOML file give the same
+    start, goal, volume and meshes (mm), the robot in the same frame."""
+    cfg: Assembly = read_ompl_cfg(PROBLEMS / name / f"{name}.cfg")
+    toml: Assembly = read_toml_problem(PROBLEMS / name / f"{name}.toml")
+    assert isinstance(cfg.goal, Placement) and isinstance(toml.goal, Placement)
+    for a, b in ((cfg.start, toml.start), (cfg.goal, toml.goal)):
+        assert witness.same_state(_placement_state(a), _placement_state(b))
+    np.testing.assert_allclose(cfg.volume.lower, toml.volume.lower)
+    np.testing.assert_allclose(cfg.volume.upper, toml.volume.upper)
+    assert len(cfg.static) == len(toml.static) == 1
+    pairs = ((cfg.static[0].collision, toml.static[0].collision), (cfg.moving.collision, toml.moving.collision))
+    for ours, theirs in pairs:
+        a, b = _triangles(ours), _triangles(theirs)
+        assert a.shape == b.shape
+        scale = float(np.max(np.abs(a)))
+        np.testing.assert_allclose(_sorted_triangles(a / scale), _sorted_triangles(b / scale), atol=1e-6)
+
+
+@pytest.mark.xfail(strict=True, reason="MeshSolid fills the inside of a closed frame of slabs that share edges (their "
+                   "outer faces make a closed surface that is no box's); when this passes, the maze's shell may "
+                   "go back to slabs of one extent")
+def test_a_shell_of_slabs_of_one_extent_leaves_its_inside_free() -> None:
+    """Why the maze's slabs reach out by different amounts: six closed slabs of one
+    extent round a cube (as the maze's shell was first written) have outer faces that
+    meet edge to edge in a closed cube that is no box's, and MeshSolid takes it for a
+    solid, so the free inside of the shell reads as filled. Each slab is closed and the
+    point lies in none: it should be outside."""
+    lo, hi, top = -100.0, 600.0, 500.0
+    slabs = [((lo, lo, lo), (hi, hi, 0)), ((lo, lo, top), (hi, hi, hi)), ((lo, lo, lo), (hi, 0, hi)),
+             ((lo, top, lo), (hi, hi, hi)), ((lo, lo, lo), (0, hi, hi)), ((top, lo, lo), (hi, hi, hi))]
+    boxes = [trimesh.creation.box(bounds=b) for b in slabs]
+    soup = trimesh.util.concatenate(boxes)
+    solid = MeshSolid(np.asarray(soup.vertices), np.asarray(soup.faces))
+    assert not solid.contains(np.array([[250.0, 250.0, 250.0]]))[0]
+
+
+PLANS_SLOW = {"house", "maze"}
+"""The problems whose plan (seed 1) takes more than a few seconds."""
+ITERATIONS = {"maze": 300_000}
+"""Iterations a problem's plan needs beyond the default 30 000: the maze's 53-cell passage
+took 268 050 from seed 1 (about 3 minutes on two shared cores)."""
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.slow) if n in PLANS_SLOW else n for n in NAMES])
+def test_a_path_treemission_plans_is_free_on_the_dense_check(name: str, worlds: dict[str, witness.World]) -> None:
+    """treemission plans the .cfg (seed 1, its own default settings); the smoothed path it
+    accepts is free all along on scripts/witness.py's dense zero-clearance check, which
+    shares nothing with treemission's checker but python-fcl's triangle test."""
+    world = worlds[name]
+    problem = load_problem(problem_source(PROBLEMS / name / f"{name}.cfg"))
+    settings = PlanSettings(budget=Budget(iterations=ITERATIONS[name])) if name in ITERATIONS else None
+    planned = plan(problem, 1, settings)
+    path = np.asarray(planned.smoothed, dtype=np.float64)
+    assert path.shape[1] == 7
+    assert witness.same_state(path[0], world.start) and witness.same_state(path[-1], world.goal)
+    assert all(world.in_volume(s) for s in path)
+    assert world.first_collision(path) is None
+
+
+@pytest.mark.parametrize("name", ["window", "tubes"])
+def test_a_small_problem_s_planned_path_is_verified_in_mujoco(name: str) -> None:
+    """The two problems of tens of units keep hundredths of a mm of clearance (mm read for
+    units): MuJoCo's replay at ``run``'s resolution for that clearance proves the path free
+    (at a fixed 0.5 mm it could only say "inconclusive")."""
+    from treemission.sim.replay import ReplaySettings
+    from treemission.workflow import replay_resolution, verify
+
+    problem = load_problem(problem_source(PROBLEMS / name / f"{name}.cfg"))
+    planned = plan(problem, 1)
+    resolution = replay_resolution(problem.collision_settings())
+    assert resolution < 0.5
+    report = verify(problem, planned, ReplaySettings(resolution=resolution))
+    assert report.ok, report.failure_message()
