@@ -4,8 +4,9 @@
 
 A problem is read from its .cfg file as OMPL.app reads it (treemission's ``parse_cfg``
 and ``read_collada``: the Z-up meshes turned Y-up, the robot moved so that the mean of
-its vertices is its frame's origin), without treemission's closed-mesh check, since the
-walls are open surfaces. A state (x, y, z, qw, qx, qy, qz) collides when
+its vertices is its frame's origin), the triangles as they are: nothing of treemission's
+mesh processing, solids or collision checker is used. A state (x, y, z, qw, qx, qy, qz)
+collides when
 
 * python-fcl finds a triangle of the robot touching a triangle of the environment
   (both meshes as triangle soups), or
