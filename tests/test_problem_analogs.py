@@ -303,7 +303,21 @@ def test_a_small_problem_s_planned_path_is_verified_in_mujoco(name: str) -> None
 
     problem = load_problem(problem_source(PROBLEMS / name / f"{name}.cfg"))
     planned = plan(problem, 1)
-    resolution = replay_resolution(problem.collision_settings())
+    resolution = replay_resolution(problem.collision_settings().clearance)
     assert resolution < 0.5
     report = verify(problem, planned, ReplaySettings(resolution=resolution))
     assert report.ok, report.failure_message()
+
+
+def test_verify_of_a_path_keeping_hundredths_replays_finely_enough(tmp_path: Path,
+                                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """``verify`` without ``--resolution`` spaces its frames by the clearance the path file
+    records (the window's part keeps hundredths of a unit): the path is verified, not
+    left inconclusive by frames too far apart."""
+    from treemission.cli import main
+
+    cfg = str(PROBLEMS / "window" / "window.cfg")
+    assert main(["plan", "--problem", cfg, "--seed", "1", "--out-dir", str(tmp_path), "-q"]) == 0
+    capsys.readouterr()
+    assert main(["verify", str(tmp_path / "path.json")]) == 0
+    assert "verified in MuJoCo" in capsys.readouterr().out

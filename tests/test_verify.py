@@ -426,9 +426,8 @@ def test_the_replay_of_a_run_is_fine_enough_for_the_clearance_its_path_keeps() -
     up to more than the frames' spacing: frames of ``run`` are RUN_RESOLUTION apart (the
     SM-465's 1 mm clearance), or half the clearance where the planner keeps less (a part
     of a few mm keeps hundredths); at clearance 0 nothing could be proven by spacing."""
-    from treemission.collision import CollisionSettings
     from treemission.workflow import RUN_RESOLUTION, replay_resolution
 
-    assert replay_resolution(CollisionSettings(resolution=5.0, clearance=1.0)) == RUN_RESOLUTION
-    assert replay_resolution(CollisionSettings(resolution=0.2, clearance=0.05)) == pytest.approx(0.025)
-    assert replay_resolution(CollisionSettings(resolution=5.0, clearance=0.0)) == RUN_RESOLUTION
+    assert replay_resolution(1.0) == RUN_RESOLUTION
+    assert replay_resolution(0.05) == pytest.approx(0.025)
+    assert replay_resolution(0.0) == RUN_RESOLUTION and replay_resolution(None) == RUN_RESOLUTION

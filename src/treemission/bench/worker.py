@@ -113,7 +113,8 @@ class World:
         from ..sim.replay import ReplaySettings, verify_path
 
         t0 = time.perf_counter()
-        report = verify_path(states, space, self.problem.model, ReplaySettings(resolution=replay_resolution(collision)),
+        report = verify_path(states, space, self.problem.model,
+                             ReplaySettings(resolution=replay_resolution(collision.clearance)),
                              decomposition_error_mm=self.problem.decomposition_error)
         return report.verdict, float(report.min_clearance), time.perf_counter() - t0
 

@@ -326,7 +326,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     planning = plan_settings(args, problem)
     assert planning.collision is not None  # plan_settings always gives them
     settings = RunSettings(plan=planning, verify=not args.no_verify,
-                           replay=ReplaySettings(resolution=replay_resolution(planning.collision)),
+                           replay=ReplaySettings(resolution=replay_resolution(planning.collision.clearance)),
                            viz=not args.no_viz)
     if render is not None:
         _check_video(problem, render)
@@ -379,7 +379,10 @@ def cmd_verify(args: argparse.Namespace) -> int:
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     check_outputs("--out", files=[out], inputs=[args.path_json])
     problem = _path_problem(path, "--out", [out], {VERIFICATION_FILE})
-    settings = ReplaySettings(resolution=args.resolution)
+    from ..workflow import replay_resolution
+
+    resolution = replay_resolution(path.plan.clearance) if args.resolution is None else args.resolution
+    settings = ReplaySettings(resolution=resolution)
     check_replay(problem, path.plan, settings)
     line = ProgressLine()
     try:

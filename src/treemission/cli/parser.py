@@ -195,8 +195,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_output_args(plan)
     verify = sub.add_parser("verify", help="replay a path in MuJoCo and report penetration and clearance")
     verify.add_argument("path_json", type=_path, metavar="PATH_JSON")
-    verify.add_argument("--resolution", type=_positive_float, default=0.5,
-                        help="mm any point of the part may move between replay frames (default 0.5)")
+    verify.add_argument("--resolution", type=_positive_float, default=None,
+                        help="mm any point of the part may move between replay frames (default 0.5, or half the "
+                             "clearance the path keeps when that is less)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
     render = sub.add_parser("render", help="render a path as an MP4 video and a still")

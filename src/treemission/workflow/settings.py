@@ -14,16 +14,17 @@ RUN_RESOLUTION = 0.5
 most (:func:`replay_resolution`)."""
 
 
-def replay_resolution(collision: CollisionSettings) -> float:
-    """mm between the frames of a replay that can prove free a path planned with
-    ``collision``: :data:`RUN_RESOLUTION`, or half the clearance the planner keeps when
+def replay_resolution(clearance: float | None) -> float:
+    """mm between the frames of a replay that can prove free a path that keeps
+    ``clearance`` mm (None: not known): :data:`RUN_RESOLUTION`, or half the clearance when
     that is less. The replay proves the motion between two frames free only when their
     clearances add up to more than the frames' spacing, so frames farther apart than the
     path's clearance cannot prove a path that keeps only that (a part a few mm across
-    keeps hundredths of a mm). At clearance 0 no spacing can: :data:`RUN_RESOLUTION`."""
-    if collision.clearance <= 0.0:
+    keeps hundredths of a mm). At clearance 0 (or unknown) no spacing can:
+    :data:`RUN_RESOLUTION`."""
+    if clearance is None or clearance <= 0.0:
         return RUN_RESOLUTION
-    return min(RUN_RESOLUTION, collision.clearance / 2.0)
+    return min(RUN_RESOLUTION, clearance / 2.0)
 
 
 @dataclass(frozen=True)
