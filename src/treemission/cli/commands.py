@@ -302,7 +302,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     """``run``: plan, verify, draw, film, write the page."""
     from ..io.runfolder import RunFolder
     from ..sim.replay import ReplaySettings
-    from ..workflow import RUN_RESOLUTION, RunObserver, RunSettings, run
+    from ..workflow import RunObserver, RunSettings, replay_resolution, run
 
     t0 = time.perf_counter()
     out_dir: Path = args.out_dir
@@ -323,8 +323,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     problem = load(args)
     inputs = problem_inputs(problem.source)
     check_outputs("--out-dir", out_dir, [out_dir / name for name in files], inputs)
-    settings = RunSettings(plan=plan_settings(args, problem), verify=not args.no_verify,
-                           replay=ReplaySettings(resolution=RUN_RESOLUTION), viz=not args.no_viz)
+    planning = plan_settings(args, problem)
+    assert planning.collision is not None  # plan_settings always gives them
+    settings = RunSettings(plan=planning, verify=not args.no_verify,
+                           replay=ReplaySettings(resolution=replay_resolution(planning.collision.clearance)),
+                           viz=not args.no_viz)
     if render is not None:
         _check_video(problem, render)
     seed = seed_of(args)
@@ -376,7 +379,10 @@ def cmd_verify(args: argparse.Namespace) -> int:
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     check_outputs("--out", files=[out], inputs=[args.path_json])
     problem = _path_problem(path, "--out", [out], {VERIFICATION_FILE})
-    settings = ReplaySettings(resolution=args.resolution)
+    from ..workflow import replay_resolution
+
+    resolution = replay_resolution(path.plan.clearance) if args.resolution is None else args.resolution
+    settings = ReplaySettings(resolution=resolution)
     check_replay(problem, path.plan, settings)
     line = ProgressLine()
     try:
