@@ -29,7 +29,7 @@ from scipy.spatial import ConvexHull
 
 from ..errors import InputError
 from ..model.assembly import Assembly, ConvexPiece, Decomposition, MovingPart, StaticPart
-from .fidelity import hausdorff_bound, prove_exact
+from .fidelity import hausdorff_bound, merge_cost, merged_error_lower, prove_exact
 from .solids import MeshSolid
 
 Array = NDArray[np.float64]
@@ -154,16 +154,6 @@ def _sample(mesh: trimesh.Trimesh, count: int, seed: int) -> Array:
     """``count`` area-uniform points on ``mesh`` and all its vertices; (count + v, 3)."""
     points, _ = trimesh.sample.sample_surface(mesh, count, seed=seed)
     return np.vstack([np.asarray(points, dtype=np.float64), np.asarray(mesh.vertices, dtype=np.float64)])
-
-
-def _inside_any(points: Array, hulls: list[ConvexHull], tol: float) -> NDArray[np.bool_]:
-    """(n,) True where a point lies in (or within ``tol`` of) at least one hull."""
-    inside = np.zeros(len(points), dtype=bool)
-    for hull in hulls:
-        todo = ~inside
-        offsets = points[todo] @ hull.equations[:, :3].T + hull.equations[:, 3]
-        inside[np.flatnonzero(todo)[np.max(offsets, axis=1) <= tol]] = True
-    return inside
 
 
 BOUND_FRACTION = 1e-3
@@ -326,101 +316,146 @@ def _touching(vertices: list[Array], hulls: list[ConvexHull], alive: list[int], 
     return out
 
 
-def _hull_probes(points: Array, per_face: int, rng: np.random.Generator) -> Array:
-    """Points on the hull of ``points``: its vertices, every triangle's centroid and edge
-    midpoints (where a face bridging a concavity is deepest for prisms and fans), and
-    ``per_face`` random points per triangle; (m, 3) mm."""
-    hull = ConvexHull(points)
-    tri = points[hull.simplices]  # (f, 3, 3)
-    mids = np.vstack([(tri[:, 0] + tri[:, 1]) / 2, (tri[:, 1] + tri[:, 2]) / 2, (tri[:, 2] + tri[:, 0]) / 2])
-    w = rng.dirichlet(np.ones(3), size=(len(tri), per_face))  # (f, per_face, 3)
-    random = np.einsum("fkj,fjd->fkd", w, tri).reshape(-1, 3)
-    return np.vstack([points[hull.vertices], tri.mean(axis=1), mids, random])
+MERGE_REFINE = 0.02
+"""A merge's error bound is refined until its ends are within this fraction of the merge
+tolerance (or :data:`MERGE_WORK` triangle bounds) of each other."""
 
+MERGE_WORK = 100_000
+"""Work cap of one merge's bound (:func:`~treemission.geometry.fidelity.merge_cost`):
+past it the bound is looser, still rigorous."""
 
-def _overshoot(solid: trimesh.Trimesh, probes: Array, hulls: list[ConvexHull], tol: float) -> float:
-    """Largest distance (mm) from the solid's surface of the probes that lie outside every
-    original piece (``hulls``); 0 when none does."""
-    outside = probes[~_inside_any(probes, hulls, tol)]
-    if not len(outside):
-        return 0.0
-    _, dist, _ = trimesh.proximity.closest_point(solid, outside)
-    return float(np.max(dist))
+_EXACT_MERGE_RTOL = 1e-7
+"""A merge whose rigorous bound is within this fraction of the pieces' size counts as
+costing nothing (the bound's float slack is 1e-9 of it); the result is exact only if
+:func:`~treemission.geometry.fidelity.prove_exact` then proves it."""
 
 
 def merge_pieces(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
                  seed: int = SEED) -> Decomposition:
     """Fewer convex pieces for ``solid`` (closed, mm): touching pieces of
     ``decomposition`` are merged into their common convex hull, cheapest first, while the
-    hull reaches no more than ``tolerance`` mm outside ``solid`` (as probed on the hull's
-    surface: vertices, triangle centroids and edge midpoints, and random points, seeded).
+    merged pieces stay within ``tolerance`` mm of ``solid``.
 
-    For simulators that pay per geom pair (MJX, MuJoCo Warp), not for proofs: a merged
-    hull spans a concavity (e.g. several sides of a hole), so the result is exact only
-    when every merge cost 0 (then ``exact`` is kept). Otherwise ``error_mm`` is the largest
-    accepted overshoot, or the decomposition's own error when larger; an estimate from
-    below, like :func:`hausdorff_mm`. Pieces are named ``{name_prefix}_00``, ... in
-    order; a merged piece keeps the place of its first member. Raises :class:`InputError`
-    for a negative tolerance.
+    A merge is priced by a rigorous bound
+    (:func:`~treemission.geometry.fidelity.merge_cost`) of how far the merged hull's
+    surface reaches outside the union of the ORIGINAL pieces (not the vertices: the hull
+    of an L's two arms reaches farthest at the middle of the face bridging the corner,
+    where no vertex is). A point there lies within that bound of the union's boundary,
+    which lies within the decomposition's own error of the solid, so the merged pieces'
+    error (two-sided surface Hausdorff distance to the solid, as
+    :func:`error_bound`) is at most the decomposition's ``error_mm`` plus the largest
+    accepted bound; a merge is accepted only while that sum stays within ``tolerance``,
+    and ``error_mm`` states it. Like :func:`error_bound`, this counts the hulls'
+    surfaces: a pocket the solid encloses and a merged hull fills is not error.
+
+    The greedy loop keys new candidate pairs by a cheap lower bound
+    (:func:`~treemission.geometry.fidelity.merged_error_lower`), prices a pair when it
+    comes up and pushes it back keyed by its bound, and merges a priced pair when it
+    comes up again; every entry carries the versions of its two pieces, and one whose
+    piece has grown since is dropped (the grown piece's pairs are priced anew).
+
+    For simulators that pay per geom pair (MJX, MuJoCo Warp), not for proofs. The
+    result is exact only when the decomposition was and every merge cost nothing, proved
+    by :func:`~treemission.geometry.fidelity.prove_exact`. Pieces are named
+    ``{name_prefix}_00``, ... in order; a merged piece keeps the place of its first
+    member. ``seed`` is kept for callers; the result no longer depends on it. Raises
+    :class:`InputError` for a negative tolerance.
     """
 
     if not tolerance >= 0.0:
         raise InputError(f"the merge tolerance must be at least 0 mm, got {tolerance}")
     key = (_fingerprint(solid), *(_fingerprint(p.mesh) for p in decomposition.pieces), repr(tolerance), name_prefix,
-           str(seed), repr(decomposition.exact), repr(decomposition.error_mm))
+           repr(decomposition.exact), repr(decomposition.error_mm))
     if key in _merged:
         _merged.move_to_end(key)
         return _merged[key]
-    result = _merge(solid, decomposition, tolerance, name_prefix, seed)
+    result = _merge(solid, decomposition, tolerance, name_prefix)
     _merged[key] = result
     if len(_merged) > _CACHE_SIZE:
         _merged.popitem(last=False)
     return result
 
 
-def _merge(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str,
-           seed: int) -> Decomposition:
+@dataclass(frozen=True)
+class _Entry:
+    """A candidate merge on the heap: ordered by ``key`` (a lower bound before it is
+    priced, its rigorous bound after), stamped with its pieces' versions."""
+
+    key: float
+    priced: bool
+    i: int
+    j: int
+    stamp: tuple[int, int]
+
+    def __lt__(self, other: _Entry) -> bool:
+        return (self.key, not self.priced, self.i, self.j) < (other.key, not other.priced, other.i, other.j)
+
+
+def _merge(solid: trimesh.Trimesh, decomposition: Decomposition, tolerance: float, name_prefix: str) -> Decomposition:
     """:func:`merge_pieces` without its cache."""
     import heapq
 
-    rng = np.random.default_rng(seed)
     scale = float(np.linalg.norm(np.ptp(np.asarray(solid.vertices), axis=0)))
     tol = _INSIDE_RTOL * scale
     vertices = [np.asarray(_hull_mesh(np.asarray(p.mesh.vertices)).vertices, dtype=np.float64)
                 for p in decomposition.pieces]
-    originals = [ConvexHull(v) for v in vertices]
-    hulls = list(originals)
+    originals = list(vertices)
+    scale = max(scale, _scale_of(originals))
+    free = _EXACT_MERGE_RTOL * scale
+    base = 0.0 if decomposition.exact else float(decomposition.error_mm)
+    budget = tolerance - base if base < tolerance else 0.0
+    budget = max(budget, free)  # merges costing nothing are always allowed
+    refine = max(MERGE_REFINE * tolerance, free)
+    hulls = [ConvexHull(v) for v in vertices]
     boxes = [p.is_box for p in decomposition.pieces]
+    version = [0] * len(vertices)
     alive = list(range(len(vertices)))
-    heap: list[tuple[float, int, int]] = []
+    heap: list[_Entry] = []
 
     def push(i: int) -> None:
         for j in _touching(vertices, hulls, alive, i, tol):
-            cost = _overshoot(solid, _hull_probes(np.vstack([vertices[i], vertices[j]]), 2, rng), originals, tol)
-            if cost <= tolerance:
-                heapq.heappush(heap, (cost, min(i, j), max(i, j)))
+            a, b = min(i, j), max(i, j)
+            low = merged_error_lower(originals, np.vstack([vertices[a], vertices[b]]))
+            if low <= budget:
+                heapq.heappush(heap, _Entry(low, False, a, b, (version[a], version[b])))
 
     for i in list(alive):
         push(i)
     worst = 0.0
     while heap:
-        cost, i, j = heapq.heappop(heap)
-        if i not in alive or j not in alive:
+        entry = heapq.heappop(heap)
+        i, j = entry.i, entry.j
+        if i not in alive or j not in alive or entry.stamp != (version[i], version[j]):
+            continue  # a piece has grown or gone since: its new pairs are on the heap
+        if not entry.priced:
+            bound = merge_cost(originals, vertices[i], vertices[j], refine, max_triangles=MERGE_WORK)
+            if bound.upper <= budget:
+                heapq.heappush(heap, _Entry(float(bound.upper), True, i, j, entry.stamp))
             continue
         merged = np.vstack([vertices[i], vertices[j]])
         hull = ConvexHull(merged)
-        vertices[i], hulls[i] = merged[hull.vertices], ConvexHull(merged[hull.vertices])
+        vertices[i] = merged[hull.vertices]
+        hulls[i] = ConvexHull(vertices[i])
         boxes[i] = False
+        version[i] += 1
         alive.remove(j)
-        worst = max(worst, cost)
+        worst = max(worst, entry.key)
         push(i)
     width = max(2, len(str(len(alive) - 1)))
     pieces = []
     for n, i in enumerate(alive):
         mesh = _hull_mesh(vertices[i])
         pieces.append(ConvexPiece(f"{name_prefix}_{n:0{width}d}", mesh, is_box=boxes[i] or fills_box(mesh)))
-    exact = decomposition.exact and worst == 0.0
-    return Decomposition(tuple(pieces), exact=exact, error_mm=0.0 if exact else max(worst, decomposition.error_mm))
+    if len(alive) == len(vertices):  # nothing merged: the decomposition as it was, renamed
+        return Decomposition(tuple(pieces), exact=decomposition.exact, error_mm=decomposition.error_mm)
+    if decomposition.exact and worst <= free and prove_exact(solid, [p.mesh for p in pieces]).exact:
+        return Decomposition(tuple(pieces), exact=True)
+    return Decomposition(tuple(pieces), exact=False, error_mm=base + worst)
+
+
+def _scale_of(point_sets: list[Array]) -> float:
+    points = np.vstack(point_sets)
+    return float(np.linalg.norm(np.ptp(points, axis=0)))
 
 
 def simplify_piece(piece: ConvexPiece, angle: float) -> tuple[ConvexPiece, float]:
