@@ -23,7 +23,7 @@ import numpy as np
 from ...errors import InputError
 from ...model.assembly import Assembly, Camera, Placement
 from ...units import mm_to_m
-from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_SUFFIX, build_spec, model_pieces, spec_xml
+from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_SUFFIX, build_spec, class_names, model_pieces, spec_xml
 
 SCENE_FILE = "scene.xml"
 MJX_SCENE_FILE = f"scene{MJX_SUFFIX}.xml"
@@ -125,10 +125,13 @@ def _camera_xml(camera: Camera) -> str:
 
 
 def _floor_pairs(assembly: Assembly) -> str:
-    """The MJX scene's contact pairs between the floor and the moving part's pieces."""
+    """The MJX scene's contact pairs between the floor and the moving part's pieces, of
+    the model's collision class (its solref, solimp and friction)."""
     if assembly.floor is None:
         return ""
-    pairs = "\n".join(f'    <pair name="{FLOOR_GEOM}-{p.name}" geom1="{FLOOR_GEOM}" geom2="{p.name}"/>'
+    collision = class_names(assembly)[2]
+    pairs = "\n".join(f'    <pair name="{FLOOR_GEOM}-{p.name}" class="{collision}" geom1="{FLOOR_GEOM}" '
+                      f'geom2="{p.name}"/>'
                       for p in model_pieces(assembly.moving, True).pieces)
     return f"\n  <contact>\n{pairs}\n  </contact>\n"
 

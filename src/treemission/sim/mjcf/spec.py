@@ -177,7 +177,22 @@ def _defaults(spec: mujoco.MjSpec, assembly: Assembly, mjx: bool) -> _Classes:
     collision.geom.gap = 0.0
     collision.geom.density = 0.0
     collision.geom.rgba = COLLISION_RGBA
+    _pair_defaults(collision)
     return _Classes(visual, collision)
+
+
+def _pair_defaults(collision: mujoco.MjsDefault) -> None:
+    """The collision class's settings for explicit ``<pair>``s, which take none from
+    their geoms: the geoms' solref, solimp, friction (sliding, torsional and rolling, each
+    for both directions), margin and gap. The MJX variant's pairs (and its scene's floor
+    pairs) are of this class."""
+    geom = collision.geom
+    collision.pair.solref = geom.solref
+    collision.pair.solimp = geom.solimp
+    sliding, torsional, rolling = (float(f) for f in geom.friction)
+    collision.pair.friction = (sliding, sliding, torsional, rolling, rolling)
+    collision.pair.margin = geom.margin
+    collision.pair.gap = geom.gap
 
 
 def _reference_point(mesh_mm: trimesh.Trimesh) -> np.ndarray:
@@ -324,13 +339,15 @@ def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, 
     _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
 
 
-def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly) -> None:
-    """One explicit contact pair per (moving piece, static piece) of the MJX variant."""
+def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes) -> None:
+    """One explicit contact pair per (moving piece, static piece) of the MJX variant, of
+    the collision class (its solref, solimp, friction, margin and gap)."""
     moving = [p.name for p in model_pieces(assembly.moving, True).pieces]
     for static in assembly.static:
         for other in model_pieces(static, True).pieces:
             for mine in moving:
-                spec.add_pair(name=f"{mine}-{other.name}", geomname1=mine, geomname2=other.name)
+                spec.add_pair(name=f"{mine}-{other.name}", geomname1=mine, geomname2=other.name,
+                              default=classes.collision)
 
 
 def _site_names(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[str]:
@@ -433,7 +450,7 @@ def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool
     _add_keyframes(spec, root, assembly, keyframes.items())
     _add_goal_box(spec, root, assembly)
     if mjx:
-        _add_pairs(spec, assembly)
+        _add_pairs(spec, assembly, classes)
     return spec
 
 
