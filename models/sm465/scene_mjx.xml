@@ -28,14 +28,14 @@
   </worldbody>
 
   <contact>
-    <pair name="floor-mjx_mainshaft_00" geom1="floor" geom2="mjx_mainshaft_00"/>
-    <pair name="floor-mjx_mainshaft_01" geom1="floor" geom2="mjx_mainshaft_01"/>
-    <pair name="floor-mjx_mainshaft_02" geom1="floor" geom2="mjx_mainshaft_02"/>
-    <pair name="floor-mjx_mainshaft_03" geom1="floor" geom2="mjx_mainshaft_03"/>
-    <pair name="floor-mjx_mainshaft_04" geom1="floor" geom2="mjx_mainshaft_04"/>
-    <pair name="floor-mjx_mainshaft_05" geom1="floor" geom2="mjx_mainshaft_05"/>
-    <pair name="floor-mjx_mainshaft_06" geom1="floor" geom2="mjx_mainshaft_06"/>
-    <pair name="floor-mjx_mainshaft_07" geom1="floor" geom2="mjx_mainshaft_07"/>
-    <pair name="floor-mjx_mainshaft_08" geom1="floor" geom2="mjx_mainshaft_08"/>
+    <pair name="floor-mjx_mainshaft_00" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_00"/>
+    <pair name="floor-mjx_mainshaft_01" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_01"/>
+    <pair name="floor-mjx_mainshaft_02" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_02"/>
+    <pair name="floor-mjx_mainshaft_03" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_03"/>
+    <pair name="floor-mjx_mainshaft_04" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_04"/>
+    <pair name="floor-mjx_mainshaft_05" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_05"/>
+    <pair name="floor-mjx_mainshaft_06" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_06"/>
+    <pair name="floor-mjx_mainshaft_07" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_07"/>
+    <pair name="floor-mjx_mainshaft_08" class="sm465_collision" geom1="floor" geom2="mjx_mainshaft_08"/>
   </contact>
 </mujoco>

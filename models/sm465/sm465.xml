@@ -12,6 +12,7 @@
       </default>
       <default class="sm465_collision">
         <geom group="3" solref="0.004" rgba="0.3 0.8 0.35 0.5" density="0"/>
+        <pair solref="0.004"/>
       </default>
     </default>
   </default>

@@ -12,6 +12,7 @@
       </default>
       <default class="sm465_collision">
         <geom contype="0" conaffinity="0" group="3" solref="0.004" rgba="0.3 0.8 0.35 0.5" density="0"/>
+        <pair solref="0.004"/>
       </default>
     </default>
   </default>
@@ -159,807 +160,807 @@
   </worldbody>
 
   <contact>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_00"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_01"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_02"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_03"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_04"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_05"/>
-    <pair geom1="mjx_countershaft_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_05"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_base"/>
-    <pair geom1="case_base" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_base"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_00"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_01"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_02"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_03"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_04"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_05"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_06"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_07"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_08"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_09"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_10"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_11"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_12"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_13"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_14"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_15"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_00"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_01"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_02"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_03"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_04"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_05"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_06"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_07"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_08"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_09"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_10"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_11"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_12"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_13"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_14"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_15"/>
-    <pair geom1="case_end_px_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_15"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_ny"/>
-    <pair geom1="case_end_px_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_ny"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_py"/>
-    <pair geom1="case_end_px_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_py"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_low"/>
-    <pair geom1="case_end_px_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_low"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_mid"/>
-    <pair geom1="case_end_px_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_mid"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_high"/>
-    <pair geom1="case_end_px_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_high"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_00"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_01"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_02"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_03"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_04"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_05"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_06"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_07"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_08"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_09"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_10"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_11"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_12"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_13"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_14"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_15"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_00"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_01"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_02"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_03"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_04"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_05"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_06"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_07"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_08"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_09"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_10"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_11"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_12"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_13"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_14"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_15"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_ny"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_py"/>
-    <pair geom1="case_end_nx_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_py"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_low"/>
-    <pair geom1="case_end_nx_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_low"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_mid"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_high"/>
-    <pair geom1="case_end_nx_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_high"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_front"/>
-    <pair geom1="case_side_ny_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_front"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_rear"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_sill"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_lintel"/>
-    <pair geom1="case_side_ny_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_lintel"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_front"/>
-    <pair geom1="case_side_py_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_front"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_rear"/>
-    <pair geom1="case_side_py_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_rear"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_sill"/>
-    <pair geom1="case_side_py_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_sill"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_lintel"/>
-    <pair geom1="case_side_py_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_00"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_01"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_02"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_03"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_04"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="mjx_countershaft_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-mjx_countershaft_05"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_base"/>
+    <pair class="sm465_collision" geom1="case_base" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_base"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_ny"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_py"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_low"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_mid"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_px_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_px_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_counter_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_counter_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_00" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_00"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_01" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_01"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_02" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_02"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_03" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_03"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_04" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_04"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_05" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_05"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_06" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_06"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_07" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_07"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_08" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_08"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_09" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_09"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_10" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_10"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_11" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_11"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_12" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_12"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_13" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_13"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_14" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_14"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_main_15" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_main_15"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_ny" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_ny"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_py" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_py"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_low" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_low"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_mid" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_mid"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_end_nx_high" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_end_nx_high"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_front"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_rear"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_sill"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_ny_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_ny_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_front" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_front"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_rear" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_rear"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_sill" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_sill"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_00" name="mjx_mainshaft_00-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_01" name="mjx_mainshaft_01-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_02" name="mjx_mainshaft_02-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_03" name="mjx_mainshaft_03-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_04" name="mjx_mainshaft_04-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_05" name="mjx_mainshaft_05-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_06" name="mjx_mainshaft_06-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_07" name="mjx_mainshaft_07-case_side_py_lintel"/>
+    <pair class="sm465_collision" geom1="case_side_py_lintel" geom2="mjx_mainshaft_08" name="mjx_mainshaft_08-case_side_py_lintel"/>
   </contact>
 
   <keyframe>

@@ -20,6 +20,7 @@ from .spec import (
     CONTACT_SOLREF,
     GOAL_BOX_SUFFIX,
     MESHDIR,
+    MJX_FACE_VERTICES,
     MJX_TOLERANCE,
     SITE_GROUP,
     STATIC_DENSITY,
@@ -186,6 +187,7 @@ def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Asse
     name, thumb = assembly.name, thumbnail_file(assembly.name)
     mjx_rows = [f"| `{part.name}` | {len(part_pieces(part).pieces)} | {len(model_pieces(part, True).pieces)} |"
                 for part in parts]
+    moving_pieces = model_pieces(moving, True).pieces[0].name.rsplit("_", 1)[0] + "_"
     mjx_error = max((0.0 if d.exact else d.error_mm) for d in (model_pieces(p, True) for p in parts))
     drop = drop_test(assembly)
     mjx_file = model_file(assembly, True)
@@ -348,12 +350,19 @@ reports is a real overlap of the convex pieces.
 
 `{MJX_SCENE_FILE}` includes `{mjx_file}`, for MJX and MuJoCo Warp, which pay for every
 candidate geom pair: the same bodies, keyframes and visual geoms, but each part's
-collision pieces merged where the merged hull stays within {_g(MJX_TOLERANCE)} mm of the part
-(`treemission.geometry.pieces.merge_pieces`; largest overshoot {_g(mjx_error, 3)} mm, so it is
-for simulation, not for proofs; a part made only of boxes keeps them, since MJX compiles one
-collision function for every box against a given mesh), no contype/conaffinity bits and explicit `<pair>`s from each
-collision geom of `{moving.name}` to each of every static part and the floor
-({int(mjx_model.npair)} pairs), and `<option {MJX_OPTION}/>`.
+collision pieces merged (`treemission.geometry.pieces.merge_pieces`) while the merged hulls
+stay within {_g(MJX_TOLERANCE)} mm of the part, then pieces with a planar face of more than
+{MJX_FACE_VERTICES} vertices wrapped in fewer faces (`simplify_pieces`, whose exact overshoot
+adds to the error): largest error {_g(mjx_error, 3)} mm. Each part's error is a rigorous upper
+bound (its own pieces' error, plus the largest bound of a merged hull's surface outside the
+union of the original pieces, plus the overshoot), measured as the two-sided surface distance
+of the README's other errors (so a pocket enclosed inside the part that a merged hull filled
+would not count). It is for simulation, not for proofs; a part made only of boxes
+keeps them, since MJX compiles one collision function for every box against a given mesh.
+Its collision geoms have no contype/conaffinity bits; explicit `<pair>`s of class
+`{collision_class}` join each collision geom of `{moving.name}` to each of every static part
+and the floor ({int(mjx_model.npair)} pairs). A pair takes no setting from its geoms, so the class
+gives its pairs the geoms' solref, solimp, friction, margin and gap. And `<option {MJX_OPTION}/>`.
 
 | part | pieces | MJX pieces |
 |---|---|---|
@@ -366,6 +375,31 @@ from mujoco import mjx
 model = mujoco.MjModel.from_xml_path("{MJX_SCENE_FILE}")
 mx = mjx.put_model(model)
 ```
+
+Attached into another scene, `{mjx_file}` collides with nothing of the host: its pairs
+name only its own geoms (and its scene's floor), and its bits are 0. Two ways to make
+`{moving.name}` collide with the host (prefix `a_` as above):
+
+- Pairs against named host geoms (MJX-friendly: only the pairs asked for), of the
+  collision class so they carry its contact settings:
+
+  ```python
+  host = mujoco.MjSpec.from_file("robot.xml")  # holding a geom named "table"
+  host.attach(mujoco.MjSpec.from_file("{mjx_file}"), prefix="a_", frame=host.worldbody.add_frame())
+  collision = host.find_default("a_{collision_class}")
+  for geom in host.geoms:
+      if geom.name.startswith("a_{moving_pieces}"):
+          host.add_pair(name=f"table-{{geom.name}}", geomname1="table", geomname2=geom.name,
+                        default=collision)
+  model = host.compile()
+  ```
+
+- Contact bits: give the class's geoms `conaffinity="1"` (in the loop above:
+  `if geom.classname.name == "a_{collision_class}": geom.conaffinity = 1`). Every host geom
+  with contype bit 1 (MuJoCo's default) then collides with every collision geom of the model;
+  the model's geoms keep contype 0, so they still collide with each other only through their
+  pairs, and the static bodies, welded to the world, never collide with the host's world
+  geoms. MuJoCo then mixes the two geoms' solref and solimp (by solmix).
 
 ## Keyframes
 
