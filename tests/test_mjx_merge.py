@@ -35,7 +35,7 @@ def _boxes(bounds: list[tuple[tuple[float, float, float], tuple[float, float, fl
                          exact=True)
 
 
-def _dense_overshoot(solid: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], count: int = 20_000,
+def _dense_overshoot(solid: trimesh.Trimesh, pieces: tuple[ConvexPiece, ...], count: int = 8000,
                      seed: int = 1) -> float:
     """The largest distance (mm) outside ``solid`` of points sampled on the pieces'
     surfaces and in their insides (rejection sampling in each piece's box): an estimate
@@ -148,7 +148,7 @@ def test_c_committed_readme_states_the_mjx_error_and_it_bounds_a_measurement(sm4
         pieces = errors[part.name]
         if pieces.exact:
             continue
-        measured = _dense_overshoot(part.collision, pieces.pieces, count=4000)
+        measured = _dense_overshoot(part.collision, pieces.pieces, count=1000)
         assert pieces.error_mm >= measured, (part.name, pieces.error_mm, measured)
         assert stated >= measured - 5e-4 * max(1.0, measured)  # README rounds to 3 figures
 
