@@ -13,10 +13,16 @@ from treemission.sim.gl import choose_gl_backend
 
 choose_gl_backend()
 
+import signal  # noqa: E402
 from typing import TYPE_CHECKING  # noqa: E402
 
 import mujoco  # noqa: E402, F401  (after the backend is chosen, on purpose)
 import pytest  # noqa: E402
+
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    # A pytest-xdist worker may ignore SIGINT, and the processes a test starts would
+    # inherit that: tests that interrupt a command need the default a terminal gives.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 if TYPE_CHECKING:
     from treemission.collision import AssemblyChecker

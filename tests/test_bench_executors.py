@@ -232,16 +232,22 @@ def test_a_worker_ignores_ctrl_c_from_its_first_instruction() -> None:
     from treemission.bench import executors
 
     handler = signal.getsignal(signal.SIGINT)
-    context = multiprocessing.get_context("spawn")
-    plain = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
-    plain.start()
-    plain.join()
-    assert plain.exitcode != 0  # as a fresh interpreter takes it by default: KeyboardInterrupt
-    worker = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
-    executors._start_worker(worker)
-    worker.join()
-    assert worker.exitcode == 0
-    assert signal.getsignal(signal.SIGINT) is handler
+    # As in a terminal: a test runner's worker process may ignore SIGINT, and its children
+    # would inherit that.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        context = multiprocessing.get_context("spawn")
+        plain = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
+        plain.start()
+        plain.join()
+        assert plain.exitcode != 0  # as a fresh interpreter takes it by default: KeyboardInterrupt
+        worker = context.Process(target=signal.raise_signal, args=(signal.SIGINT,))
+        executors._start_worker(worker)
+        worker.join()
+        assert worker.exitcode == 0
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # the caller's, kept
+    finally:
+        signal.signal(signal.SIGINT, handler)
 
 
 def test_no_jobs_no_rows() -> None:
