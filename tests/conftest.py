@@ -13,11 +13,19 @@ from treemission.sim.gl import choose_gl_backend
 
 choose_gl_backend()
 
+import os  # noqa: E402
 import signal  # noqa: E402
+import sys  # noqa: E402
 from typing import TYPE_CHECKING  # noqa: E402
 
 import mujoco  # noqa: E402, F401  (after the backend is chosen, on purpose)
 import pytest  # noqa: E402
+
+# The suite's own processes (pytest-xdist's workers, the commands the tests start) keep
+# the bytecode they compile in the project's venv, even where PYTHONDONTWRITEBYTECODE is
+# set (as in containers): otherwise each of them compiles trimesh, SciPy and the rest anew.
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+sys.dont_write_bytecode = False
 
 if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
     # A pytest-xdist worker may ignore SIGINT, and the processes a test starts would

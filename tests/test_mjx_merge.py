@@ -135,6 +135,7 @@ def test_b_committed_mjx_scene_pairs_and_floor_pairs_are_of_the_collision_class(
 # (c) the committed folder states the error its MJX pieces have -------------------------
 
 
+@pytest.mark.slow  # a dense measurement of every merged piece, about 30 s
 def test_c_committed_readme_states_the_mjx_error_and_it_bounds_a_measurement(sm465: Assembly) -> None:
     text = (FOLDER / "README.md").read_text()
     found = re.search(r"largest error ([0-9.]+) mm", text)
