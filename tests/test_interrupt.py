@@ -42,7 +42,7 @@ def test_sigint_at_any_moment_ends_plan_with_130(delay: float, tmp_path: Path) -
     assert "Traceback" not in done.stderr, done.stderr
     if done.returncode == 0:  # it had finished before the signal came: a complete path file
         assert files == ["manifest.json", "path.json"]
-        assert load_path(out / "path.json").smoothed.shape[0] >= 2
+        assert load_path(out / "path.json").plan.smoothed.shape[0] >= 2
         return
     assert done.returncode == EXIT_CODE, done.stderr
     assert done.stderr.strip().splitlines()[-1] == "treemission: interrupted"
