@@ -431,3 +431,21 @@ def test_the_replay_of_a_run_is_fine_enough_for_the_clearance_its_path_keeps() -
     assert replay_resolution(1.0) == RUN_RESOLUTION
     assert replay_resolution(0.05) == pytest.approx(0.025)
     assert replay_resolution(0.0) == RUN_RESOLUTION and replay_resolution(None) == RUN_RESOLUTION
+
+
+def test_a_replay_too_fine_for_its_budget_is_spaced_to_fit_it(sm465_problem) -> None:  # type: ignore[no-untyped-def]
+    """``run --clearance 0.00001`` asked for frames 5e-6 mm apart (1.6e8 of them) and
+    stopped with an error after planning; the replay is now spaced to fit its budget
+    (its verdict says when frames are too far apart to prove)."""
+    from treemission.sim.replay import ReplaySettings, replay_frames
+    from treemission.workflow import plan
+    from treemission.workflow.stages import fitted_replay
+
+    planned = plan(sm465_problem, 1)
+    fine = ReplaySettings(resolution=1e-5, max_frames=5000)
+    assert replay_frames(planned.smoothed, sm465_problem.space, fine) > fine.max_frames
+    fitted = fitted_replay(sm465_problem, planned, fine)
+    assert fitted.resolution > fine.resolution
+    assert replay_frames(planned.smoothed, sm465_problem.space, fitted) <= fine.max_frames
+    coarse = ReplaySettings(resolution=0.5)
+    assert fitted_replay(sm465_problem, planned, coarse) == coarse

@@ -381,8 +381,12 @@ def cmd_verify(args: argparse.Namespace) -> int:
     problem = _path_problem(path, "--out", [out], {VERIFICATION_FILE})
     from ..workflow import replay_resolution
 
-    resolution = replay_resolution(path.plan.clearance) if args.resolution is None else args.resolution
-    settings = ReplaySettings(resolution=resolution)
+    if args.resolution is None:  # by the path's clearance, within the frame budget
+        from ..workflow.stages import fitted_replay
+
+        settings = fitted_replay(problem, path.plan, ReplaySettings(resolution=replay_resolution(path.plan.clearance)))
+    else:
+        settings = ReplaySettings(resolution=args.resolution)
     check_replay(problem, path.plan, settings)
     line = ProgressLine()
     try:

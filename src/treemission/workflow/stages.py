@@ -132,6 +132,22 @@ def check_replay(problem: Problem, plan: Plan, settings: ReplaySettings) -> int:
     return check_budget(plan.smoothed, problem.space, settings)
 
 
+def fitted_replay(problem: Problem, plan: Plan, settings: ReplaySettings) -> ReplaySettings:
+    """``settings``, with frames spaced farther apart where the replay of ``plan`` would
+    exceed its frame budget at their resolution (a path that keeps very little clearance
+    asks for very fine frames): the replay then fits, and where its frames are too far
+    apart to prove the path free the verdict says "inconclusive", not an error after the
+    planning is done."""
+    from ..sim.replay import replay_frames
+
+    for _ in range(8):
+        frames = replay_frames(plan.smoothed, problem.space, settings)
+        if frames <= settings.max_frames:
+            break
+        settings = dataclasses.replace(settings, resolution=settings.resolution * 1.05 * frames / settings.max_frames)
+    return settings
+
+
 def verify(problem: Problem, plan: Plan, settings: ReplaySettings | None = None,
            progress: ProgressFn | None = None) -> VerificationReport:
     """Replay ``plan``'s smoothed path in the problem's MuJoCo model: penetration and
@@ -262,8 +278,9 @@ def run(problem: Problem, seed: int, sink: RunSink, settings: RunSettings | None
         resolve_camera(problem.model, render.camera)
         check_image_size(problem.model, render.width, render.height)
     planned = plan(problem, seed, settings.plan, progress=observer.planning)
+    replay = fitted_replay(problem, planned, settings.replay)
     if settings.verify:
-        check_replay(problem, planned, settings.replay)
+        check_replay(problem, planned, replay)
     if settings.viz:
         assert render is not None
         check_film(problem, planned, render)
@@ -271,7 +288,7 @@ def run(problem: Problem, seed: int, sink: RunSink, settings: RunSettings | None
     timings: dict[str, float] = {}
     report = None
     if settings.verify:
-        report = verify(problem, planned, settings.replay, progress=observer.replaying)
+        report = verify(problem, planned, replay, progress=observer.replaying)
         observer.verified(report, sink.verification(report))
     figures: list[str] = []
     video = None
@@ -320,4 +337,4 @@ def write_page(problem: Problem, planned: Plan, sink: RunSink, report: Verificat
 
 
 __all__ = ["TIMING_KEYS", "VOLUME_TOLERANCE", "RunObserver", "RunResult", "RunSink", "check_film", "check_plan",
-           "check_replay", "draw", "film", "plan", "run", "verify", "write_page"]
+           "check_replay", "draw", "film", "fitted_replay", "plan", "run", "verify", "write_page"]
