@@ -30,7 +30,7 @@ from ..sim.replay import ReplaySettings, VerificationReport
 from ..spaces import path_length
 from .endpoints import check_free, check_in_volume, goal_state, pose_text
 from .problem import Problem
-from .settings import PlanSettings, RunSettings
+from .settings import RUN_RESOLUTION, PlanSettings, RunSettings
 
 if TYPE_CHECKING:
     from ..viz.video import RenderResult, RenderSettings
@@ -132,19 +132,23 @@ def check_replay(problem: Problem, plan: Plan, settings: ReplaySettings) -> int:
     return check_budget(plan.smoothed, problem.space, settings)
 
 
-def fitted_replay(problem: Problem, plan: Plan, settings: ReplaySettings) -> ReplaySettings:
-    """``settings``, with frames spaced farther apart where the replay of ``plan`` would
-    exceed its frame budget at their resolution (a path that keeps very little clearance
-    asks for very fine frames): the replay then fits, and where its frames are too far
-    apart to prove the path free the verdict says "inconclusive", not an error after the
-    planning is done."""
+def fitted_replay(problem: Problem, plan: Plan, settings: ReplaySettings,
+                  coarsest: float = RUN_RESOLUTION) -> ReplaySettings:
+    """``settings``, with frames spaced farther apart, up to ``coarsest`` mm, where the
+    replay of ``plan`` would exceed its frame budget at their resolution (a path that
+    keeps very little clearance asks for very fine frames): where its frames are then too
+    far apart to prove the path free the verdict says "inconclusive", not an error after
+    the planning is done. A path beyond the budget even at ``coarsest`` is left to
+    :func:`check_replay` to refuse."""
     from ..sim.replay import replay_frames
 
+    limit = max(coarsest, settings.resolution)
     for _ in range(8):
         frames = replay_frames(plan.smoothed, problem.space, settings)
-        if frames <= settings.max_frames:
+        if frames <= settings.max_frames or settings.resolution >= limit:
             break
-        settings = dataclasses.replace(settings, resolution=settings.resolution * 1.05 * frames / settings.max_frames)
+        wider = settings.resolution * 1.05 * frames / settings.max_frames
+        settings = dataclasses.replace(settings, resolution=min(limit, wider))
     return settings
 
 
