@@ -7,8 +7,10 @@ from collections.abc import Callable, Mapping
 
 from ..errors import InputError
 from ..model.assembly import Assembly
+from ..model.disassembly import Disassembly
 
 Builder = Callable[[Mapping[str, str]], Assembly]
+DisassemblyBuilder = Callable[[Mapping[str, str]], Disassembly]
 
 
 def _sm465(values: Mapping[str, str]) -> Assembly:
@@ -19,6 +21,18 @@ def _sm465(values: Mapping[str, str]) -> Assembly:
 
 BUILTIN: dict[str, Builder] = {"sm465": _sm465}
 """Builders of the built-in assemblies, each taking its ``--set`` values as text."""
+
+
+DISASSEMBLIES: dict[str, DisassemblyBuilder] = {}
+"""Builders of the built-in assemblies that have several removable parts, by name; any
+other built-in is a disassembly of its one moving part."""
+
+
+def builtin_disassembly(name: str, values: Mapping[str, str] | None = None) -> Disassembly:
+    """The built-in assembly ``name`` as a disassembly, its parameters set from ``values``."""
+    if name in DISASSEMBLIES:
+        return DISASSEMBLIES[name](values or {})
+    return Disassembly.of(builtin(name, values))
 
 
 def builtin(name: str, values: Mapping[str, str] | None = None) -> Assembly:
@@ -41,4 +55,4 @@ def parse_settings(items: list[str]) -> dict[str, str]:
     return out
 
 
-__all__ = ["BUILTIN", "builtin", "parse_settings"]
+__all__ = ["BUILTIN", "DISASSEMBLIES", "builtin", "builtin_disassembly", "parse_settings"]

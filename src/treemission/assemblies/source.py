@@ -8,12 +8,15 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import TypeVar
 
 from ..errors import InputError
 from ..files import shown
 from ..limits import MAX_PROBLEM_FILE_BYTES
 from ..model.assembly import Assembly
+from ..model.disassembly import Disassembly
 from ..model.source import AssemblySource
 from .meshes import InputFiles, read_input, recording, resolved
 
@@ -35,11 +38,53 @@ def read_problem(source: AssemblySource) -> tuple[Assembly, AssemblySource]:
     SHA-256, or one of whose files changed since ``source.files`` was recorded, is
     refused (:class:`InputError` naming the file), as soon as that file is read: the path
     was planned for another problem. A source without recorded files (a path file of
-    ``treemission.path/2`` or older) has only its problem file checked."""
+    ``treemission.path/2`` or older) has only its problem file checked. A file with
+    several removable parts is refused here: it is read by :func:`read_disassembly`."""
     if source.builtin is not None:
         from . import builtin
 
         return builtin(source.builtin, dict(source.settings)), source
+
+    def toml(path: Path) -> Assembly:
+        from .toml_problem import read_toml_problem
+
+        return read_toml_problem(path)
+
+    def ompl(path: Path) -> Assembly:
+        from .ompl_cfg import read_ompl_cfg
+
+        return read_ompl_cfg(path)
+
+    return _read_file(source, {"toml": toml, "ompl": ompl})
+
+
+def read_disassembly(source: AssemblySource) -> tuple[Disassembly, AssemblySource]:
+    """The disassembly ``source`` names (a problem with several removable parts; a
+    single-part problem is one of one part), checked as :func:`read_problem` checks."""
+    if source.builtin is not None:
+        from . import builtin_disassembly
+
+        return builtin_disassembly(source.builtin, dict(source.settings)), source
+
+    def toml(path: Path) -> Disassembly:
+        from .toml_problem import read_toml_disassembly
+
+        return read_toml_disassembly(path)
+
+    def ompl(path: Path) -> Disassembly:
+        from .ompl_cfg import read_ompl_cfg
+
+        return Disassembly.of(read_ompl_cfg(path))
+
+    return _read_file(source, {"toml": toml, "ompl": ompl})
+
+
+T = TypeVar("T")
+
+
+def _read_file(source: AssemblySource, readers: Mapping[str, Callable[[Path], T]]) -> tuple[T, AssemblySource]:
+    """Read ``source``'s problem file with the reader of its kind, recording (and
+    checking) the files it reads."""
     assert source.problem is not None
     path = source.problem
     kind = PROBLEM_SUFFIXES.get(path.suffix.lower())
@@ -52,16 +97,9 @@ def read_problem(source: AssemblySource) -> tuple[Assembly, AssemblySource]:
     expected = dict(source.files) if source.files is not None else None
     files = InputFiles(_folder(path), expected)
     with recording(files):
-        if kind == "toml":
-            from .toml_problem import read_toml_problem
-
-            assembly = read_toml_problem(path)
-        else:
-            from .ompl_cfg import read_ompl_cfg
-
-            assembly = read_ompl_cfg(path)
+        record = readers[kind](path)
     files.check()
-    return assembly, dataclasses.replace(source, sha256=source.sha256 or now.sha256, files=files.items())
+    return record, dataclasses.replace(source, sha256=source.sha256 or now.sha256, files=files.items())
 
 
 def _folder(problem: Path) -> Path:
@@ -83,4 +121,5 @@ def load_assembly(source: AssemblySource) -> Assembly:
     return read_problem(source)[0]
 
 
-__all__ = ["PROBLEM_SUFFIXES", "AssemblySource", "input_files", "load_assembly", "problem_source", "read_problem"]
+__all__ = ["PROBLEM_SUFFIXES", "AssemblySource", "input_files", "load_assembly", "problem_source", "read_disassembly",
+           "read_problem"]

@@ -67,6 +67,7 @@ from ..model.assembly import (
     StaticPart,
     Vec3,
 )
+from ..model.disassembly import Disassembly
 from .meshes import closed, mass_properties, read_input, read_mesh, resolved, symmetry_error, transformed, unit_scale
 
 T = TypeVar("T")
@@ -495,4 +496,10 @@ def read_toml_problem(path: Path) -> Assembly:
         raise InputError(f"{path.name}: {exc}") from None
 
 
-__all__ = ["KEYS", "TABLES", "read_toml_problem"]
+def read_toml_disassembly(path: Path) -> Disassembly:
+    """The disassembly a TOML problem file describes: a single-part file (``[moving]``)
+    is a disassembly of that one part."""
+    return Disassembly.of(read_toml_problem(path))
+
+
+__all__ = ["KEYS", "TABLES", "read_toml_disassembly", "read_toml_problem"]

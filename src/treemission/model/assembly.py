@@ -237,6 +237,9 @@ class Assembly:
     step_size: float | None = None
     """mm one planner step may move the part, where the problem's tight spots call for
     less than the default (0.12 of the part's reach); None for the default."""
+    space: str | None = None
+    """The moving part's state space by name (``treemission.spaces.SPACES``), e.g. a
+    translation-only one; None: R3xS2 for a part with an axis, else SE3."""
 
     def __post_init__(self) -> None:
         names = [p.name for p in self.static]

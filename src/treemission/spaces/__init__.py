@@ -27,12 +27,13 @@ SPACES: dict[str, SpaceClass] = {"R3xS2": R3S2Space, "SE3": SE3Space}
 
 def space_for(assembly: Assembly, settings: SpaceSettings | None = None, kind: str | None = None) -> MotionSpace:
     """The state space of ``assembly``'s moving part: R3xS2 when it has an axis of
-    symmetry, else SE3 (``kind`` forces one; R3xS2 needs the axis)."""
+    symmetry, else SE3 (the assembly's ``space``, or ``kind``, forces one; R3xS2 needs
+    the axis)."""
     part = assembly.moving
     if settings is None:
         steps = 0.12 if assembly.step_size is None else assembly.step_size / part.reach
         settings = SpaceSettings.for_part(assembly.volume, part.reach, steps=steps)
-    kind = kind or ("R3xS2" if part.axis is not None else "SE3")
+    kind = kind or assembly.space or ("R3xS2" if part.axis is not None else "SE3")
     if kind == "R3xS2" and part.axis is None:
         from ..errors import InputError
 
