@@ -50,11 +50,18 @@ class PathFileError(TreemissionError):
 
 class PlanningFailedError(TreemissionError):
     """The planner used its whole budget without connecting start and goal; ``stats``
-    is the work it did (a :class:`~treemission.planning.plan.PlanStats`), when known."""
+    is the work it did (a :class:`~treemission.planning.plan.PlanStats`) and ``graph``
+    what it grew (a :class:`~treemission.planning.protocol.PlannerGraph`), when known."""
 
-    def __init__(self, message: str, stats: object = None) -> None:
+    def __init__(self, message: str, stats: object = None, graph: object = None) -> None:
         super().__init__(message)
         self.stats = stats
+        self.graph = graph
+
+
+class SequenceIncompleteError(TreemissionError):
+    """A disassembly sequence ended with parts that did not come out (CLI exit code 1;
+    the steps that came out are written)."""
 
 
 class VerificationFailedError(TreemissionError):

@@ -23,7 +23,13 @@ BUILTIN: dict[str, Builder] = {"sm465": _sm465}
 """Builders of the built-in assemblies, each taking its ``--set`` values as text."""
 
 
-DISASSEMBLIES: dict[str, DisassemblyBuilder] = {}
+def _sm465_teardown(values: Mapping[str, str]) -> Disassembly:
+    from .sm465.teardown import disassembly_from_settings
+
+    return disassembly_from_settings(values)
+
+
+DISASSEMBLIES: dict[str, DisassemblyBuilder] = {"sm465": _sm465_teardown}
 """Builders of the built-in assemblies that have several removable parts, by name; any
 other built-in is a disassembly of its one moving part."""
 

@@ -27,6 +27,7 @@ from .parser import SUBCOMMANDS, build_parser
 _ADVICE: tuple[tuple[type[TreemissionError], str | None, str | None, str], ...] = (
     (PlanningFailedError, None, None, "try more --iterations or another --seed"),
     (RenderBackendError, "run", None, "or skip the figures and video with --no-viz"),
+    (RenderBackendError, "sequence", None, "or skip the figures and videos with --no-viz"),
     (RenderBackendError, "export", None, "or export without the thumbnail (--no-thumbnail)"),
     (WorkBudgetError, "verify", "replay", "pass a larger --resolution"),
     (WorkBudgetError, "figures", "replay", "verify the path at a larger --resolution first"),
@@ -49,7 +50,7 @@ def _error_line(exc: TreemissionError, command: str | None = None) -> str:
 def _renders(args: argparse.Namespace) -> bool:
     """Whether the command draws with OpenGL (MuJoCo's offscreen renderer)."""
     command: str = args.command
-    if command == "run":
+    if command in ("run", "sequence"):
         return not args.no_viz
     if command == "export":
         return not args.no_thumbnail
@@ -71,6 +72,8 @@ def _stage_modules(args: argparse.Namespace) -> list[str]:
         return [*names, "viz.report"]
     return {
         "plan": ["workflow", "io.runfolder"],
+        "sequence": ["workflow.sequence", "workflow.teardown", "io.sequencefolder", "sim.mjcf", "sim.replay",
+                     "viz.report", *([] if getattr(args, "no_viz", False) else ["viz.figures", "viz.video"])],
         "verify": ["io.pathfile", "workflow", "sim.replay"],
         "render": ["io.pathfile", "workflow", "viz.video"],
         "figures": ["io.pathfile", "workflow", "viz.figures", "sim.mjcf", "sim.replay"],

@@ -366,6 +366,19 @@ def _path_problem(path: PathFile, option: str, outputs: Sequence[Path], own: Col
     return problem
 
 
+def _is_sequence(path: Path) -> bool:
+    from ..io.sequencefile import is_sequence_file
+
+    return is_sequence_file(path)
+
+
+def cmd_sequence(args: argparse.Namespace) -> int:
+    """``sequence``: see :mod:`treemission.cli.sequence`."""
+    from .sequence import cmd_sequence as sequence
+
+    return sequence(args)
+
+
 def cmd_verify(args: argparse.Namespace) -> int:
     """``verify PATH``: replay in MuJoCo; write ``verification.json``."""
     from ..io.manifest import update_manifest
@@ -375,6 +388,10 @@ def cmd_verify(args: argparse.Namespace) -> int:
     from ..workflow import check_replay, verify
     from .progress import ProgressLine, bar
 
+    if _is_sequence(args.path_json):
+        from .sequence import cmd_verify_sequence
+
+        return cmd_verify_sequence(args)
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     check_outputs("--out", files=[out], inputs=[args.path_json])
@@ -414,6 +431,10 @@ def cmd_render(args: argparse.Namespace) -> int:
     choose_gl_backend()
     from ..viz.video import closeup_name, still_name
 
+    if _is_sequence(args.path_json):
+        from .sequence import cmd_render_sequence
+
+        return cmd_render_sequence(args)
     settings = render_settings(args)
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VIDEO_FILE)
@@ -566,8 +587,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
-    "run": cmd_run, "plan": cmd_plan, "verify": cmd_verify, "render": cmd_render, "figures": cmd_figures,
-    "export": cmd_export, "bench": cmd_bench}
+    "run": cmd_run, "plan": cmd_plan, "sequence": cmd_sequence, "verify": cmd_verify, "render": cmd_render,
+    "figures": cmd_figures, "export": cmd_export, "bench": cmd_bench}
 """The command functions by subcommand."""
 
 __all__ = ["COMMANDS", "advised", "check_outputs", "load", "plan_settings", "problem_source", "say"]

@@ -21,7 +21,7 @@ from ..limits import (
     OFFSCREEN_WIDTH,
 )
 
-SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
+SUBCOMMANDS = ("run", "plan", "sequence", "verify", "render", "figures", "export", "bench")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -190,18 +190,44 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-viz", action="store_true", help="skip figures and video")
     run.add_argument("--no-verify", action="store_true", help="skip the MuJoCo replay check")
     _add_render_args(run)
+    sequence = sub.add_parser("sequence", help="take every removable part out, one at a time: plan each step, verify "
+                                               "it in MuJoCo, draw the precedence, film the teardown")
+    _add_problem_args(sequence)
+    g = sequence.add_argument_group("planning")
+    g.add_argument("--seed", type=_seed, default=None,
+                   help="seed of the random generator (default: a random one, printed and saved)")
+    g.add_argument("--planner", type=_planner_spec, default=None, metavar="NAME[:KEY=VALUE,...]",
+                   help="the planner of every step (default rrt-connect:escapes=true, which tries straight lines "
+                        "out first)")
+    g.add_argument("--iterations", type=_iterations, default=10_000,
+                   help="iterations of the planner at most, per attempt at a part (default 10000)")
+    g.add_argument("--step-budget", type=_budget, default=None, metavar="SECONDS",
+                   help="seconds an attempt at a part may take at most (default: the iterations alone, so the "
+                        "result depends on the seed alone)")
+    g.add_argument("--strategy", choices=("first", "cheapest", "random"), default="first",
+                   help="which part leaves at each stage: the first that comes out in the problem's order (default), "
+                        "the one with the shortest path of all, or the first in a random order")
+    g.add_argument("--smooth-attempts", type=_attempts, default=40,
+                   help="random shortcut attempts per step after vertex reduction (default 40)")
+    _add_output_args(sequence, str(Path("renders") / "sequence"))
+    sequence.add_argument("--no-viz", action="store_true", help="skip figures and videos")
+    sequence.add_argument("--no-verify", action="store_true", help="skip the MuJoCo replay of the steps")
+    _add_render_args(sequence)
     plan = sub.add_parser("plan", help="plan and smooth only; write path.json")
     _add_plan_args(plan)
     _add_output_args(plan)
-    verify = sub.add_parser("verify", help="replay a path in MuJoCo and report penetration and clearance")
-    verify.add_argument("path_json", type=_path, metavar="PATH_JSON")
+    verify = sub.add_parser("verify", help="replay a path (or every step of a sequence file) in MuJoCo and report "
+                                           "penetration and clearance")
+    verify.add_argument("path_json", type=_path, metavar="PATH_JSON",
+                        help="a path file, or a sequence file (its steps' reports go next to it)")
     verify.add_argument("--resolution", type=_positive_float, default=None,
                         help="mm any point of the part may move between replay frames (default 0.5, or half the "
                              "clearance the path keeps when that is less)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
-    render = sub.add_parser("render", help="render a path as an MP4 video and a still")
-    render.add_argument("path_json", type=_path, metavar="PATH_JSON")
+    render = sub.add_parser("render", help="render a path (or a sequence file's teardown) as an MP4 video and a still")
+    render.add_argument("path_json", type=_path, metavar="PATH_JSON",
+                        help="a path file, or a sequence file (its steps' videos and teardown.mp4 go next to it)")
     render.add_argument("--out", type=_path, default=None, help="MP4 file (default: removal.mp4 next to the path)")
     _add_render_args(render)
     figures = sub.add_parser("figures", help="draw the figures of a path")

@@ -216,6 +216,38 @@ def _reject_constant(name: str) -> float:
     raise ValueError(f"{name} is not a JSON number")
 
 
+def read_json_document(source: Path, what: str = "path file", hint: str = "run 'treemission plan' to make one"
+                       ) -> tuple[object, bytes]:
+    """The JSON value in ``source`` and the bytes read (at most
+    :data:`MAX_PATH_FILE_BYTES`), or :class:`PathFileError` with a one-line reason
+    (missing, not a file, too large, not UTF-8, not JSON, NaN, nested too deeply)."""
+    source = Path(source)
+    try:
+        if source.exists() and not source.is_dir() and not source.is_file():
+            raise PathFileError(f"{shown(source)}: not a regular file")
+        with source.open("rb") as fh:
+            data = fh.read(MAX_PATH_FILE_BYTES + 1)
+        if len(data) > MAX_PATH_FILE_BYTES:
+            raise PathFileError(f"{shown(source)}: larger than {MAX_PATH_FILE_BYTES // 2**20} MiB, more than a "
+                                f"{what} holds")
+    except FileNotFoundError as exc:
+        raise PathFileError(f"{shown(source)}: no such {what}; {hint}") from exc
+    except IsADirectoryError as exc:
+        raise PathFileError(f"{shown(source)}: is a folder, not a {what}") from exc
+    except OSError as exc:
+        raise PathFileError(f"{shown(source)}: cannot read the {what} ({exc.strerror or exc})") from exc
+    try:
+        doc = json.loads(data.decode("utf-8"), parse_constant=_reject_constant)
+    except UnicodeDecodeError as exc:
+        raise PathFileError(f"{shown(source)}: not a UTF-8 text file ({exc.reason} at byte {exc.start})") from exc
+    except json.JSONDecodeError as exc:
+        raise PathFileError(f"{shown(source)}: not valid JSON (line {exc.lineno}: {exc.msg})") from exc
+    except (ValueError, RecursionError) as exc:  # NaN/Infinity, a 5000-digit integer, [[[[...]]]]
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
+        raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
+    return doc, data
+
+
 def load_path(source: Path) -> PathFile:
     """Read and validate a ``treemission.path/3`` (or ``/2``, ``/1``) file.
 
@@ -228,29 +260,16 @@ def load_path(source: Path) -> PathFile:
     or does not follow the format.
     """
     source = Path(source)
-    try:
-        if source.exists() and not source.is_dir() and not source.is_file():
-            raise PathFileError(f"{shown(source)}: not a regular file")
-        with source.open("rb") as fh:
-            data = fh.read(MAX_PATH_FILE_BYTES + 1)
-        if len(data) > MAX_PATH_FILE_BYTES:
-            raise PathFileError(f"{shown(source)}: larger than {MAX_PATH_FILE_BYTES // 2**20} MiB, more than a "
-                                "path file holds")
-    except FileNotFoundError as exc:
-        raise PathFileError(f"{shown(source)}: no such path file; run 'treemission plan' to make one") from exc
-    except IsADirectoryError as exc:
-        raise PathFileError(f"{shown(source)}: is a folder, not a path file") from exc
-    except OSError as exc:
-        raise PathFileError(f"{shown(source)}: cannot read the path file ({exc.strerror or exc})") from exc
-    try:
-        doc = json.loads(data.decode("utf-8"), parse_constant=_reject_constant)
-    except UnicodeDecodeError as exc:
-        raise PathFileError(f"{shown(source)}: not a UTF-8 text file ({exc.reason} at byte {exc.start})") from exc
-    except json.JSONDecodeError as exc:
-        raise PathFileError(f"{shown(source)}: not valid JSON (line {exc.lineno}: {exc.msg})") from exc
-    except (ValueError, RecursionError) as exc:  # NaN/Infinity, a 5000-digit integer, [[[[...]]]]
-        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc).split(";")[0]
-        raise PathFileError(f"{shown(source)}: not valid JSON ({reason})") from exc
+    doc, data = read_json_document(source)
+    if isinstance(doc, dict) and doc.get("format") == "treemission.sequence/1":
+        raise PathFileError(f"{shown(source)}: a sequence file, not a path file; 'verify' and 'render' take it as "
+                            f"it is")
+    return PathFile(plan_from_document(doc, source), source, hashlib.sha256(data).hexdigest())
+
+
+def plan_from_document(doc: object, source: Path) -> Plan:
+    """The plan a path document holds (read from ``source``, named in messages); see
+    :func:`load_path` for what is checked."""
     if not isinstance(doc, dict) or doc.get("format") not in FORMATS:
         raise PathFileError(f"{shown(source)}: not a {FORMAT} file (the 'format' field is missing or different)")
     space: str
@@ -290,10 +309,10 @@ def load_path(source: Path) -> PathFile:
                 raise PathFileError(f"{shown(source)}: '{key}'[{i}] to [{i + 1}] turns by {math.degrees(turns[i]):.4g} "
                                     f"degrees, nearly a half turn, which SLERP turns no defined way; a motion may turn "
                                     f"at most {math.degrees(MAX_MOTION_TURN):.4g} degrees")
-    plan = Plan(source=assembly, space=space, seed=seed, raw=states["raw"], smoothed=states["smoothed"],
+    return Plan(source=assembly, space=space, seed=seed, raw=states["raw"], smoothed=states["smoothed"],
                 stats=plan_stats, settings=settings)
-    return PathFile(plan, source, hashlib.sha256(data).hexdigest())
 
 
 __all__ = ["FORMAT", "FORMATS", "FORMAT_V1", "FORMAT_V2", "MAX_ANGLE_RAD", "MAX_COORDINATE_MM", "PathFile",
-           "load_path", "plan_document", "save_path", "stats_document"]
+           "load_path", "plan_document", "plan_from_document", "read_json_document", "save_path",
+           "stats_document"]

@@ -27,7 +27,8 @@ class RemovablePart:
     axis), its ``placement`` in the assembly (the start of its removal), its ``goal``
     (None: the disassembly's ``goal``), and, where it differs from the disassembly's,
     its collision ``resolution`` / ``clearance`` / planner ``step_size`` (mm) and its state
-    space by name (``space``; None: by its axis). ``note`` says why it sits where it does."""
+    space by name (``space``; None: by its axis) and its working ``volume`` (None: the
+    disassembly's). ``note`` says why it sits where it does."""
 
     part: MovingPart
     placement: Placement
@@ -36,6 +37,7 @@ class RemovablePart:
     clearance: float | None = None
     step_size: float | None = None
     space: str | None = None
+    volume: Box | None = None
     note: str = ""
 
     @property
@@ -87,9 +89,10 @@ class Disassembly:
             if r.goal is None and self.goal is None:
                 raise InputError(f"{self.name}: removable part {r.name!r} has no goal and the problem gives no "
                                  f"default goal")
-            if not self.volume.contains(np.asarray(r.placement.position, dtype=np.float64)):
+            volume = r.volume or self.volume
+            if not volume.contains(np.asarray(r.placement.position, dtype=np.float64)):
                 raise InputError(f"{self.name}: removable part {r.name!r} sits at {r.placement.position} mm, "
-                                 f"outside the working volume {self.volume.lower} .. {self.volume.upper}")
+                                 f"outside its working volume {volume.lower} .. {volume.upper}")
 
     @property
     def part_names(self) -> tuple[str, ...]:
@@ -118,7 +121,7 @@ class Disassembly:
         assert goal is not None  # __post_init__
         return Assembly(
             name=self.name, static=self.fixed + others, moving=moving.part, start=moving.placement, goal=goal,
-            volume=self.volume, floor=self.floor, cameras=self.cameras,
+            volume=moving.volume or self.volume, floor=self.floor, cameras=self.cameras,
             notes=self.notes + ((("start", moving.note),) if moving.note else ()),
             description=self.description,
             resolution=moving.resolution if moving.resolution is not None else self.resolution,

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
+from ..geometry.directions import directions26
 from .protocol import (
     Array,
     Budget,
@@ -41,9 +42,18 @@ class RRTConnectSettings:
     either way. Off by default: on the built-in SM-465 it plans faster, but in narrow
     passages (a 26 mm bearing) it solved fewer seeds within a time budget."""
 
+    escapes: bool = False
+    """Before sampling, CONNECT the start tree towards the working volume's boundary along
+    each of the 26 grid directions (translations, orientation kept; needs a space with
+    ``straight_targets``): a part that slides out straight finds its way at once, however
+    narrow the passage. Off by default (the seed's path stays as it was)."""
+
     def __post_init__(self) -> None:
         if not self.connect_radius >= 0:
             raise InputError(f"connect_radius must be >= 0, got {self.connect_radius}")
+        if self.escapes and self.lazy:
+            raise InputError("the rrt-connect options escapes and lazy do not go together: escapes check every "
+                             "motion as they grow")
 
 
 TREES = ("start tree", "goal tree")
@@ -141,6 +151,12 @@ class _Search:
         start_tree, goal_tree = Tree(np.asarray(start)), Tree(np.asarray(goal))
         path = None
         k = 0
+        if self.settings.escapes:
+            path = self._escape(start_tree, goal_tree)
+            if path is not None:
+                stats = SolveStats(iterations=0, seconds=time.perf_counter() - t0,
+                                   extra={"start_tree_nodes": start_tree.size, "goal_tree_nodes": goal_tree.size})
+                return Solution(path=path, graph=tree_graph(start_tree, goal_tree), stats=stats)
         deadline = math.inf if budget.seconds is None else t0 + budget.seconds
         iterations = itertools.count(1) if budget.iterations is None else range(1, budget.iterations + 1)
         for k in iterations:
@@ -162,6 +178,24 @@ class _Search:
         stats = SolveStats(iterations=k, seconds=time.perf_counter() - t0,
                            extra={"start_tree_nodes": start_tree.size, "goal_tree_nodes": goal_tree.size})
         return Solution(path=path, graph=tree_graph(start_tree, goal_tree), stats=stats)
+
+    def _escape(self, start_tree: Tree, goal_tree: Tree) -> Array | None:
+        """Grow the start tree along straight translations to the volume's boundary (see
+        :attr:`RRTConnectSettings.escapes`), trying to join the goal tree from each; the
+        path when one joins."""
+        targets_of = getattr(self.space, "straight_targets", None)
+        if targets_of is None:
+            raise InputError("the rrt-connect option escapes needs a state space that moves a part in straight lines")
+        for target in targets_of(start_tree.nodes[0], directions26()):
+            before = start_tree.size
+            reached = self._connect(start_tree, target)
+            if reached < 0 and start_tree.size == before:
+                continue
+            leaf = reached if reached >= 0 else start_tree.size - 1
+            joint = self._connect(goal_tree, start_tree.nodes[leaf])
+            if joint >= 0:
+                return self._assemble(start_tree, leaf, goal_tree, joint, start_tree)
+        return None
 
     @staticmethod
     def _assemble(active: Tree, new: int, other: Tree, joint: int, start_tree: Tree) -> Array:

@@ -72,6 +72,20 @@ class BoxSampledSpace:
         self._lo = np.asarray(settings.lower, dtype=np.float64)
         self._span = np.asarray(settings.upper, dtype=np.float64) - self._lo
 
+    def straight_targets(self, q: Array, directions: Array) -> Array:
+        """States (k, dim): ``q`` with its position moved along each unit direction of
+        ``directions`` (k, 3) as far as the working volume's boundary, its orientation
+        kept. (Every space's state starts with the position, mm.)"""
+        q = np.asarray(q, dtype=np.float64)
+        p = q[:3]
+        hi = self._lo + self._span
+        out = np.repeat(q[None, :], len(directions), axis=0)
+        for i, d in enumerate(np.asarray(directions, dtype=np.float64)):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ends = np.where(d > 0, (hi - p) / d, np.where(d < 0, (self._lo - p) / d, np.inf))
+            out[i, :3] = p + max(0.0, float(np.min(ends))) * d
+        return out
+
     def _sample_position(self, rng: np.random.Generator) -> Array:
         """A position (3,) uniform in the working volume, mm."""
         position: Array = self._lo + self._span * rng.random(3)

@@ -75,7 +75,7 @@ def plan(problem: Problem, seed: int, settings: PlanSettings | None = None,
                            plan_collision_checks=int(plan_checks), plan_fcl_queries=int(plan_fcl),
                            plan_motion_checks=int(plan_motions), extra=dict(solution.stats.extra))
         raise PlanningFailedError(f"no path found in {solution.stats.iterations} iterations"
-                                  f"{f' ({sizes})' if sizes else ''}", stats=failed)
+                                  f"{f' ({sizes})' if sizes else ''}", stats=failed, graph=solution.graph)
     smooth = shortcut(space, checker, solution.path, rng, settings.smoothing)
     stats = PlanStats(
         planner=name, iterations=solution.stats.iterations, plan_seconds=solution.stats.seconds,

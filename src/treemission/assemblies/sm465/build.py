@@ -300,13 +300,11 @@ def check_options(options: Sm465Options, spec: TransmissionSpec | None = None) -
                              f"{outer:g} mm lid), got {value:g}")
 
 
-def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
-    """The SM-465 with parameters given as text, e.g. ``{"bearing_radius": "26"}`` or
-    ``{"lid": "true", "lid_opening_x": "180"}``. Raises :class:`InputError` for an unknown
-    key (listing the known ones), a value that is not a number (or true/false for
-    ``lid``), a value out of range, lid settings without ``lid=true``. (A bearing radius
-    whose derived start keeps too little clearance is refused when a plan checks its
-    start, like any start.)"""
+def spec_from_settings(values: Mapping[str, str]) -> TransmissionSpec:
+    """The transmission spec of parameters given as text, e.g. ``{"bearing_radius": "26"}``
+    or ``{"lid": "true", "lid_opening_x": "180"}``. Raises :class:`InputError` for an
+    unknown key (listing the known ones), a value that is not a number (or true/false for
+    ``lid``), a value out of range, lid settings without ``lid=true``."""
     unknown = sorted(set(values) - set(PARAMETERS))
     if unknown:
         raise InputError(f"unknown sm465 setting {unknown[0]!r}; settings: {', '.join(sorted(PARAMETERS))}")
@@ -316,5 +314,11 @@ def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
         raise InputError(f"sm465 setting {stray[0]} needs lid=true")
     base = TransmissionSpec()
     check_options(options, base)
-    spec = dataclasses.replace(base, case=options.case(base.case))
-    return sm465_assembly(spec)
+    return dataclasses.replace(base, case=options.case(base.case))
+
+
+def assembly_from_settings(values: Mapping[str, str]) -> Assembly:
+    """The SM-465 with parameters given as text (:func:`spec_from_settings`). (A bearing
+    radius whose derived start keeps too little clearance is refused when a plan checks
+    its start, like any start.)"""
+    return sm465_assembly(spec_from_settings(values))

@@ -62,6 +62,17 @@ class Page:
     video: str | None = None
     stills: tuple[tuple[str, str], ...] = ()
     links: tuple[tuple[str, str], ...] = field(default=())
+    tables: tuple[Table, ...] = ()
+    """Tables shown before the numbers (a sequence's steps)."""
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of the page: its ``heading``, column ``headers`` and ``rows`` of text."""
+
+    heading: str
+    headers: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
 
 
 def _href(name: str) -> str:
@@ -87,6 +98,10 @@ def page_html(page: Page) -> str:
     if page.links:
         links = " ".join(f'<a href="{_href(f)}">{esc(label)}</a>' for label, f in page.links)
         parts.append(f'<p class="links">{links}</p>')
+    for k, table in enumerate(page.tables):
+        head = "".join(f"<th>{esc(h)}</th>" for h in table.headers)
+        body = "\n".join("<tr>" + "".join(f"<td>{esc(c)}</td>" for c in row) + "</tr>" for row in table.rows)
+        parts += [f"<h2>{esc(table.heading)}</h2>", f'<table id="table{k}"><tr>{head}</tr>\n{body}</table>']
     if rows:
         parts += ["<h2>Numbers</h2>", f'<table id="numbers">{rows}</table>']
     if page.video is not None or page.stills:
