@@ -3,10 +3,10 @@
 A sequence file is JSON::
 
     {"format": "treemission.sequence/1", "units": {"length": "mm", "angle": "rad"},
-     "assembly": {"builtin": "sm465", "settings": {"lid": "true"}},
-     "name": "sm465", "seed": N, "strategy": "first", "settings": {...},
-     "parts": ["lid", ...], "order": ["lid", ...], "complete": true, "stuck": [],
-     "steps": [{"part": "lid", "present": ["mainshaft", ...], "path": {...}}, ...],
+     "assembly": {"problem": "box.toml", "sha256": "...", "files": {...}},
+     "name": "box", "seed": N, "strategy": "first", "settings": {...},
+     "parts": ["cover", "peg"], "order": ["cover", "peg"], "complete": true, "stuck": [],
+     "steps": [{"part": "cover", "present": ["peg"], "path": {...}}, ...],
      "attempts": [...], "blockers": {...}, "precedence": [[before, after, why], ...],
      "blocking": {...}, "seconds": 12.5}
 
