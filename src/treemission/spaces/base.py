@@ -32,7 +32,9 @@ class SpaceSettings:
 
     ``lower``/``upper``: the box (mm, world) positions are sampled in, the working volume;
     ``step_size`` (mm of travel) and ``step_size_rot`` (rad of turn) limit one EXTEND;
-    ``w_rot`` (mm/rad) weighs turning against travel in the metric.
+    ``w_rot`` (mm/rad) weighs turning against travel in the metric; ``fixed``: the
+    orientation (w, x, y, z), part frame to world, that a translation-only space keeps
+    (:class:`~treemission.spaces.r3.R3Space` needs it; the spaces that turn ignore it).
     """
 
     lower: tuple[float, float, float]
@@ -40,6 +42,7 @@ class SpaceSettings:
     step_size: float
     step_size_rot: float
     w_rot: float
+    fixed: tuple[float, float, float, float] | None = None
 
     def __post_init__(self) -> None:
         if not all(math.isfinite(v) for v in (*self.lower, *self.upper)):
@@ -49,6 +52,10 @@ class SpaceSettings:
         if not (self.step_size > 0 and self.step_size_rot > 0 and self.w_rot >= 0):
             raise InputError(f"step sizes must be above 0 and the rotation weight at least 0, got step_size "
                              f"{self.step_size}, step_size_rot {self.step_size_rot}, w_rot {self.w_rot}")
+        if self.fixed is not None and (len(self.fixed) != 4 or not all(math.isfinite(v) for v in self.fixed)
+                                       or abs(math.sqrt(sum(v * v for v in self.fixed)) - 1.0) > 1e-6):
+            raise InputError(f"the fixed orientation of a space must be a unit quaternion (w, x, y, z), got "
+                             f"{self.fixed}")
 
     @classmethod
     def for_part(cls, volume: Box, reach: float, steps: float = 0.12, turn_ratio: float = 1.25) -> SpaceSettings:
@@ -63,7 +70,7 @@ class SpaceSettings:
 
 
 class BoxSampledSpace:
-    """What both spaces share: their settings, the part's reach (mm), and positions drawn
+    """What every space shares: their settings, the part's reach (mm), and positions drawn
     uniformly in the working volume. Subclasses add the orientation."""
 
     def __init__(self, settings: SpaceSettings, reach: float) -> None:
@@ -82,7 +89,7 @@ class MotionSpace(Protocol):
     """A rigid part's state space (see the module docstring)."""
 
     name: str
-    """``"R3xS2"`` or ``"SE3"``: stored in path files."""
+    """``"R3xS2"``, ``"SE3"`` or ``"R3"``: stored in path files."""
     pose_layout: tuple[str, ...]
     """Names of a pose's numbers in a path file, e.g. ``("x", "y", "z", "theta", "phi")``."""
     reach: float
