@@ -1468,6 +1468,91 @@ def test_export_reads_any_toml_problem(bases: None, capfd: pytest.CaptureFixture
     _check_problem("p.toml", data, files, known, "export", capfd)
 
 
+def _base_removable_toml() -> dict[str, Any]:
+    """A problem of two parts that may leave: a lid on the block, and a second lid above
+    it that only translates."""
+    doc = _base_toml()
+    del doc["moving"], doc["start"]
+    doc["removable"] = [{"name": "lid", "mesh": "lid.stl", "density": 1000, "position": [0, 0, 40]},
+                        {"name": "cap", "mesh": "lid.stl", "mass": 0.1, "position": [0, 0, 70], "space": "R3",
+                         "goal": {"position": [30, 0, 120]}, "clearance": 0.5, "resolution": 2, "note": "on top"}]
+    return doc
+
+
+REMOVABLE_KEYS = ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba", "position", "quaternion",
+                  "rotation", "goal", "space", "clearance", "resolution", "note")
+REMOVABLE_MUTATIONS = (["set"] * 6 + ["goal"] * 3 + ["drop"] * 2 + ["drawn_mesh"] * 2 + [
+    "none", "single_too", "one_table", "rename", "no_default_goal", "many", "axis", "empty"])
+
+
+@st.composite
+def removable_problems(draw: st.DrawFn) -> tuple[bytes, dict[str, bytes]]:
+    """(problem file bytes, other files): the base disassembly with one thing changed."""
+    doc = _base_removable_toml()
+    files: dict[str, bytes] = {}
+    part = doc["removable"][draw(st.integers(0, 1))]
+    kind = draw(st.sampled_from(REMOVABLE_MUTATIONS))
+    event(f"removable {kind}")
+    if kind == "set":
+        part[draw(st.sampled_from(REMOVABLE_KEYS))] = draw(toml_junk)
+    elif kind == "goal":
+        goal = part.setdefault("goal", {})
+        if not isinstance(goal, dict):
+            goal = part["goal"] = {}
+        goal[draw(st.sampled_from(["position", "quaternion", "rotation", "outside", "note"]))] = draw(toml_junk)
+    elif kind == "drop":
+        del part[draw(st.sampled_from(sorted(part)))]
+    elif kind == "drawn_mesh":
+        mesh_kind, data, suffix = draw(small_meshes())
+        files[f"drawn{suffix}"] = data
+        part[draw(st.sampled_from(["mesh", "visual"]))] = f"drawn{suffix}"
+        if draw(st.booleans()):
+            part["pieces"] = [f"drawn{suffix}"]
+    elif kind == "single_too":
+        doc[draw(st.sampled_from(["moving", "start"]))] = _base_toml()[draw(st.sampled_from(["moving", "start"]))]
+    elif kind == "one_table":
+        doc["removable"] = part
+    elif kind == "rename":
+        part["name"] = draw(st.sampled_from(["lid", "cap", "block", "floor", "world", "", "a b"]))
+    elif kind == "no_default_goal":
+        doc.pop("goal")
+    elif kind == "many":
+        doc["removable"] = [dict(part, name=f"p{i}", position=[0, 0, 30 + 12 * i])
+                            for i in range(draw(st.sampled_from([3, 6])))]
+    elif kind == "axis":
+        part["axis"] = draw(st.sampled_from([[0, 0, 1], [1, 0, 0], [0, 0, 0]]))
+    elif kind == "empty":
+        doc["removable"] = [{}]
+    return toml_text(doc).encode("utf-8"), files
+
+
+@_settings(40)
+@given(case=removable_problems())
+def test_any_file_of_removable_parts_reads_or_is_one_line(case: tuple[bytes, dict[str, bytes]]) -> None:
+    """A file of [[removable]] parts, the base one with anything changed, reads as a
+    disassembly whose every step is a single-part problem, or is refused with one
+    line: never another exception."""
+    import trimesh
+
+    from treemission.assemblies.toml_problem import read_toml_disassembly
+    from treemission.errors import InputError
+
+    data, files = case
+    with tempfile.TemporaryDirectory() as folder:
+        root = Path(folder)
+        trimesh.Trimesh(*_cube(20.0), process=False).export(root / "block.stl")
+        trimesh.Trimesh(*_cube(10.0), process=False).export(root / "lid.stl")
+        for name, content in files.items():
+            (root / name).write_bytes(content)
+        (root / "p.toml").write_bytes(data)
+        try:
+            d = read_toml_disassembly(root / "p.toml")
+            for name in d.part_names:
+                d.stage(name)
+        except InputError as exc:
+            assert "\n" not in str(exc) and str(exc), repr(str(exc))
+
+
 @pytest.mark.slow
 @_settings(30)
 @given(case=cfg_problems())

@@ -11,6 +11,15 @@ pieces for it; they count as exact only when manifold booleans prove their union
 part's solid, and otherwise carry a rigorous bound of their error
 (:func:`treemission.geometry.pieces.proven`).
 
+A file with several parts that may leave (a disassembly) gives, instead of ``[moving]``
+and ``[start]``, one ``[[removable]]`` table per such part, in the order a sequence
+tries them: the keys of ``[moving]`` plus its place in the assembly (``position``,
+``quaternion`` | ``rotation``), optionally its own ``goal`` (the forms of ``[goal]``, as
+an inline table), ``space`` (e.g. ``"R3"``: translation only), ``clearance``,
+``resolution`` and ``note``; the top-level ``[goal]`` is then the default goal of the
+parts that bring none. :func:`read_toml_disassembly` reads both kinds of file;
+:func:`read_toml_problem` only the single-part kind.
+
 Every length in the file and in its meshes is in the file's unit and is stored in mm;
 angles are degrees; mesh paths are relative to the file. Every mistake (a missing key,
 an unknown one, a wrong type, an unreadable or open mesh) is an :class:`InputError` with
@@ -67,18 +76,25 @@ from ..model.assembly import (
     StaticPart,
     Vec3,
 )
-from ..model.disassembly import Disassembly
+from ..model.disassembly import Disassembly, RemovablePart
 from .meshes import closed, mass_properties, read_input, read_mesh, resolved, symmetry_error, transformed, unit_scale
 
 T = TypeVar("T")
 
-TABLES = ("problem", "static", "moving", "start", "goal", "volume", "floor", "camera", "planning")
+TABLES = ("problem", "static", "moving", "start", "removable", "goal", "volume", "floor", "camera", "planning")
 """The top-level tables of a problem file."""
+
+SPACE_NAMES = ("R3xS2", "SE3", "R3")
+"""The state spaces a removable part's ``space`` may name: the names of
+``treemission.spaces.SPACES`` (a layer above this one; a test holds the two equal)."""
 
 KEYS = {
     "problem": ("name", "description", "unit"),
     "static": ("name", "mesh", "visual", "pieces", "position", "quaternion", "rotation", "rgba", "density"),
     "moving": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba"),
+    "removable": ("name", "mesh", "visual", "pieces", "density", "mass", "axis", "rgba", "position", "quaternion",
+                  "rotation", "goal", "space", "clearance", "resolution", "note"),
+    "part_goal": ("position", "quaternion", "rotation", "outside"),
     "start": ("position", "quaternion", "rotation", "note"),
     "goal": ("position", "quaternion", "rotation", "outside", "note"),
     "volume": ("lower", "upper"),
@@ -274,6 +290,20 @@ class _Reader:
             raise InputError(f"{problem.where}: 'unit' is missing; units: mm, cm, m, inch")
         self.scale = unit_scale(problem.data["unit"], f"{problem.where} unit")
 
+    def several(self) -> bool:
+        """True for a file of ``[[removable]]`` parts, False for one of ``[moving]`` and
+        ``[start]``; :class:`InputError` for a file that mixes the two or has neither."""
+        single = [t for t in ("moving", "start") if t in self.doc]
+        if "removable" in self.doc:
+            if single:
+                raise InputError(f"{self.path.name}: give either [moving] and [start] (one part to take out) or "
+                                 f"[[removable]] tables (several), not both; [{single[0]}] is given too")
+            return True
+        if "moving" not in self.doc:
+            raise InputError(f"{self.path}: the table [moving] is missing (or give [[removable]] tables, one per "
+                             f"part that may be taken out)")
+        return False
+
     def _table(self, name: str) -> _Table:
         if name not in self.doc:
             raise InputError(f"{self.path}: the table [{name}] is missing")
@@ -346,7 +376,11 @@ class _Reader:
     def moving(self) -> tuple[MovingPart, np.ndarray]:
         """The moving part, and the rotation (3, 3) that turned its mesh so that a
         declared axis became +z (identity without one): placements are corrected by it."""
-        table = self._table("moving")
+        return self._part(self._table("moving"))
+
+    def _part(self, table: _Table) -> tuple[MovingPart, np.ndarray]:
+        """The part a ``[moving]`` or ``[[removable]]`` table describes, and the rotation
+        (3, 3) that turned its mesh (:meth:`moving`)."""
         mesh, visual = self._mesh(table), self._visual(table)
         align = np.eye(3)
         axis: Vec3 | None = None
@@ -388,14 +422,19 @@ class _Reader:
 
     def goal(self, align: np.ndarray) -> tuple[Goal, str | None]:
         table = self._table("goal")
+        return self._goal_of(table, align), _note(table)
+
+    def _goal_of(self, table: _Table, align: np.ndarray) -> Goal:
+        """The goal a ``[goal]`` table (or a part's ``goal``) gives: a placement of the
+        part as its file gives it, corrected by ``align``, or a box to be outside of."""
         if table.has("outside"):
             if any(table.has(k) for k in ("position", "quaternion", "rotation")):
                 raise InputError(f"{table.where}: give a placement (position, rotation) or 'outside', not both")
-            return OutsideBox(_box(table.table("outside", "outside"), self.scale)), _note(table)
+            return OutsideBox(_box(table.table("outside", "outside"), self.scale))
         if not table.has("position"):
             raise InputError(f"{table.where}: give the goal as 'position' (and a rotation) or as "
                              f"'outside = {{ lower = [...], upper = [...] }}'")
-        return _aligned(_placement(table, self.scale), align), _note(table)
+        return _aligned(_placement(table, self.scale), align)
 
     def cameras(self) -> tuple[Camera, ...]:
         tables = self._tables("camera")
@@ -417,7 +456,11 @@ class _Reader:
         without it (the record's default, a fraction of the part's reach)."""
         if "planning" not in self.doc:
             return None
-        table = self._table("planning")
+        return self._setting(self._table("planning"), key)
+
+    def _setting(self, table: _Table, key: str) -> float | None:
+        """A table's ``resolution`` (above 0) or ``clearance`` (at least 0), file's unit,
+        in mm; None without it."""
         if not table.has(key):
             return None
         if key == "clearance":
@@ -426,6 +469,75 @@ class _Reader:
                 raise InputError(f"{table.where}: 'clearance' must be at least 0, got {table.data[key]!r}")
             return value
         return table.length(key, self.scale, positive=True)
+
+    def removable(self, volume: Box, default: tuple[Goal, bool] | None, static: tuple[StaticPart, ...]
+                  ) -> tuple[RemovablePart, ...]:
+        """The ``[[removable]]`` parts, in the file's order, each placed, with its goal
+        (its own, else ``default``: the ``[goal]`` table's goal and whether that table
+        gives an orientation), checked in ``volume``; their names unique among
+        themselves and the ``static`` parts'."""
+        tables = self._tables("removable")
+        if len(tables) > MAX_PARTS:
+            raise InputError(f"{self.path.name}: {len(tables)} [[removable]] parts, more than the limit of "
+                             f"{MAX_PARTS}")
+        taken = {part.name for part in static}
+        parts = []
+        for table in tables:
+            name = table.name()
+            if name in taken:
+                raise InputError(f"{table.where}: a part named {name!r} is given twice; part names are unique")
+            if name in ("floor", "world"):
+                raise InputError(f"{table.where}: a part may not be named {name!r}")
+            taken.add(name)
+            space = table.text("space") if table.has("space") else None
+            if space is not None and space not in SPACE_NAMES:
+                raise InputError(f"{table.where}: 'space' must be one of {', '.join(SPACE_NAMES)}, got {space!r}")
+            if space == "R3" and table.has("axis"):
+                raise InputError(f"{table.where}: a part in the translation-only space R3 keeps its orientation, so "
+                                 f"it has no use for an 'axis' (which plans it spinning freely); leave one out")
+            if space == "R3xS2" and not table.has("axis"):
+                raise InputError(f"{table.where}: space R3xS2 needs the part's 'axis' of symmetry")
+            part, align = self._part(table)
+            placement = _aligned(_placement(table, self.scale), align)
+            _inside(volume, placement, "part's", table.where)
+            goal = self._part_goal(table, align, placement, space, default)
+            if isinstance(goal, Placement):
+                _inside(volume, goal, "goal", table.where)
+            parts.append(RemovablePart(part=part, placement=placement, goal=goal,
+                                       resolution=self._setting(table, "resolution"),
+                                       clearance=self._setting(table, "clearance"), space=space,
+                                       note=_note(table) or ""))
+        return tuple(parts)
+
+    def _part_goal(self, table: _Table, align: np.ndarray, placement: Placement, space: str | None,
+                   default: tuple[Goal, bool] | None) -> Goal | None:
+        """A removable part's goal: its own ``goal``, else the file's ``[goal]`` (a
+        placement turned as the part's mesh was, so that every part gets its own copy;
+        None for a region, the disassembly's default). A part in R3 keeps its
+        orientation: a goal placement without one takes the part's, one with another is
+        refused."""
+        if table.has("goal"):
+            inner = table.table("goal", "part_goal")
+            goal = self._goal_of(inner, align)
+            oriented, where = inner.has("quaternion") or inner.has("rotation"), inner.where
+        elif default is None:
+            raise InputError(f"{table.where}: 'goal' is missing and the file has no [goal] table to take it from; "
+                             f"give the part 'goal = {{ position = [...] }}' or 'goal = {{ outside = {{ lower = "
+                             f"[...], upper = [...] }} }}', or the file a [goal]")
+        elif isinstance(default[0], OutsideBox):
+            return None
+        else:
+            goal, oriented, where = _aligned(default[0], align), default[1], f"{self.path.name} [goal]"
+        if space != "R3" or not isinstance(goal, Placement):
+            return goal
+        if not oriented:
+            return Placement(goal.position, placement.quat)
+        turn = rotations.angle_between(np.asarray(goal.quat), np.asarray(placement.quat))
+        if float(turn) > 1e-6:
+            raise InputError(f"{where}: the goal of {table.data.get('name')!r} turns it by "
+                             f"{math.degrees(float(turn)):.4g} degrees, but a part in space R3 keeps its orientation; "
+                             f"leave the goal's rotation out")
+        return Placement(goal.position, placement.quat)
 
     def floor(self) -> Floor | None:
         if "floor" not in self.doc:
@@ -474,9 +586,19 @@ def _inside(volume: Box, placement: Placement, what: str, where: str) -> None:
 
 def read_toml_problem(path: Path) -> Assembly:
     """The assembly a TOML problem file describes (see the module docstring and the
-    README); raises :class:`InputError` with a one-line message on any mistake in it."""
+    README); raises :class:`InputError` with a one-line message on any mistake in it,
+    and for a file with ``[[removable]]`` parts (:func:`read_toml_disassembly` reads it)."""
     path = Path(path)
     reader = _Reader(path)
+    if reader.several():
+        count = len(reader.doc["removable"]) if isinstance(reader.doc["removable"], list) else 1
+        raise InputError(f"{path.name} has {count} removable part{'s' if count != 1 else ''} ([[removable]]), not "
+                         f"one [moving] part: take it apart with 'treemission sequence'")
+    return _single(path, reader)
+
+
+def _single(path: Path, reader: _Reader) -> Assembly:
+    """The single-part assembly of a file with ``[moving]`` and ``[start]``."""
     static = reader.static()
     moving, align = reader.moving()
     start, start_note = reader.placement("start", align)
@@ -497,9 +619,32 @@ def read_toml_problem(path: Path) -> Assembly:
 
 
 def read_toml_disassembly(path: Path) -> Disassembly:
-    """The disassembly a TOML problem file describes: a single-part file (``[moving]``)
-    is a disassembly of that one part."""
-    return Disassembly.of(read_toml_problem(path))
+    """The disassembly a TOML problem file describes: its ``[[removable]]`` parts, or a
+    single-part file's ``[moving]`` part as a disassembly of that one part; raises
+    :class:`InputError` with a one-line message on any mistake in it."""
+    path = Path(path)
+    reader = _Reader(path)
+    if not reader.several():
+        return Disassembly.of(_single(path, reader))
+    static = reader.static()
+    volume = _box(reader._table("volume"), reader.scale)
+    default: tuple[Goal, bool] | None = None
+    goal_note = None
+    if "goal" in reader.doc:
+        table = reader._table("goal")
+        default = reader._goal_of(table, np.eye(3)), table.has("quaternion") or table.has("rotation")
+        goal_note = _note(table)
+        if isinstance(default[0], Placement):
+            _inside(volume, default[0], "goal", path.name)
+    removable = reader.removable(volume, default, static)
+    notes = (("goal", goal_note),) if goal_note else ()
+    try:
+        return Disassembly(name=reader.name, fixed=static, removable=removable, volume=volume,
+                           goal=default[0] if default is not None else None, floor=reader.floor(),
+                           cameras=reader.cameras(), notes=notes, description=reader.description.strip(),
+                           resolution=reader.planning("resolution"), clearance=reader.planning("clearance"))
+    except InputError as exc:
+        raise InputError(f"{path.name}: {exc}") from None
 
 
-__all__ = ["KEYS", "TABLES", "read_toml_disassembly", "read_toml_problem"]
+__all__ = ["KEYS", "SPACE_NAMES", "TABLES", "read_toml_disassembly", "read_toml_problem"]
