@@ -1503,7 +1503,7 @@ def removable_problems(draw: st.DrawFn) -> tuple[bytes, dict[str, bytes]]:
     elif kind == "drop":
         del part[draw(st.sampled_from(sorted(part)))]
     elif kind == "drawn_mesh":
-        mesh_kind, data, suffix = draw(small_meshes())
+        _kind, data, suffix = draw(small_meshes())
         files[f"drawn{suffix}"] = data
         part[draw(st.sampled_from(["mesh", "visual"]))] = f"drawn{suffix}"
         if draw(st.booleans()):

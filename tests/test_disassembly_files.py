@@ -118,7 +118,7 @@ def test_every_file_of_a_disassembly_is_recorded(tmp_path: Path) -> None:
     assert d.part_names == ("a", "b")
     assert source.files is not None and {name for name, _ in source.files} == {"base.stl", "cube.stl"}
     (tmp_path / "cube.stl").write_bytes((tmp_path / "cube.stl").read_bytes() + b"\n")
-    with pytest.raises(InputError, match="cube.stl"):
+    with pytest.raises(InputError, match=r"cube\.stl"):
         read_disassembly(source)
 
 
@@ -129,7 +129,8 @@ def test_a_single_part_file_is_a_disassembly_of_one_part() -> None:
 
 
 def test_an_r3_goal_keeps_the_parts_orientation(tmp_path: Path) -> None:
-    turned = _changed('position = [2, 0, 1.5]\n', 'position = [2, 0, 1.5]\nrotation = { axis = [0, 0, 1], angle = 90 }\n')
+    turned = _changed('position = [2, 0, 1.5]\n',
+                      'position = [2, 0, 1.5]\nrotation = { axis = [0, 0, 1], angle = 90 }\n')
     b = read_toml_disassembly(_write(tmp_path, turned)).removable_part("b")
     assert b.goal is not None and isinstance(b.goal, Placement)
     assert b.goal.position == (20.0, 0.0, 80.0) and b.goal.quat == b.placement.quat
