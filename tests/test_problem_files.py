@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import trimesh
 from scripts import write_examples as examples
-from scripts import write_problems
+from scripts import write_problems, write_sequence_problems
 
 from treemission.assemblies.ompl_cfg import read_ompl_cfg
 from treemission.assemblies.source import load_assembly, problem_source
@@ -114,7 +114,8 @@ def test_the_bent_rod_must_turn_flat_to_pass_the_slot(loaded: dict[str, Assembly
 def test_the_examples_are_what_their_script_writes(tmp_path: Path) -> None:
     examples.write_examples(tmp_path)
     committed = sorted(p.relative_to(PROBLEMS) for p in PROBLEMS.rglob("*")
-                       if p.is_file() and p.relative_to(PROBLEMS).parts[0] not in write_problems.NAMES)
+                       if p.is_file() and p.relative_to(PROBLEMS).parts[0] not in
+                       (*write_problems.NAMES, *write_sequence_problems.NAMES))
     written = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*") if p.is_file())
     assert committed == written
     for rel in written:
