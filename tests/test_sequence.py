@@ -303,3 +303,28 @@ def test_the_sequence_command_takes_the_sm465_apart_and_proves_every_step(tmp_pa
     assert (out / "precedence.png").stat().st_size > 10_000
     r = _cli("verify", str(out / "sequence.json"), cwd=tmp_path)
     assert r.returncode == 0 and "4 of 4 steps verified" in r.stdout, r.stderr
+
+
+def test_a_part_that_cannot_come_out_exits_1_with_the_steps_that_did_written(tmp_path: Path) -> None:
+    import shutil
+
+    folder = tmp_path / "shut"
+    shutil.copytree(Path(__file__).parent.parent / "problems" / "box_lid_peg", folder)
+    text = (folder / "box_lid_peg.toml").read_text()
+    lid = text.index('[[removable]]\nname = "lid"')
+    text = text[:lid] + text[lid:].replace("[[removable]]", "[[static]]", 1).replace(
+        'note = "the lid rests 2 mm above the rim of the box"\n', "", 1)
+    text += '\n[[removable]]\nname = "spare"\nmesh = "peg.stl"\nposition = [70, 0, 27]\ndensity = 7850\n'
+    (folder / "box_lid_peg.toml").write_text(text)
+    before = {p: p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+    out = tmp_path / "out"
+    r = _cli("sequence", "--problem", str(folder / "box_lid_peg.toml"), "--seed", "1", "--iterations", "300",
+             "--no-viz", "--out-dir", str(out), cwd=tmp_path)
+    assert r.returncode == 1, r.stderr
+    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+    assert "did not come out: peg (its searches ran into" in r.stderr and "sequence.json" in r.stderr
+    doc = json.loads((out / "sequence.json").read_text())
+    assert doc["order"] == ["spare"] and doc["stuck"] == ["peg"] and not doc["complete"]
+    assert next(iter(doc["blockers"]["peg"])) in ("box", "lid")
+    assert (out / "step1_spare_verification.json").is_file() and (out / "index.html").is_file()
+    assert {p: p.read_bytes() for p in folder.rglob("*") if p.is_file()} == before
