@@ -521,6 +521,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
     treemission's own, by default rrt-connect) found a path (in a sweep: whatever was
     found) and none of its paths penetrates in MuJoCo; otherwise 1, after the summary,
     naming the seeds."""
+    if args.sequence:
+        from .sequence import cmd_bench_sequence
+
+        return cmd_bench_sequence(args)
     from functools import partial
 
     from ..assemblies.source import load_assembly, read_problem

@@ -261,6 +261,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="where runs go: local (one process per core), local:N (N up to 4 per core), serial, or "
                             "dask://HOST:PORT")
     bench.add_argument("--no-verify", action="store_true", help="do not replay the smoothed paths in MuJoCo")
+    bench.add_argument("--sequence", action="store_true",
+                       help="bench whole disassembly sequences instead: the problem's order against a random order, "
+                            "seed by seed (--budget and --iterations then bound each attempt at a part)")
     bench.add_argument("--out-dir", type=_path, default=Path("renders") / "bench",
                        help="folder for runs.csv, summary.json and the plots (default renders/bench)")
     return parser

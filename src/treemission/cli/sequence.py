@@ -239,4 +239,54 @@ def cmd_render_sequence(args: argparse.Namespace) -> int:
     return 0
 
 
-__all__ = ["cmd_render_sequence", "cmd_sequence", "cmd_verify_sequence"]
+SEQUENCE_RUNS = "sequence_runs.csv"
+SEQUENCE_SUMMARY = "sequence_summary.json"
+
+
+def cmd_bench_sequence(args: argparse.Namespace) -> int:
+    """``bench --sequence``: seeds 1..N of the problem's order against a random order;
+    exit 1 when some sequence of the problem's order did not take every part out."""
+    from ..bench.sequences import bench_sequences, sequence_table, summarize_sequences, write_sequence_rows
+    from ..files import write_json_atomic
+    from ..planning import Budget
+    from ..sim.replay import ReplaySettings
+    from ..workflow import PlanSettings
+    from ..workflow.sequence import SEQUENCE_PLANNER, SequenceSettings, load_disassembly
+    from ..workflow.settings import RUN_RESOLUTION
+
+    if args.sweep is not None or (args.planners and len(args.planners) > 1):
+        raise InputError("bench --sequence takes one --planner and no --sweep")
+    out_dir: Path = args.out_dir
+    outputs = [out_dir / SEQUENCE_RUNS, out_dir / SEQUENCE_SUMMARY]
+    check_outputs("--out-dir", out_dir, outputs)
+    dp = load_disassembly(problem_source(args))
+    check_outputs("--out-dir", out_dir, outputs, problem_inputs(dp.source))
+    spec = args.planners[0] if args.planners else SEQUENCE_PLANNER
+    budget = Budget(iterations=args.iterations or 10_000, seconds=args.budget)
+    settings = SequenceSettings(plan=PlanSettings(planner=spec, budget=budget), probes=0)
+    replay = None if args.no_verify else ReplaySettings(resolution=RUN_RESOLUTION)
+    print(f"bench: {dp.source.describe()} taken apart, seeds 1-{args.seeds}, the problem's order against a random "
+          f"one", flush=True)
+
+    def shown(row: object) -> None:
+        from ..bench.sequences import SequenceRow
+
+        assert isinstance(row, SequenceRow)
+        print(f"  seed {row.seed} {row.strategy}: {row.parts_out}/{row.parts} parts out in {row.seconds:.2f} s, "
+              f"{row.attempts} attempts ({' -> '.join(row.order)})", flush=True)
+
+    rows = bench_sequences(dp, args.seeds, settings, replay=replay, on_row=shown)
+    summary = summarize_sequences(rows)
+    print(sequence_table(summary), flush=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [write_sequence_rows(rows, out_dir / SEQUENCE_RUNS), write_json_atomic(summary, out_dir / SEQUENCE_SUMMARY)]
+    for f in written:
+        print(f"wrote {f}")
+    failed = [r.seed for r in rows if r.strategy == "first" and not r.success]
+    if failed:
+        raise SequenceIncompleteError(f"{len(failed)} of {args.seeds} sequences in the problem's order left parts in "
+                                      f"place (seeds {', '.join(map(str, failed[:10]))})")
+    return 0
+
+
+__all__ = ["cmd_bench_sequence", "cmd_render_sequence", "cmd_sequence", "cmd_verify_sequence"]
