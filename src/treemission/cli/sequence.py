@@ -279,7 +279,8 @@ def cmd_bench_sequence(args: argparse.Namespace) -> int:
     summary = summarize_sequences(rows)
     print(sequence_table(summary), flush=True)
     out_dir.mkdir(parents=True, exist_ok=True)
-    written = [write_sequence_rows(rows, out_dir / SEQUENCE_RUNS), write_json_atomic(summary, out_dir / SEQUENCE_SUMMARY)]
+    written = [write_sequence_rows(rows, out_dir / SEQUENCE_RUNS),
+               write_json_atomic(summary, out_dir / SEQUENCE_SUMMARY)]
     for f in written:
         print(f"wrote {f}")
     failed = [r.seed for r in rows if r.strategy == "first" and not r.success]
