@@ -328,3 +328,17 @@ def test_a_part_that_cannot_come_out_exits_1_with_the_steps_that_did_written(tmp
     assert next(iter(doc["blockers"]["peg"])) in ("box", "lid")
     assert (out / "step1_spare_verification.json").is_file() and (out / "index.html").is_file()
     assert {p: p.read_bytes() for p in folder.rglob("*") if p.is_file()} == before
+
+
+def test_the_sequence_bench_compares_the_problems_order_with_a_random_one() -> None:
+    from treemission.bench.sequences import bench_sequences, sequence_table, summarize_sequences
+
+    dp = DisassemblyProblem(TEST_SOURCE, cup_with_lid_and_cube())
+    rows = bench_sequences(dp, 3, FAST)
+    assert [(r.strategy, r.seed) for r in rows] == [(s, k) for k in (1, 2, 3) for s in ("first", "random")]
+    assert all(r.success and r.order == ("cover", "cube") for r in rows)
+    first = [r for r in rows if r.strategy == "first"]
+    assert all(r.attempts == 3 and r.failed_attempts == 1 for r in first)  # the cube is tried first, and waits
+    summary = summarize_sequences(rows)
+    assert summary["first"]["complete"] == 3 and summary["random"]["ratio_to_baseline"] == 1.0
+    assert "first" in sequence_table(summary)
