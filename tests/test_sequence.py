@@ -342,3 +342,18 @@ def test_the_sequence_bench_compares_the_problems_order_with_a_random_one() -> N
     summary = summarize_sequences(rows)
     assert summary["first"]["complete"] == 3 and summary["random"]["ratio_to_baseline"] == 1.0
     assert "first" in sequence_table(summary)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("name", "first"), [("box_lid_peg", "lid"), ("pin_brackets", "pin"), ("ring_stack", "ring_3"),
+                                             ("burr", "piece_yp")])
+def test_every_test_assembly_comes_apart_and_every_step_is_verified(tmp_path: Path, name: str, first: str) -> None:
+    problem = Path(__file__).parent.parent / "problems" / name / f"{name}.toml"
+    out = tmp_path / name
+    r = _cli("sequence", "--problem", str(problem), "--seed", "1", "--no-viz", "--out-dir", str(out), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((out / "sequence.json").read_text())
+    assert doc["complete"] and doc["order"][0] == first and sorted(doc["order"]) == sorted(doc["parts"])
+    for i, part in enumerate(doc["order"]):
+        report = json.loads((out / f"step{i + 1}_{part}_verification.json").read_text())
+        assert report["verdict"] == "verified" and report["penetrating_contacts"] == 0
