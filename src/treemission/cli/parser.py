@@ -131,14 +131,17 @@ def _add_problem_args(p: argparse.ArgumentParser) -> None:
                    help="a problem file instead: treemission TOML (.toml) or OMPL.app rigid-body (.cfg)")
 
 
+def _add_seed_planner_args(g: argparse._ArgumentGroup, planner_help: str) -> None:
+    g.add_argument("--seed", type=_seed, default=None,
+                   help="seed of the random generator (default: a random one, printed and saved)")
+    g.add_argument("--planner", type=_planner_spec, default=None, metavar="NAME[:KEY=VALUE,...]", help=planner_help)
+
+
 def _add_plan_args(p: argparse.ArgumentParser) -> None:
     _add_problem_args(p)
     g = p.add_argument_group("planning")
-    g.add_argument("--seed", type=_seed, default=None,
-                   help="seed of the random generator (default: a random one, printed and saved)")
-    g.add_argument("--planner", type=_planner_spec, default=None, metavar="NAME[:KEY=VALUE,...]",
-                   help="the planner and its options, e.g. lazy-prm:neighbours=15 (default rrt-connect; "
-                        "'treemission bench --help' lists them)")
+    _add_seed_planner_args(g, "the planner and its options, e.g. lazy-prm:neighbours=15 (default rrt-connect; "
+                              "'treemission bench --help' lists them)")
     g.add_argument("--iterations", type=_iterations, default=30_000,
                    help=f"iterations of the planner at most, up to {MAX_ITERATIONS:g} (default 30000)")
     g.add_argument("--start", type=_finite, nargs="+", metavar="N",
@@ -194,11 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
                                                "it in MuJoCo, draw the precedence, film the teardown")
     _add_problem_args(sequence)
     g = sequence.add_argument_group("planning")
-    g.add_argument("--seed", type=_seed, default=None,
-                   help="seed of the random generator (default: a random one, printed and saved)")
-    g.add_argument("--planner", type=_planner_spec, default=None, metavar="NAME[:KEY=VALUE,...]",
-                   help="the planner of every step (default rrt-connect:escapes=true, which tries straight lines "
-                        "out first)")
+    _add_seed_planner_args(g, "the planner of every step (default rrt-connect:escapes=true, which tries straight "
+                              "lines out first)")
     g.add_argument("--iterations", type=_iterations, default=10_000,
                    help="iterations of the planner at most, per attempt at a part (default 10000)")
     g.add_argument("--step-budget", type=_budget, default=None, metavar="SECONDS",

@@ -18,17 +18,16 @@ from .verification import VERIFICATION_FILE, verification_document
 PATH_FILE = "path.json"
 
 
-class RunFolder(FolderSink):
-    """The folder of one ``run``/``plan`` (one instance per command). The previous run's
-    set is removed (:meth:`RunManifest.begin`) just before the first file is written, so
-    a command that fails before writing leaves the folder as it was; :meth:`finish`
-    marks the new set complete. ``path`` is the written path file, once there is one.
-    ``keep``: files never removed with the previous set (the command's inputs)."""
+class ManifestFolder(FolderSink):
+    """A folder of one command's set of files, listed in its manifest (one instance per
+    command), ``main`` its first file. The previous set is removed
+    (:meth:`RunManifest.begin`) just before the first file is written, so a command that
+    fails before writing leaves the folder as it was; :meth:`finish` marks the new set
+    complete. ``keep``: files never removed with the previous set (the command's inputs)."""
 
-    def __init__(self, folder: Path, seed: int, keep: Sequence[Path] = ()) -> None:
+    def __init__(self, folder: Path, main: str, seed: int, keep: Sequence[Path] = ()) -> None:
         super().__init__(folder)
-        self.manifest = RunManifest(folder, PATH_FILE, seed)
-        self.path: PathFile | None = None
+        self.manifest = RunManifest(folder, main, seed)
         self.keep = tuple(keep)
         self._begun = False
 
@@ -48,6 +47,22 @@ class RunFolder(FolderSink):
         except BaseException:
             target.unlink(missing_ok=True)
             raise
+
+    def finish(self) -> Path:
+        """Mark the set complete; returns the manifest's path."""
+        if not self._begun:
+            self.manifest.begin(self.keep)
+            self._begun = True
+        return self.manifest.finish()
+
+
+class RunFolder(ManifestFolder):
+    """The folder of one ``run``/``plan``: ``path.json`` first
+    (:class:`ManifestFolder`); ``path`` is the written path file, once there is one."""
+
+    def __init__(self, folder: Path, seed: int, keep: Sequence[Path] = ()) -> None:
+        super().__init__(folder, PATH_FILE, seed, keep)
+        self.path: PathFile | None = None
 
     def plan(self, plan: Plan) -> str:
         """Write ``path.json``."""
@@ -69,12 +84,5 @@ class RunFolder(FolderSink):
             write_data(tmp, data)
         return VERIFICATION_FILE
 
-    def finish(self) -> Path:
-        """Mark the set complete; returns the manifest's path."""
-        if not self._begun:
-            self.manifest.begin(self.keep)
-            self._begun = True
-        return self.manifest.finish()
 
-
-__all__ = ["PATH_FILE", "RunFolder"]
+__all__ = ["PATH_FILE", "ManifestFolder", "RunFolder"]

@@ -6,47 +6,27 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Sequence
-from contextlib import AbstractContextManager
 from pathlib import Path
 from typing import Any
 
-from ..files import FolderSink, json_bytes, write_data
+from ..files import json_bytes, write_data
 from ..sim.replay import VerificationReport
 from ..workflow.sequence import SequenceResult, Step
 from ..workflow.teardown import step_name
-from .manifest import RunManifest
+from .runfolder import ManifestFolder
 from .sequencefile import SequenceFile, sequence_document
 
 SEQUENCE_FILE = "sequence.json"
 
 
-class SequenceFolder(FolderSink):
-    """The folder of one ``sequence`` command. As a run's folder
-    (:class:`~treemission.io.runfolder.RunFolder`): the previous set is removed just
-    before the first file is written and :meth:`finish` marks the new set complete;
-    ``keep`` are files never removed (the command's inputs)."""
+class SequenceFolder(ManifestFolder):
+    """The folder of one ``sequence`` command: ``sequence.json`` first
+    (:class:`~treemission.io.runfolder.ManifestFolder`); ``file`` is the written
+    sequence file, once there is one."""
 
     def __init__(self, folder: Path, seed: int, keep: Sequence[Path] = ()) -> None:
-        super().__init__(folder)
-        self.manifest = RunManifest(folder, SEQUENCE_FILE, seed)
-        self.keep = tuple(keep)
+        super().__init__(folder, SEQUENCE_FILE, seed, keep)
         self.file: SequenceFile | None = None
-        self._begun = False
-
-    def open(self, name: str) -> AbstractContextManager[Path]:
-        """See :class:`~treemission.files.Sink`; the first call removes the previous set."""
-        if not self._begun:
-            self.manifest.begin(self.keep)
-            self._begun = True
-        return super().open(name)
-
-    def finished(self, target: Path) -> None:
-        """Record ``target`` in the manifest (removing it again when that fails)."""
-        try:
-            self.manifest.add(target)
-        except BaseException:
-            target.unlink(missing_ok=True)
-            raise
 
     def sequence(self, result: SequenceResult) -> str:
         """Write ``sequence.json``."""
@@ -68,13 +48,6 @@ class SequenceFolder(FolderSink):
         with self.open(name) as tmp:
             write_data(tmp, json_bytes(doc))
         return name
-
-    def finish(self) -> Path:
-        """Mark the set complete; returns the manifest's path."""
-        if not self._begun:
-            self.manifest.begin(self.keep)
-            self._begun = True
-        return self.manifest.finish()
 
 
 __all__ = ["SEQUENCE_FILE", "SequenceFolder"]
