@@ -7,8 +7,9 @@ nothing of treemission, e.g.::
     /tmp/mj336/bin/python tests/mujoco_lowest.py models/sm465
 
 For each folder: every ``*.xml`` loads, and steps 20 times from qpos0 and from each
-keyframe with finite results; every body of the model file (not a scene) without a joint,
-given a free joint, still compiles and steps (its mass and inertia are MuJoCo's to move).
+keyframe with finite results; every body of the model file (not a scene) without a joint
+(a mocap body aside: it can take none), given a free joint, still compiles and steps (its
+mass and inertia are MuJoCo's to move).
 Prints ``mujoco VERSION`` and one ``ok FILE`` line per file; exits 1 at the first failure.
 """
 
@@ -37,10 +38,10 @@ def _step(model: mujoco.MjModel, what: str) -> None:
 
 
 def _freed(path: Path) -> mujoco.MjModel:
-    """The model file with a free joint on every top-level body that has none."""
+    """The model file with a free joint on every top-level body that has none (but a mocap body)."""
     spec = mujoco.MjSpec.from_file(str(path))
     for body in spec.worldbody.bodies:
-        if not body.joints:
+        if not body.joints and not body.mocap:
             body.add_freejoint()
     return spec.compile()
 

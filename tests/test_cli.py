@@ -359,7 +359,7 @@ def test_bench_exits_1_when_a_seed_fails(tmp_path: Path, capsys: pytest.CaptureF
 def test_an_unknown_command_is_named(word: str, hint: str) -> None:
     r = run(word)
     assert r.returncode == 2 and r.stderr.count("\n") == 1
-    known = "run, plan, verify, render, figures, export, bench"
+    known = "run, plan, verify, drive, render, figures, export, bench"
     assert f"unknown command '{word}'{hint}; known commands: {known}" in r.stderr
 
 

@@ -22,7 +22,7 @@ from treemission.sim.mjcf.scene import default_keyframes
 ROOT = Path(__file__).parents[1]
 COMMITTED = ROOT / "models" / "sm465"
 PEG = ROOT / "problems" / "peg_in_hole" / "peg.toml"
-REQUIRED = ("README.md", "LICENSE", "CHANGELOG.md", "scene.xml", "scene_mjx.xml")
+REQUIRED = ("README.md", "LICENSE", "CHANGELOG.md", "scene.xml", "scene_mjx.xml", "scene_driven.xml")
 
 HOST = """<mujoco model="host">
   <compiler meshdir="meshes"/>
@@ -80,17 +80,18 @@ def _steps_one_second(model: mujoco.MjModel, key: int | None) -> None:
 def test_required_files_are_present(peg_folder: Path) -> None:
     for folder in _folders(peg_folder):
         name = _model_name(folder)
-        for file in (*REQUIRED, f"{name}.xml", f"{name}_mjx.xml"):
+        for file in (*REQUIRED, f"{name}.xml", f"{name}_mjx.xml", f"{name}_driven.xml"):
             assert (folder / file).is_file(), f"{folder.name} has no {file}"
         assert (folder / "assets").is_dir() and any((folder / "assets").glob("*.stl"))
         readme = (folder / "README.md").read_text()
-        for words in ("Lowest supported:\nMuJoCo 3.3.6", "world coordinates", "## MJX variant", "## Contacts", "sinks"):
+        for words in ("Lowest supported:\nMuJoCo 3.3.6", "world coordinates", "## MJX variant", "## Contacts", "sinks",
+                      "## Driver", "data.mocap_pos"):
             assert words in readme, f"{folder.name}/README.md does not say {words!r}"
         assert (folder / "LICENSE").read_text().startswith("MIT License")
     assert (COMMITTED / "sm465.png").is_file() and not (COMMITTED / "thumbnail.png").exists()
 
 
-@pytest.mark.parametrize("scene", ["scene.xml", "scene_mjx.xml"])
+@pytest.mark.parametrize("scene", ["scene.xml", "scene_mjx.xml", "scene_driven.xml"])
 def test_every_scene_and_keyframe_steps_a_second_without_a_warning(
         peg_folder: Path, scene: str, capfd: pytest.CaptureFixture[str]) -> None:
     for folder in _folders(peg_folder):
@@ -139,7 +140,7 @@ def _stl(path: Path) -> None:
     trimesh.creation.box((0.02, 0.02, 0.02)).export(path)
 
 
-@pytest.mark.parametrize("variant", ["", "_mjx"])
+@pytest.mark.parametrize("variant", ["", "_mjx", "_driven"])
 def test_included_from_another_folder_next_to_a_model_with_its_own_classes(
         tmp_path: Path, peg_folder: Path, variant: str, capfd: pytest.CaptureFixture[str]) -> None:
     for folder in _folders(peg_folder):

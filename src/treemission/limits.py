@@ -87,6 +87,15 @@ MAX_REPLAY_FRAMES = 2_000_000
 of states. The count follows from the path's sweep and the resolution and is checked
 before anything is allocated."""
 
+MAX_DRIVE_STEPS = 1_000_000
+"""Step budget of a driven replay (``treemission drive``): simulated steps of the driven
+scene, each with its contacts and a clearance search. The count follows from the path's
+sweep, the speed and the timestep and is checked before anything is allocated."""
+
+MAX_DRIVE_SPEED = 1000.0
+"""Fastest speed (mm/s of point travel) a drive may command: the driver's stated tracking
+error (:func:`treemission.sim.mjcf.driver.tracking_bound_mm`) is measured up to it."""
+
 MAX_RENDER_FRAMES = 100_000
 """Frame budget of a video: 55 minutes at 30 frames/s, over an hour of rendering on a
 software renderer. Checked before anything is allocated."""
@@ -127,7 +136,8 @@ def count_text(count: int) -> str:
     return str(count) if count < 1_000_000 else f"{count:.3g}"
 
 
-__all__ = ["MAX_ANGLE_RAD", "MAX_BUDGET_S", "MAX_CAMERAS", "MAX_COORDINATE_MM", "MAX_DENSITY", "MAX_FOVY_DEG",
+__all__ = ["MAX_ANGLE_RAD", "MAX_BUDGET_S", "MAX_CAMERAS", "MAX_COORDINATE_MM", "MAX_DENSITY", "MAX_DRIVE_SPEED",
+           "MAX_DRIVE_STEPS", "MAX_FOVY_DEG",
            "MAX_FPS", "MAX_ITERATIONS", "MAX_MASS_KG", "MAX_MESH_FILE_BYTES", "MAX_NAME_CHARS", "MAX_NEIGHBOURS",
            "MAX_PARTS", "MAX_PIECES", "MAX_PROBLEM_FILE_BYTES", "MAX_RENDER_FRAMES", "MAX_REPLAY_FRAMES",
            "MAX_SEEDS", "MAX_SMOOTH_ATTEMPTS", "MAX_TRIANGLES", "MIN_DENSITY", "MIN_FOVY_DEG", "MIN_INERTIA_KG_M2",

@@ -3,7 +3,7 @@
 ``treemission`` alone (or ``treemission run``) plans, smooths, verifies in MuJoCo, draws
 the figures and renders the video for an assembly: the built-in SM-465 by default,
 another built-in one with ``--assembly``/``--set``, or a problem file with ``--problem``.
-The stages are also subcommands: ``plan``, ``verify``, ``render``, ``figures``,
+The stages are also subcommands: ``plan``, ``verify``, ``drive``, ``render``, ``figures``,
 ``export``, ``bench`` (:mod:`.commands`; arguments in :mod:`.parser`).
 
 Exit codes: 0 success; 1 the work failed (no path found, penetration found);
@@ -72,6 +72,7 @@ def _stage_modules(args: argparse.Namespace) -> list[str]:
     return {
         "plan": ["workflow", "io.runfolder"],
         "verify": ["io.pathfile", "workflow", "sim.replay"],
+        "drive": ["io.pathfile", "io.drive", "workflow", "sim.mjcf", "sim.replay"],
         "render": ["io.pathfile", "workflow", "viz.video"],
         "figures": ["io.pathfile", "workflow", "viz.figures", "sim.mjcf", "sim.replay"],
         "export": ["sim.mjcf"],

@@ -26,6 +26,7 @@ T = TypeVar("T")
 
 PATH_FILE = "path.json"
 VERIFICATION_FILE = "verification.json"
+DRIVE_FILE = "drive.json"
 VIDEO_FILE = "removal.mp4"
 PAGE_FILE = "index.html"
 MANIFEST_NAME = "manifest.json"
@@ -402,6 +403,74 @@ def cmd_verify(args: argparse.Namespace) -> int:
     return 0
 
 
+_PLAN_OPTIONS = (("problem", "--problem"), ("settings", "--set"), ("seed", "--seed"), ("planner", "--planner"),
+                 ("start", "--start"), ("goal", "--goal"), ("resolution", "--resolution"), ("clearance", "--clearance"))
+"""The options of ``drive`` that make a plan, which a path file given with ``--path`` already fixes."""
+
+
+def _drive_plan(args: argparse.Namespace, outputs: Sequence[Path]) -> tuple[Problem, Plan, PathFile | None]:
+    """The problem and plan ``drive`` plays: the path file's (``--path``), or one planned
+    now from the problem and planning options."""
+    if args.path is not None:
+        from ..io.pathfile import load_path
+
+        given = [option for name, option in _PLAN_OPTIONS if getattr(args, name, None) not in (None, [], False)]
+        if args.assembly != "sm465":
+            given.insert(0, "--assembly")
+        if given:
+            raise InputError(f"--path drives the path file's own plan of its own problem; drop {', '.join(given)}")
+        path = load_path(args.path)
+        check_outputs("--out-dir", files=outputs, inputs=[args.path])
+        return _path_problem(path, "--out-dir", outputs, {DRIVE_FILE}), path.plan, path
+    from ..workflow import plan
+
+    problem = load(args)
+    check_outputs("--out-dir", files=outputs, inputs=problem_inputs(problem.source), own={DRIVE_FILE})
+    settings = plan_settings(args, problem)
+    seed = seed_of(args)
+    explain(args, problem)
+    say(args, f"seed {seed}")
+    progress, done = planning_progress(args)
+    try:
+        planned = plan(problem, seed, settings, progress=progress)
+    finally:
+        done()
+    say(args, plan_line(planned))
+    return problem, planned, None
+
+
+def cmd_drive(args: argparse.Namespace) -> int:
+    """``drive``: play a path through the driven scene; write ``drive.json``. Exit 1 when
+    the part lagged more than the driver's stated error or went into an obstacle."""
+    from ..io.drive import write_drive
+    from ..io.manifest import update_manifest
+    from ..sim.replay.dynamic import DriveSettings
+    from ..workflow import check_drive, drive
+    from .progress import ProgressLine, bar
+
+    settings = advised(lambda: DriveSettings(speed=args.speed), "choose another --speed")
+    out_dir: Path = args.out_dir or (args.path.parent if args.path is not None else Path("renders"))
+    out = out_dir / DRIVE_FILE
+    check_outputs("--out-dir", out_dir, [out], inputs=[args.path] if args.path is not None else [], own={DRIVE_FILE})
+    problem, planned, path = _drive_plan(args, [out])
+    steps = advised(lambda: check_drive(problem, planned, settings), "pass a larger --speed")
+    say(args, f"driving {len(planned.smoothed)} waypoints at {settings.speed:g} mm/s: {steps} steps of "
+              f"{problem.driven_model.opt.timestep:g} s")
+    line = ProgressLine(enabled=None if not args.quiet else False)
+    try:
+        report = drive(problem, planned, settings,
+                       progress=lambda i, n: line.update(f"driving {bar(i, n)} step {i}/{n}"))
+    finally:
+        line.done()
+    write_drive(report, out, planned, path)
+    if path is not None:
+        update_manifest([out], path.sha256 or "")
+    print(f"{report.summary_line()}; report: {out}", flush=True)
+    if not report.ok:
+        raise VerificationFailedError(report.failure_message())
+    return 0
+
+
 def cmd_render(args: argparse.Namespace) -> int:
     """``render PATH``: the MP4, its still and close-up."""
     from ..files import FolderSink
@@ -566,7 +635,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 COMMANDS: dict[str, Callable[[argparse.Namespace], int]] = {
-    "run": cmd_run, "plan": cmd_plan, "verify": cmd_verify, "render": cmd_render, "figures": cmd_figures,
+    "run": cmd_run, "plan": cmd_plan, "verify": cmd_verify, "drive": cmd_drive, "render": cmd_render,
+    "figures": cmd_figures,
     "export": cmd_export, "bench": cmd_bench}
 """The command functions by subcommand."""
 

@@ -13,6 +13,7 @@ from typing import Any, NoReturn
 
 from ..limits import (
     MAX_BUDGET_S,
+    MAX_DRIVE_SPEED,
     MAX_FPS,
     MAX_ITERATIONS,
     MAX_SEEDS,
@@ -21,7 +22,7 @@ from ..limits import (
     OFFSCREEN_WIDTH,
 )
 
-SUBCOMMANDS = ("run", "plan", "verify", "render", "figures", "export", "bench")
+SUBCOMMANDS = ("run", "plan", "verify", "drive", "render", "figures", "export", "bench")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -117,6 +118,7 @@ _attempts = _number(int, 0, at_most=MAX_SMOOTH_ATTEMPTS)
 _budget = _number(float, 0.0, strict=True, at_most=MAX_BUDGET_S)
 _seed = _number(int, 0, upper=2**63)
 _positive_float = _number(float, 0.0, strict=True)
+_speed = _number(float, 0.0, strict=True, at_most=MAX_DRIVE_SPEED)
 _non_negative_float = _number(float, 0.0)
 _finite = _number(float)
 
@@ -200,6 +202,19 @@ def build_parser() -> argparse.ArgumentParser:
                              "clearance the path keeps when that is less)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
+    drive = sub.add_parser("drive", help="play a path dynamically in MuJoCo, pulled by the driver (a mocap body welded "
+                                         "to the part), and report tracking error and penetration; writes drive.json")
+    drive.add_argument("--path", type=_path, default=None, metavar="PATH_JSON",
+                       help="the path file to drive (default: plan one now, from the problem and planning options; "
+                            "it is not written)")
+    _add_plan_args(drive)
+    drive.add_argument("--speed", type=_speed, default=100.0, metavar="MM_PER_S",
+                       help=f"mm/s any point of the part moves at most along the commanded path, up to "
+                            f"{MAX_DRIVE_SPEED:g} (default 100)")
+    drive.add_argument("--out-dir", type=_path, default=None,
+                       help="folder for drive.json (default: the path file's folder, or renders/ without --path)")
+    drive.add_argument("-q", "--quiet", action="store_true", help="print only errors and the final summary")
+    drive.add_argument("-v", "--verbose", action="store_true", help="explain the defaults and show more detail")
     render = sub.add_parser("render", help="render a path as an MP4 video and a still")
     render.add_argument("path_json", type=_path, metavar="PATH_JSON")
     render.add_argument("--out", type=_path, default=None, help="MP4 file (default: removal.mp4 next to the path)")

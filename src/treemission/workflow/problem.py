@@ -25,7 +25,9 @@ class Problem:
     """``assembly`` (from ``source``) with everything the stages need of it, prepared
     lazily and cached: :attr:`space`, :meth:`checker` (geometry built once per collision
     settings; each call hands out a checker with counters of its own), :attr:`model`
-    (the MuJoCo scene the replay and the video use) and :attr:`decomposition_error`.
+    (the MuJoCo scene the replay and the video use), :attr:`driven_model` (the scene
+    with the driver, for :func:`~treemission.workflow.drive.drive`) and
+    :attr:`decomposition_error`.
     Not for use from two threads at once."""
 
     def __init__(self, source: AssemblySource, assembly: Assembly) -> None:
@@ -84,6 +86,14 @@ class Problem:
         from ..sim.mjcf import build_model
 
         return build_model(self.with_pieces, self.keyframes)
+
+    @cached_property
+    def driven_model(self) -> mujoco.MjModel:
+        """The driven MuJoCo scene of the assembly (``scene_driven.xml``: the scene plus the
+        driver, a mocap body welded to the moving part), built once when first asked for."""
+        from ..sim.mjcf import build_model
+
+        return build_model(self.with_pieces, self.keyframes, driven=True)
 
     @cached_property
     def meshes(self) -> tuple[tuple[str, str, str], ...]:

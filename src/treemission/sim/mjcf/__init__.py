@@ -2,7 +2,8 @@
 
 - :func:`build_spec`: the assembly (``{assembly.name}.xml``) as an MjSpec, with the
   keyframes handed in.
-- :func:`build_model`: the scene (``scene.xml``) compiled in memory, equal to the folder.
+- :func:`build_model`: the scene (``scene.xml``, or with ``driven`` ``scene_driven.xml``)
+  compiled in memory, equal to the folder.
 - :func:`export_model`: write the folder (XML and its MJX variant, STL assets, README,
   LICENSE, CHANGELOG, thumbnail).
 
@@ -10,7 +11,8 @@ Names other modules rely on: the moving body is ``assembly.moving.name`` with th
 joint :func:`free_joint_name` (``f"{moving.name}_free"``); each static body is named as
 its part; all bodies lie in one root frame named as the assembly (at the identity, so
 world poses are unchanged); keyframes are ``{assembly.name}_{key}`` (``sm465_start``);
-the floor is the plane geom ``floor`` of ``scene.xml``. The default classes are
+the floor is the plane geom ``floor`` of ``scene.xml``; the driven variant's mocap body
+and its weld are :func:`driver_name` (``f"{assembly.name}_driver"``, :mod:`.driver`). The default classes are
 :func:`class_names` (nested under a class named as the assembly). Parts without convex
 pieces of their own are decomposed by :mod:`treemission.geometry.pieces`.
 
@@ -26,8 +28,10 @@ import importlib
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
+    from .driver import DRIVER, Driver, driver_name, tracking_bound_mm
     from .export import check_export_folder, export_model
     from .scene import (
+        DRIVEN_SCENE_FILE,
         MJX_SCENE_FILE,
         SCENE_FILE,
         build_model,
@@ -52,6 +56,11 @@ if TYPE_CHECKING:
     )
 
 _WHERE = {
+    "DRIVER": "driver",
+    "Driver": "driver",
+    "driver_name": "driver",
+    "tracking_bound_mm": "driver",
+    "DRIVEN_SCENE_FILE": "scene",
     "check_export_folder": "export",
     "export_model": "export",
     "MJX_SCENE_FILE": "scene",
@@ -78,17 +87,21 @@ _WHERE = {
 __all__ = [
     "COLLISION_CLASS",
     "COLLISION_GROUP",
+    "DRIVEN_SCENE_FILE",
+    "DRIVER",
     "FLOOR_GEOM",
     "MJX_SCENE_FILE",
     "MJX_TOLERANCE",
     "SCENE_FILE",
     "VISUAL_CLASS",
     "VISUAL_GROUP",
+    "Driver",
     "build_model",
     "build_spec",
     "check_export_folder",
     "class_names",
     "default_keyframes",
+    "driver_name",
     "export_model",
     "free_joint_name",
     "model_file",
@@ -97,6 +110,7 @@ __all__ = [
     "placement_qpos",
     "scene_cameras",
     "scene_xml",
+    "tracking_bound_mm",
 ]
 
 

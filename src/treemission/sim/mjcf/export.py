@@ -20,8 +20,10 @@ from ...errors import InputError, ModelError, WriteError
 from ...files import check_folder, shown, write_bytes_atomic, write_error
 from ...geometry.pieces import with_pieces
 from ...model.assembly import Assembly, Placement
+from .driver import DRIVEN_SUFFIX
 from .readme import changelog_text, license_text, readme_text
 from .scene import (
+    DRIVEN_SCENE_FILE,
     LEGACY_MJX_PREFIX,
     MJX_SCENE_FILE,
     SCENE_FILE,
@@ -36,10 +38,10 @@ from .thumbnail import THUMBNAIL_FILE, THUMBNAIL_KEY, render_thumbnail, thumbnai
 README_FILE = "README.md"
 LICENSE_FILE = "LICENSE"
 CHANGELOG_FILE = "CHANGELOG.md"
-FIXED_FILES = (SCENE_FILE, MJX_SCENE_FILE, README_FILE, LICENSE_FILE, CHANGELOG_FILE)
+FIXED_FILES = (SCENE_FILE, MJX_SCENE_FILE, DRIVEN_SCENE_FILE, README_FILE, LICENSE_FILE, CHANGELOG_FILE)
 """The files an export writes at the top of every folder, besides ``{assembly.name}.xml``,
-``{assembly.name}_mjx.xml`` and the thumbnail ``{assembly.name}.png``; the meshes go to
-``assets/*.stl``."""
+``{assembly.name}_mjx.xml``, ``{assembly.name}_driven.xml`` and the thumbnail
+``{assembly.name}.png``; the meshes go to ``assets/*.stl``."""
 LEGACY_FILES = (THUMBNAIL_FILE, f"{LEGACY_MJX_PREFIX}{SCENE_FILE}")
 """Files earlier exports wrote, which a new export may replace."""
 MESH_SUFFIX = ".stl"
@@ -72,7 +74,8 @@ def foreign_entries(out_dir: Path, model: str | None = None) -> list[str]:
     names = {m[:-len(".xml")] for m in (model, _included_model(out_dir)) if m}
     top = set(FIXED_FILES) | set(LEGACY_FILES)
     top |= {f for n in names
-            for f in (f"{n}.xml", f"{n}{MJX_SUFFIX}.xml", f"{LEGACY_MJX_PREFIX}{n}.xml", thumbnail_file(n))}
+            for f in (f"{n}.xml", f"{n}{MJX_SUFFIX}.xml", f"{n}{DRIVEN_SUFFIX}.xml", f"{LEGACY_MJX_PREFIX}{n}.xml",
+                      thumbnail_file(n))}
     found: list[str] = []
     for entry in sorted(out_dir.iterdir()):
         if entry.name == MESHDIR and entry.is_dir() and not entry.is_symlink():
@@ -139,7 +142,8 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
                  thumbnail: bool = True, inputs: Sequence[Path] = (),
                  densities: Mapping[str, float] | None = None) -> list[Path]:
     """Write ``{assembly.name}.xml``, ``scene.xml``, their MJX variants
-    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, ``assets/*.stl``, ``README.md``,
+    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, their driven variants
+    ``{assembly.name}_driven.xml`` and ``scene_driven.xml`` (:mod:`.driver`), ``assets/*.stl``, ``README.md``,
     ``LICENSE``, ``CHANGELOG.md`` and (optionally) the thumbnail ``{assembly.name}.png``
     into ``out_dir``; returns the written files (sorted).
 
@@ -176,7 +180,7 @@ def export_model(out_dir: Path, assembly: Assembly, keyframes: Mapping[str, Plac
         raise write_error(out_dir, exc) from exc
     try:
         names = [_write(staged, rel, data).relative_to(staged) for rel, data in contents.items()]
-        for scene in (SCENE_FILE, MJX_SCENE_FILE):
+        for scene in (SCENE_FILE, MJX_SCENE_FILE, DRIVEN_SCENE_FILE):
             try:
                 mujoco.MjModel.from_xml_path(str(staged / scene))
             except ValueError as exc:

@@ -23,11 +23,14 @@ import numpy as np
 from ...errors import InputError
 from ...model.assembly import Assembly, Camera, Placement
 from ...units import mm_to_m
+from .driver import DRIVEN_SUFFIX, DRIVER
 from .spec import FLOOR_GEOM, FLOOR_MATERIAL, MJX_SUFFIX, build_spec, class_names, model_pieces, spec_xml
 
 SCENE_FILE = "scene.xml"
 MJX_SCENE_FILE = f"scene{MJX_SUFFIX}.xml"
 """``scene_mjx.xml``, Menagerie's name for the MJX scene."""
+DRIVEN_SCENE_FILE = f"scene{DRIVEN_SUFFIX}.xml"
+"""``scene_driven.xml``: the scene of the driven variant (:mod:`.driver`), at the driver's timestep."""
 LEGACY_MJX_PREFIX = "mjx_"
 """Folder formats 2 and 3 named the MJX files ``mjx_scene.xml`` and ``mjx_{name}.xml``."""
 NO_FLOOR_OPTION = 'gravity="0 0 0"'
@@ -49,12 +52,18 @@ _LIGHTS = (
 )
 
 
-def model_file(assembly: Assembly, mjx: bool = False) -> str:
-    """The model file's name, ``{assembly.name}.xml`` (``{assembly.name}_mjx.xml``)."""
-    if assembly.name == "scene" or f"{assembly.name}.xml" == MJX_SCENE_FILE:
+def model_file(assembly: Assembly, mjx: bool = False, driven: bool = False) -> str:
+    """The model file's name, ``{assembly.name}.xml`` (``{assembly.name}_mjx.xml``,
+    ``{assembly.name}_driven.xml``)."""
+    if assembly.name == "scene" or f"{assembly.name}.xml" in (MJX_SCENE_FILE, DRIVEN_SCENE_FILE):
         raise InputError(f"an assembly may not be named {assembly.name!r}: its model files would clash with the "
                          f"scene files")
-    return f"{assembly.name}{MJX_SUFFIX if mjx else ''}.xml"
+    return f"{assembly.name}{MJX_SUFFIX if mjx else DRIVEN_SUFFIX if driven else ''}.xml"
+
+
+def scene_file(mjx: bool = False, driven: bool = False) -> str:
+    """``scene.xml``, ``scene_mjx.xml`` or ``scene_driven.xml``."""
+    return MJX_SCENE_FILE if mjx else DRIVEN_SCENE_FILE if driven else SCENE_FILE
 
 
 def default_keyframes(assembly: Assembly) -> dict[str, Placement]:
@@ -136,9 +145,10 @@ def _floor_pairs(assembly: Assembly) -> str:
     return f"\n  <contact>\n{pairs}\n  </contact>\n"
 
 
-def scene_xml(assembly: Assembly, mjx: bool = False) -> str:
-    """Text of ``scene.xml`` (``mjx_scene.xml``): includes the model file, adds floor,
-    lights and cameras (and for MJX the floor's contact pairs and solver settings)."""
+def scene_xml(assembly: Assembly, mjx: bool = False, driven: bool = False) -> str:
+    """Text of ``scene.xml`` (``scene_mjx.xml``, ``scene_driven.xml``): includes the
+    model file, adds floor, lights and cameras (for MJX the floor's contact pairs and
+    solver settings, for the driven scene the driver's timestep)."""
     centre, extent = _view(assembly)
     lights = "\n".join(
         f'    <light pos="{_fmt(centre - np.asarray(d) * 3.0 * extent)}" dir="{_fmt(d)}" {extra}/>'
@@ -152,11 +162,13 @@ def scene_xml(assembly: Assembly, mjx: bool = False) -> str:
     cameras = "\n".join(f"    {_camera_xml(cam)}" for cam in scene_cameras(assembly))
     repeat = _fmt([max(1, round(2.0 / extent))] * 2)
     options = [INTEGRATOR_OPTION, *([MJX_OPTION] if mjx else []),
+               *([f'timestep="{DRIVER.timestep:g}"'] if driven else []),
                *([NO_FLOOR_OPTION] if assembly.floor is None else [])]
     option = f"\n  <option {' '.join(options)}/>\n"
     contact = _floor_pairs(assembly) if mjx else ""
-    return f"""<mujoco model="{assembly.name}{MJX_SUFFIX if mjx else ''} scene">
-  <include file="{model_file(assembly, mjx)}"/>
+    suffix = MJX_SUFFIX if mjx else DRIVEN_SUFFIX if driven else ""
+    return f"""<mujoco model="{assembly.name}{suffix} scene">
+  <include file="{model_file(assembly, mjx, driven)}"/>
 {option}
   <statistic center="{_fmt(centre)}" extent="{_fmt([extent])}"/>
 
@@ -187,21 +199,23 @@ reflectance="0"/>
 class ModelFiles:
     """Everything the model folder holds except README, thumbnail, LICENSE and CHANGELOG:
     relative path -> bytes (``{assembly.name}.xml``, ``scene.xml``, their MJX variants
-    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, ``assets/*.stl``)."""
+    ``{assembly.name}_mjx.xml`` and ``scene_mjx.xml``, their driven variants
+    ``{assembly.name}_driven.xml`` and ``scene_driven.xml``, ``assets/*.stl``)."""
 
     files: dict[str, bytes]
 
 
 def model_files(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = True,
-                densities: Mapping[str, float] | None = None) -> ModelFiles:
+                densities: Mapping[str, float] | None = None, driven: bool = True) -> ModelFiles:
     """Build the specs and render the model XMLs, the scene XMLs and the mesh files
-    (without ``mjx``, only the model and scene MuJoCo itself uses); ``densities`` of the
-    static parts as :func:`.spec.build_spec` takes them."""
+    (without ``mjx``, no MJX variant; without ``driven``, no driven variant);
+    ``densities`` of the static parts as :func:`.spec.build_spec` takes them."""
     files: dict[str, bytes] = {}
-    for variant in (False, True) if mjx else (False,):
-        spec = build_spec(assembly, keyframes, mjx=variant, densities=densities)
-        files[model_file(assembly, variant)] = spec_xml(spec).encode("utf-8")
-        files[MJX_SCENE_FILE if variant else SCENE_FILE] = scene_xml(assembly, variant).encode("utf-8")
+    variants = [(False, False), *([(True, False)] if mjx else []), *([(False, True)] if driven else [])]
+    for is_mjx, is_driven in variants:
+        spec = build_spec(assembly, keyframes, mjx=is_mjx, densities=densities, driven=is_driven)
+        files[model_file(assembly, is_mjx, is_driven)] = spec_xml(spec).encode("utf-8")
+        files[scene_file(is_mjx, is_driven)] = scene_xml(assembly, is_mjx, is_driven).encode("utf-8")
         files.update((path, bytes(data)) for path, data in spec.assets.items())
     return ModelFiles(dict(sorted(files.items())))
 
@@ -213,15 +227,19 @@ def compile_files(files: ModelFiles, scene: str = SCENE_FILE) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(files.files[scene].decode("utf-8"), assets)
 
 
-def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None) -> mujoco.MjModel:
-    """The scene model (``scene.xml``) compiled in memory; equal to loading the folder.
-    ``keyframes`` default: :func:`default_keyframes`."""
+def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None,
+                driven: bool = False) -> mujoco.MjModel:
+    """The scene model (``scene.xml``; with ``driven`` the driven scene
+    ``scene_driven.xml``) compiled in memory; equal to loading the folder. ``keyframes``
+    default: :func:`default_keyframes`."""
     keys = default_keyframes(assembly) if keyframes is None else keyframes
-    return compile_files(model_files(assembly, keys, mjx=False))
+    files = model_files(assembly, keys, mjx=False, driven=driven)
+    return compile_files(files, scene_file(driven=driven))
 
 
 __all__ = [
     "DEFAULT_CAMERA",
+    "DRIVEN_SCENE_FILE",
     "INTEGRATOR_OPTION",
     "LEGACY_MJX_PREFIX",
     "MJX_SCENE_FILE",
@@ -233,6 +251,7 @@ __all__ = [
     "default_keyframes",
     "model_file",
     "scene_cameras",
+    "scene_file",
     "scene_xml",
     "xyaxes",
 ]

@@ -37,6 +37,10 @@ of the moving part to each of every static part (the scene adds the floor's pair
 decomposed here (:func:`treemission.geometry.pieces.part_pieces`). The floor is not
 part of this file: the scene adds it (:mod:`.scene`).
 
+The driven variant (``driven=True``, ``{name}_driven.xml``) is the model plus the
+driver of :mod:`.driver`: a mocap body ``{name}_driver`` welded to the moving part, and
+keyframes that put the mocap body where they put the part.
+
 Keyframes are passed in by name (``{"start": assembly.start, "goal": ...}``), each a
 placement of the moving part, and written as ``{name}_{key}`` (:func:`key_name`), so two
 models' keyframes never clash; each has a sphere site of the same name in the root frame
@@ -72,6 +76,7 @@ from ...model.assembly import (
     StaticPart,
 )
 from ...units import STEEL_DENSITY, mm_to_m
+from .driver import DRIVEN_SUFFIX, DRIVER, driver_name
 from .meshes import stl_bytes
 
 MESHDIR = "assets"
@@ -121,6 +126,11 @@ FLOOR_MATERIAL = "groundplane"
 """The floor's material and texture, Menagerie's name."""
 COLLISION_RGBA = (0.3, 0.8, 0.35, 0.5)
 """Green, for when group 3 is switched on."""
+
+WELD_IDENTITY = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
+"""A weld's data holding the second body's frame on the first's: anchor (3), relpose
+position (3) and quaternion (4), torquescale, unused (MuJoCo's layout; the XML writes
+``relpose="0 0 0 1 0 0 0"``)."""
 
 NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 """What a model, body, geom or mesh name may be: it also names a file."""
@@ -355,10 +365,12 @@ def _site_names(assembly: Assembly, keyframes: Mapping[str, Placement]) -> list[
     return names + ([f"{assembly.name}{GOAL_BOX_SUFFIX}"] if isinstance(assembly.goal, OutsideBox) else [])
 
 
-def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool) -> None:
+def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool, driven: bool = False) -> None:
     """Every name the model will hold is a valid, unique MJCF/file name."""
     parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
     bodies = [assembly.name, *(p.name for p in parts)]
+    if driven and driver_name(assembly) in bodies:
+        raise InputError(f"a part may not be named {driver_name(assembly)!r}: the driven model's driver has that name")
     geoms: list[str] = []
     for part in parts:
         geoms += [f"{part.name}{VISUAL_SUFFIX}", *(piece.name for piece in model_pieces(part, mjx).pieces)]
@@ -377,20 +389,36 @@ def _check_names(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bo
 
 
 def _add_keyframes(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly,
-                   keyframes: Iterable[tuple[str, Placement]]) -> None:
+                   keyframes: Iterable[tuple[str, Placement]], driven: bool = False) -> None:
     """One keyframe ``{assembly.name}_{key}`` per placement, and a sphere site of the same
     name in the root frame at the placement (it moves with the root; the keyframe's qpos,
-    a free joint's world pose, does not)."""
+    a free joint's world pose, does not). In the driven variant the keyframe puts the
+    driver's mocap body at the placement too."""
     for name, placement in keyframes:
         if not isinstance(placement, Placement):
             raise InputError(f"keyframe {name!r} must be a placement of the moving part, got "
                              f"{type(placement).__name__}")
         full = key_name(assembly, name)
-        spec.add_key(name=full, qpos=placement_qpos(placement))
         pos, quat = _placement_pos_quat(placement)
+        if driven:
+            spec.add_key(name=full, qpos=placement_qpos(placement), mpos=pos, mquat=quat)
+        else:
+            spec.add_key(name=full, qpos=placement_qpos(placement))
         site = spec.worldbody.add_site(name=full, pos=pos, quat=quat, size=[float(mm_to_m(MARKER_RADIUS_MM)), 0, 0],
                                        group=SITE_GROUP, rgba=SITE_RGBA)
         site.set_frame(root)
+
+
+def _add_driver(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly) -> None:
+    """The driven variant's mocap body ``{name}_driver`` at the start (no geoms, so no
+    mass and no contacts) and the weld of the same name that holds the moving part's
+    frame on it (:mod:`.driver`)."""
+    name = driver_name(assembly)
+    body = _add_body(spec, root, name, assembly.start)
+    body.mocap = True
+    spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
+                      name1=name, name2=assembly.moving.name, solref=DRIVER.solref, solimp=DRIVER.solimp,
+                      data=WELD_IDENTITY.copy())
 
 
 def _add_goal_box(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly) -> None:
@@ -422,7 +450,7 @@ def static_densities(assembly: Assembly, densities: Mapping[str, float] | None =
 
 
 def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool = False,
-               densities: Mapping[str, float] | None = None) -> mujoco.MjSpec:
+               densities: Mapping[str, float] | None = None, driven: bool = False) -> mujoco.MjSpec:
     """The assembly's model (``{assembly.name}.xml``, or with ``mjx`` the MJX variant
     ``{assembly.name}_mjx.xml``) as an MjSpec, mesh bytes in ``spec.assets`` keyed by
     their file paths (``assets/{mesh}.stl``), with one keyframe ``{assembly.name}_{key}``
@@ -430,11 +458,15 @@ def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool
     site lies in one frame named as the assembly, at the identity: moving it places the
     whole model. Static parts weigh their collision solid at ``densities`` (kg/m^3 by part
     name; :func:`static_densities`). Raises :class:`InputError` for names MuJoCo or a file
-    system cannot take."""
-    _check_names(assembly, keyframes, mjx)
+    system cannot take. With ``driven`` (not with ``mjx``): the driven variant
+    ``{assembly.name}_driven.xml``, which adds the driver (:mod:`.driver`)."""
+    if mjx and driven:
+        raise ValueError("the MJX variant has no driven variant")
+    _check_names(assembly, keyframes, mjx, driven)
     density = static_densities(assembly, densities)
     spec = mujoco.MjSpec()
-    spec.modelname = f"{assembly.name}{MJX_SUFFIX}" if mjx else assembly.name
+    suffix = MJX_SUFFIX if mjx else DRIVEN_SUFFIX if driven else ""
+    spec.modelname = f"{assembly.name}{suffix}"
     spec.compiler.degree = False
     spec.compiler.autolimits = True
     spec.visual.global_.offwidth = OFFSCREEN_WIDTH
@@ -447,7 +479,9 @@ def build_spec(assembly: Assembly, keyframes: Mapping[str, Placement], mjx: bool
     for static in assembly.static:
         _add_static(spec, root, static, classes, mjx, density[static.name])
     _add_moving(spec, root, assembly, classes, mjx)
-    _add_keyframes(spec, root, assembly, keyframes.items())
+    if driven:
+        _add_driver(spec, root, assembly)
+    _add_keyframes(spec, root, assembly, keyframes.items(), driven)
     _add_goal_box(spec, root, assembly)
     if mjx:
         _add_pairs(spec, assembly, classes)

@@ -371,8 +371,9 @@ def check_budget(waypoints: Array, space: MotionSpace, settings: ReplaySettings 
 
 
 @dataclass
-class _Tally:
-    """Running results of a replay (mutable while the replay runs)."""
+class PenetrationTally:
+    """Running penetration results of a replay, kinematic or driven (mutable while the
+    replay runs; :func:`record_penetrations` folds a frame in)."""
 
     contacts: int = 0
     frames_hit: int = 0
@@ -380,7 +381,7 @@ class _Tally:
     deepest: Penetration | None = None
 
 
-def _frame_penetrations(sets: GeomSets, data: mujoco.MjData) -> list[tuple[float, int, int]]:
+def frame_penetrations(sets: GeomSets, data: mujoco.MjData) -> list[tuple[float, int, int]]:
     """(depth m, moving geom, other geom) of every penetrating contact of the moving body in ``data``."""
     n = data.ncon
     if n == 0:
@@ -399,7 +400,7 @@ def _frame_penetrations(sets: GeomSets, data: mujoco.MjData) -> list[tuple[float
     return out
 
 
-def _record(tally: _Tally, model: mujoco.MjModel, frame: int, pose: Array,
+def record_penetrations(tally: PenetrationTally, model: mujoco.MjModel, frame: int, pose: Array,
             hits: list[tuple[float, int, int]]) -> None:
     """Fold one frame's penetrating contacts (depth m, geom ids) into the tally."""
     tally.contacts += len(hits)
@@ -476,16 +477,16 @@ def verify_states(states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
     plan = schedule(sets, qpos, cutoff, float(mm_to_m(settings.block_motion)))
     profile = np.empty(qpos.shape[0])
     closest: list[tuple[int, int] | None] = []
-    tally = _Tally()
+    tally = PenetrationTally()
     total = qpos.shape[0]
     for b, pairs in enumerate(plan.pairs):
         for i in range(int(plan.edges[b]), int(plan.edges[b + 1])):
             moving.place(data, qpos[i])
             mujoco.mj_kinematics(model, data)
             mujoco.mj_collision(model, data)
-            hits = _frame_penetrations(sets, data)
+            hits = frame_penetrations(sets, data)
             if hits:
-                _record(tally, model, i, space.to_poses(states[i:i + 1])[0], hits)
+                record_penetrations(tally, model, i, space.to_poses(states[i:i + 1])[0], hits)
             profile[i], pair = frame_clearance(sets, data, pairs, float(plan.motion[i]), cutoff)
             closest.append(pair)
             if progress is not None and ((i + 1) % settings.progress_every == 0 or i + 1 == total):
@@ -495,7 +496,7 @@ def verify_states(states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
                    error=error, space=space, moving=moving, travel=travel, turn=turn)
 
 
-def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[tuple[int, int] | None],
+def _report(model: mujoco.MjModel, tally: PenetrationTally, profile: Array, closest: list[tuple[int, int] | None],
             settings: ReplaySettings, elapsed: float, *, error: float, space: MotionSpace, moving: MovingBody,
             travel: Array, turn: Array) -> VerificationReport:
     table: dict[tuple[int, int], int] = {}
@@ -522,6 +523,6 @@ def geom_part(model: mujoco.MjModel, geom: int) -> str:
     return name
 
 
-__all__ = ["REPORT_FORMAT", "Penetration", "ReplaySettings", "VerificationReport", "check_budget",
-           "decomposition_text", "geom_part", "replay_frames", "replay_space", "replay_states", "verify_path",
-           "verify_states"]
+__all__ = ["REPORT_FORMAT", "Penetration", "PenetrationTally", "ReplaySettings", "VerificationReport",
+           "check_budget", "decomposition_text", "frame_penetrations", "geom_part", "record_penetrations",
+           "replay_frames", "replay_space", "replay_states", "verify_path", "verify_states"]
