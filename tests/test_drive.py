@@ -92,6 +92,8 @@ def test_the_driver_follows_the_planned_path_within_its_stated_error(followed: D
     assert report.sim_time == pytest.approx(report.frames * DRIVER.timestep)
     assert report.error.shape == report.clearance.shape == (report.frames,)
     assert report.max_error == report.error[report.max_error_frame] == report.error.max()
+    again = drive(sm465_problem, planned)  # MuJoCo is deterministic: the same drive, bit for bit
+    assert np.array_equal(again.error, report.error) and np.array_equal(again.clearance, report.clearance)
 
 
 @pytest.mark.slow

@@ -13,7 +13,8 @@ MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemissio
            "treemission.planning", "treemission.io.pathfile",
            "treemission.sim.mjcf", "treemission.viz.video", "treemission.viz.figures", "treemission.sim.replay",
            "treemission.files", "treemission.io.manifest", "treemission.limits", "treemission.workflow.endpoints",
-           "treemission.io.drive", "treemission.sim.replay.dynamic", "treemission.sim.mjcf.driver", "treemission.workflow"]
+           "treemission.io.drive", "treemission.sim.replay.dynamic", "treemission.sim.mjcf.driver",
+           "treemission.workflow"]
 
 
 @pytest.mark.parametrize("name", MODULES)
