@@ -42,6 +42,11 @@ Home and Abstract."""
 # --------------------------------------------------------------------------- geometry
 
 
+ENVIRONMENT_RGBA = (0.6, 0.6, 0.65, 0.3)
+"""The environment's colour in the TOML files: see-through, so that the video shows the
+robot inside the house's rooms and the tubes."""
+
+
 @dataclass
 class Geometry:
     """One COLLADA ``<geometry>``: its triangles (m, 3, 3) and one flat normal each (m, 3)."""
@@ -393,7 +398,9 @@ def toml_text(p: Problem) -> str:
              "# frame is the mean of its vertices, as OMPL.app centres it). Lengths in mm, as treemission reads",
              "# the .cfg's unitless numbers.",
              "[problem]", f'name = "{p.name}"', f'description = "{p.title}"', 'unit = "mm"', "",
-             "[[static]]", 'name = "environment"', f'mesh = "{p.name}_env.obj"', "",
+             "[[static]]", 'name = "environment"', f'mesh = "{p.name}_env.obj"',
+             "# see-through, so that pictures show the robot inside rooms and tubes",
+             f"rgba = {list(ENVIRONMENT_RGBA)}", "",
              "[moving]", 'name = "robot"', f'mesh = "{p.name}_robot.ply"', "density = 1000", ""]
     for which, pose in (("start", start), ("goal", goal)):
         lines += [f"[{which}]", f"position = {_xyz(pose.position)}",

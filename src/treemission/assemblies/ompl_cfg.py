@@ -60,6 +60,11 @@ KNOWN_KEYS = ("name", "robot", "world", *(f"{w}.{k}" for w in ("start", "goal") 
 """The ``[problem]`` keys OMPL.app declares."""
 
 
+ENVIRONMENT_RGBA = (0.6, 0.6, 0.65, 0.3)
+"""The environment's colour: see-through, so that pictures show the robot inside a room
+or a tube (OMPL.app's environments mostly enclose it)."""
+
+
 def parse_cfg(path: Path) -> dict[str, str]:
     """The ``[problem]`` section of a .cfg file as key -> value text, read like OMPL.app's
     config parser: ``key = value`` lines, ``#`` starts a comment, other sections skipped.
@@ -279,7 +284,7 @@ def read_ompl_cfg(path: Path, unit: str = "mm") -> Assembly:
     centre_text = ", ".join(f"{v:.6g}" for v in centre)
     return Assembly(
         name=name,
-        static=(StaticPart("environment", world),),
+        static=(StaticPart("environment", world, rgba=ENVIRONMENT_RGBA),),
         moving=moving,
         start=start,
         goal=goal,
