@@ -3,7 +3,8 @@ relation of an assembly, in the manner of the non-directional blocking graph (Wi
 Latombe 1994), sampled over a fixed set of directions.
 
 Part ``i`` is blocked by part ``j`` in direction ``d`` when translating ``i`` along ``d``
-from where it sits brings it within ``clearance`` (plus :data:`MARCH_STEP`) of ``j`` before their bounding boxes
+from where it sits brings it within 1.5 times ``clearance`` (:data:`BLOCKED_FACTOR`, plus
+:data:`MARCH_STEP`) of ``j`` before their bounding boxes
 part. The test marches along ``d`` by FCL's distance between the two meshes: a pure
 translation by ``s`` moves no point of the part more than ``s``, so a step no longer
 than the distance cannot pass through ``j``, and "free" is proved, not sampled. Lengths
@@ -25,8 +26,13 @@ from ..geometry.directions import direction_name, directions26
 Array = NDArray[np.float64]
 
 MARCH_STEP = 0.01
-"""mm: a part that comes within ``clearance`` plus this of another counts as blocked by it
-(the least step of the march)."""
+"""mm: with :data:`BLOCKED_FACTOR`, how near a part may come to another along a direction
+before it counts as blocked by it (the least step of the march)."""
+
+BLOCKED_FACTOR = 1.5
+"""A part that comes within this many times the clearance (plus :data:`MARCH_STEP`) of
+another along a direction counts as blocked by it: each step of the march then moves it
+at least half the clearance (a step moves it by its distance less the clearance)."""
 
 MAX_MARCH_STEPS = 100_000
 """Distance steps along one direction before the march gives up and calls it blocked
@@ -95,7 +101,7 @@ def _blocked_along(part: fcl.CollisionObject, other: fcl.CollisionObject, d: Arr
     for _ in range(MAX_MARCH_STEPS):
         part.setTransform(fcl.Transform(np.eye(3), d * t))
         dist = float(fcl.distance(part, other, request, fcl.DistanceResult()))
-        if dist <= clearance + MARCH_STEP:
+        if dist <= BLOCKED_FACTOR * clearance + MARCH_STEP:
             return True
         if t >= travel:
             return False
