@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..errors import InputError, SequenceIncompleteError, VerificationFailedError
-from .commands import (
+from .common import (
     MANIFEST_NAME,
     PAGE_FILE,
     advised,
