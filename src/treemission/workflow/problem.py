@@ -86,6 +86,21 @@ class Problem:
         return build_model(self.with_pieces, self.keyframes)
 
     @cached_property
+    def mjx_model(self) -> mujoco.MjModel:
+        """The MJX variant's scene (``scene_mjx.xml``: merged pieces, explicit pairs) as a
+        MuJoCo model, built once; the replay takes it as it takes :attr:`model`."""
+        from ..sim.mjcf import build_model
+
+        return build_model(self.with_pieces, self.keyframes, mjx=True)
+
+    @cached_property
+    def mjx_piece_errors(self) -> dict[str, float]:
+        """Each part's stated error (mm) of the MJX variant's merged pieces, by part name."""
+        from ..sim.mjcf.spec import piece_errors
+
+        return piece_errors(self.with_pieces, mjx=True)
+
+    @cached_property
     def meshes(self) -> tuple[tuple[str, str, str], ...]:
         """Per part, the moving part last: (name, what its collision mesh holds, what a
         collision check guarantees for it) (:class:`~treemission.geometry.solids.MeshSolid`)."""

@@ -30,6 +30,7 @@ from .spec import (
     free_joint_name,
     key_name,
     model_pieces,
+    piece_errors,
     static_densities,
 )
 from .thumbnail import THUMBNAIL_KEY, thumbnail_file
@@ -188,7 +189,7 @@ def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Asse
     mjx_rows = [f"| `{part.name}` | {len(part_pieces(part).pieces)} | {len(model_pieces(part, True).pieces)} |"
                 for part in parts]
     moving_pieces = model_pieces(moving, True).pieces[0].name.rsplit("_", 1)[0] + "_"
-    mjx_error = max((0.0 if d.exact else d.error_mm) for d in (model_pieces(p, True) for p in parts))
+    mjx_error = max(piece_errors(assembly, mjx=True).values())
     drop = drop_test(assembly)
     mjx_file = model_file(assembly, True)
     at_start = ", ".join(f"`{key_name(assembly, k)}`" for k, v in keyframes.items() if v == assembly.start) or "none"

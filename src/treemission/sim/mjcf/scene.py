@@ -213,11 +213,19 @@ def compile_files(files: ModelFiles, scene: str = SCENE_FILE) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(files.files[scene].decode("utf-8"), assets)
 
 
-def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None) -> mujoco.MjModel:
-    """The scene model (``scene.xml``) compiled in memory; equal to loading the folder.
-    ``keyframes`` default: :func:`default_keyframes`."""
+def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None,
+                mjx: bool = False) -> mujoco.MjModel:
+    """The scene model (``scene.xml``; with ``mjx`` the MJX variant's ``scene_mjx.xml``)
+    compiled in memory; equal to loading the folder. ``keyframes`` default:
+    :func:`default_keyframes`."""
     keys = default_keyframes(assembly) if keyframes is None else keyframes
-    return compile_files(model_files(assembly, keys, mjx=False))
+    if not mjx:
+        return compile_files(model_files(assembly, keys, mjx=False))
+    spec = build_spec(assembly, keys, mjx=True)
+    files = {model_file(assembly, True): spec_xml(spec).encode("utf-8"),
+             MJX_SCENE_FILE: scene_xml(assembly, True).encode("utf-8"),
+             **{path: bytes(data) for path, data in spec.assets.items()}}
+    return compile_files(ModelFiles(files), MJX_SCENE_FILE)
 
 
 __all__ = [

@@ -292,6 +292,16 @@ def model_pieces(part: StaticPart | MovingPart, mjx: bool = False) -> Decomposit
     return simplify_pieces(merged, MJX_FACE_ANGLE, MJX_FACE_VERTICES)
 
 
+def piece_errors(assembly: Assembly, mjx: bool = False) -> dict[str, float]:
+    """Each part's stated collision-piece error (mm; 0 for exact pieces) by part name, the
+    moving part last: of the model's pieces, or with ``mjx`` of the MJX variant's
+    (:func:`model_pieces`). A contact between two parts' pieces may therefore reach at
+    most the sum of their two errors into the meshes' gap."""
+    parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
+    return {part.name: (0.0 if d.exact else float(d.error_mm))
+            for part, d in ((part, model_pieces(part, mjx)) for part in parts)}
+
+
 def static_mass(part: StaticPart, density: float = STATIC_DENSITY) -> MassProperties:
     """A static part's mass properties: its collision mesh's solid at ``density`` (kg/m^3),
     or, when that encloses no volume MuJoCo can move, its convex hull's."""
@@ -484,6 +494,7 @@ __all__ = [
     "free_joint_name",
     "key_name",
     "model_pieces",
+    "piece_errors",
     "placement_qpos",
     "spec_xml",
     "static_densities",

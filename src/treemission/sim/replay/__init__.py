@@ -4,8 +4,8 @@
   address, reach, states to qpos), shared by replay and rendering.
 - :mod:`.clearance`: the pruned per-frame clearance search between the moving body's
   collision geoms and every other collision geom.
-- :mod:`.replay`: :func:`verify_path` / :func:`verify_states`, the kinematic replay and
-  its report.
+- :mod:`.kinematic`: :func:`verify_path` / :func:`verify_states`, the kinematic replay, and
+  :func:`report_of`, the report of any backend's :class:`FrameResults`.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from __future__ import annotations
 from .body import MovingBody, body_reach_mm, state_qpos
 from .kinematic import (
     REPORT_FORMAT,
+    FrameResults,
     Penetration,
     ReplaySettings,
     VerificationReport,
@@ -21,10 +22,11 @@ from .kinematic import (
     replay_frames,
     replay_space,
     replay_states,
+    report_of,
     verify_path,
     verify_states,
 )
 
-__all__ = ["REPORT_FORMAT", "MovingBody", "Penetration", "ReplaySettings", "VerificationReport", "body_reach_mm",
-           "check_budget", "decomposition_text", "replay_frames", "replay_space", "replay_states", "state_qpos",
-           "verify_path", "verify_states"]
+__all__ = ["REPORT_FORMAT", "FrameResults", "MovingBody", "Penetration", "ReplaySettings", "VerificationReport",
+           "body_reach_mm", "check_budget", "decomposition_text", "replay_frames", "replay_space", "replay_states",
+           "report_of", "state_qpos", "verify_path", "verify_states"]

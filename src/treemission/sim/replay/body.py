@@ -26,8 +26,12 @@ from ...units import m_to_mm, mm_to_m
 
 
 def colliding(model: mujoco.MjModel) -> np.ndarray:
-    """(ngeom,) bool: the geoms that take part in collisions (contype or conaffinity set)."""
+    """(ngeom,) bool: the geoms that take part in collisions: contype or conaffinity set,
+    or named in an explicit contact ``<pair>`` (the MJX variant's geoms collide through
+    pairs alone)."""
     mask: np.ndarray = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
+    mask[model.pair_geom1] = True
+    mask[model.pair_geom2] = True
     return mask
 
 

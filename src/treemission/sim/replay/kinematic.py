@@ -476,23 +476,52 @@ def verify_states(states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
     plan = schedule(sets, qpos, cutoff, float(mm_to_m(settings.block_motion)))
     profile = np.empty(qpos.shape[0])
     closest: list[tuple[int, int] | None] = []
-    tally = _Tally()
+    hits: dict[int, list[tuple[float, int, int]]] = {}
     total = qpos.shape[0]
     for b, pairs in enumerate(plan.pairs):
         for i in range(int(plan.edges[b]), int(plan.edges[b + 1])):
             moving.place(data, qpos[i])
             mujoco.mj_kinematics(model, data)
             mujoco.mj_collision(model, data)
-            hits = _frame_penetrations(sets, data)
-            if hits:
-                _record(tally, model, i, space.to_poses(states[i:i + 1])[0], hits)
+            found = _frame_penetrations(sets, data)
+            if found:
+                hits[i] = found
             profile[i], pair = frame_clearance(sets, data, pairs, float(plan.motion[i]), cutoff)
             closest.append(pair)
             if progress is not None and ((i + 1) % settings.progress_every == 0 or i + 1 == total):
                 progress(i + 1, total)
+    frames = FrameResults(profile, tuple(closest), hits)
+    return report_of(frames, states, space, model, settings, time.perf_counter() - start, error, moving.name)
+
+
+@dataclass(frozen=True)
+class FrameResults:
+    """What a replay found at each of its n frames, before any verdict: ``clearance``
+    (n,) m, the smallest signed distance between a moving collision geom and any other
+    (capped at the cutoff); ``nearest[i]`` its geom pair (moving, other), None where
+    capped; ``hits[i]`` the penetrating contacts (depth m, moving geom, other geom) of
+    frame i, for the frames that have any. Any backend that fills it (the C replay
+    here, :mod:`treemission.sim.batch`) gets the same report from :func:`report_of`."""
+
+    clearance: Array
+    nearest: tuple[tuple[int, int] | None, ...]
+    hits: dict[int, list[tuple[float, int, int]]]
+
+
+def report_of(frames: FrameResults, states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
+              settings: ReplaySettings, elapsed: float, decomposition_error_mm: float = 0.0,
+              body: str | None = None) -> VerificationReport:
+    """The report (and so the verdict) of a replay of ``states`` (n, dim) that found
+    ``frames``; ``elapsed`` (s) is the replay's wall time."""
+    error = _check_error(decomposition_error_mm)
+    states = np.asarray(states, dtype=np.float64)
+    moving = MovingBody.of(model, body)
+    tally = _Tally()
+    for i in sorted(frames.hits):
+        _record(tally, model, i, space.to_poses(states[i:i + 1])[0], frames.hits[i])
     travel, turn = arc_lengths(space, states)
-    return _report(model, tally, m_to_mm(profile), closest, settings, time.perf_counter() - start,
-                   error=error, space=space, moving=moving, travel=travel, turn=turn)
+    return _report(model, tally, m_to_mm(np.asarray(frames.clearance, dtype=np.float64)), list(frames.nearest),
+                   settings, elapsed, error=error, space=space, moving=moving, travel=travel, turn=turn)
 
 
 def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[tuple[int, int] | None],
@@ -522,6 +551,6 @@ def geom_part(model: mujoco.MjModel, geom: int) -> str:
     return name
 
 
-__all__ = ["REPORT_FORMAT", "Penetration", "ReplaySettings", "VerificationReport", "check_budget",
-           "decomposition_text", "geom_part", "replay_frames", "replay_space", "replay_states", "verify_path",
-           "verify_states"]
+__all__ = ["REPORT_FORMAT", "FrameResults", "Penetration", "ReplaySettings", "VerificationReport", "check_budget",
+           "decomposition_text", "geom_part", "replay_frames", "replay_space", "replay_states", "report_of",
+           "verify_path", "verify_states"]
