@@ -1,0 +1,72 @@
+"""Both model variants replay every proven path of every committed problem (issue 18,
+item 2): a path treemission plans and the main model's replay verifies is replayed,
+frame for frame, in the MJX variant (``scene_mjx.xml``: merged pieces, contacts through
+explicit pairs only), and penetrates nowhere deeper than the MJX variant's stated piece
+error. The maze is left out: its plan takes minutes (tests/test_problem_analogs.py marks
+it slow for that), and its witness path is OMPL's, not one treemission proved. Each
+problem plans and replays twice, a few seconds or more: slow."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from treemission.assemblies.source import problem_source
+from treemission.model.source import AssemblySource
+from treemission.sim.replay import ReplaySettings, VerificationReport, replay_states, verify_states
+from treemission.workflow import Problem, load_problem, plan, replay_resolution, verify
+
+PROBLEMS = Path(__file__).resolve().parents[1] / "problems"
+FILES = {
+    "sm465": None,
+    "peg_in_hole": "peg_in_hole/peg.toml",
+    "ring_on_hook": "ring_on_hook/ring_on_hook.toml",
+    "bent_rod": "bent_rod/bent_rod.cfg",
+    **{name: f"{name}/{name}.cfg" for name in ("window", "cubicles", "twist", "tubes", "house")},
+}
+SEEDS = range(1, 5)
+"""Seeds tried in turn until the main model proves the path (the bent rod keeps 0.22 mm of
+clearance against collision pieces 0.33 mm off its meshes: most of its paths are
+inconclusive in MuJoCo, seed 2's is verified)."""
+
+
+def _proven(problem: Problem) -> tuple[np.ndarray, ReplaySettings, VerificationReport]:
+    """The first proven path (smoothed waypoints) over :data:`SEEDS`, its replay settings
+    (``run``'s spacing for the problem's clearance) and the main model's report."""
+    settings = ReplaySettings(resolution=replay_resolution(problem.collision_settings().clearance))
+    for seed in SEEDS:
+        planned = plan(problem, seed)
+        report = verify(problem, planned, settings)
+        if report.ok:
+            return np.asarray(planned.smoothed, dtype=np.float64), settings, report
+    raise AssertionError(f"no seed of {list(SEEDS)} gives a path the main model verifies")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(FILES))
+def test_the_mjx_variant_replays_a_proven_path_within_its_stated_piece_error(name: str) -> None:
+    file = FILES[name]
+    problem = load_problem(AssemblySource(builtin=name) if file is None else problem_source(PROBLEMS / file))
+    path, settings, main = _proven(problem)
+    model = problem.mjx_model
+    assert model.npair > 0 and not np.any(model.geom_contype | model.geom_conaffinity)  # pairs only
+    errors = problem.mjx_piece_errors
+    stated = max(errors.values())
+    states = replay_states(path, problem.space, problem.model, settings.resolution)
+    assert np.array_equal(states, replay_states(path, problem.space, model, settings.resolution))
+    mjx = verify_states(states, problem.space, model, settings, decomposition_error_mm=stated)
+    assert mjx.frames == main.frames
+    assert mjx.verdict != "penetration", mjx.failure_message()
+    if mjx.deepest is not None:
+        assert mjx.deepest.depth <= stated
+    assert mjx.clearance_profile[0] > -stated  # the start overlaps nothing beyond the error either
+    if stated == 0.0:
+        assert mjx.ok, mjx.failure_message()
+    # the MJX variant's contacts really are checked: a distance between its pieces lies
+    # within the two parts' errors of the same distance between the main model's
+    moving = problem.assembly.moving.name
+    bound = errors[moving] + max(v for k, v in errors.items() if k != moving) + 2.0 * problem.decomposition_error
+    both = ~(mjx.clearance_capped | main.clearance_capped)
+    assert np.all(np.abs(mjx.clearance_profile[both] - main.clearance_profile[both]) <= bound + 1e-6)
