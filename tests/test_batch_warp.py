@@ -1,7 +1,7 @@
 """Batch verification on MuJoCo Warp's CPU device gives the C replay's verdicts (issue 18,
 item 6): the same frames of the peg-in-hole problem, replayed one by one in C and as a
 batch of worlds on Warp, have the same verdict, the same penetrating and capped frames,
-and clearances within a few micrometres (Warp computes in single precision), in the
+and clearances within 0.01 mm (Warp computes in single precision), in the
 main model and in the MJX variant (contacts through explicit pairs only). The Warp tests
 compile Warp's kernels on first use (tens of seconds on a fresh machine): slow."""
 
@@ -21,7 +21,8 @@ from treemission.workflow import Problem, load_problem
 
 PEG = Path(__file__).resolve().parents[1] / "problems" / "peg_in_hole" / "peg.toml"
 CLEARANCE_TOLERANCE = 0.01
-"""mm: how far Warp's single-precision distances may lie from the C replay's."""
+"""mm: how far Warp's single-precision distances may lie from the C replay's on the peg
+(its pieces are all meshes; see treemission.sim.batch.warp on other pairs)."""
 
 
 @pytest.fixture(scope="module")

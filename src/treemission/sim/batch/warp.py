@@ -12,8 +12,11 @@ distance below the cutoff (the clearance) with its geom pair. Frames go to the d
 contacts or candidate pairs overflow the contact buffer is run again with a larger one,
 so no contact is ever dropped.
 
-Warp computes in single precision: distances agree with the C replay's double precision
-to within a few micrometres, not bit for bit.
+The penetrating contacts and the verdict's inputs are the same as the C replay's, but the
+numbers are Warp's: it computes in single precision, and the distance it reports for two
+separated geoms within the margin comes from its own narrowphase, not from
+``mj_geomDistance``, so a clearance of some mm may differ from the C replay's by more than
+rounding (``benchmarks/batch_replay.py`` prints the largest difference of each run).
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ from typing import Any
 
 import mujoco
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from ...errors import InputError, ModelError
 from ...spaces import MotionSpace, densify
@@ -49,7 +52,8 @@ def _modules() -> tuple[Any, Any]:
     except ImportError as exc:
         raise InputError(f"batch verification on Warp needs MuJoCo Warp: install treemission's optional extra "
                          f"'{EXTRA}' (PyPI mujoco-warp and warp-lang) ({exc})") from exc
-    wp.config.quiet = True
+    wp.config.quiet = True  # no banner
+    wp.config.log_level = wp.LOG_WARNING  # no line per kernel module loaded
     return wp, mjw
 
 
@@ -127,7 +131,7 @@ class WarpReplay:
         with self._wp.ScopedDevice(self._device):
             return self._mjw.make_data(self._host, nworld=self.settings.worlds, nconmax=self._per_world)
 
-    def _launch(self, qpos: Array) -> tuple[Array, Array, Array]:
+    def _launch(self, qpos: Array) -> tuple[Array, NDArray[np.int64], NDArray[np.int64]]:
         """Contacts (dist m, geom pairs (k, 2), world) of one batch of up to ``worlds``
         free-joint qpos (b, 7), growing the buffer until nothing overflows."""
         b, adr = qpos.shape[0], self.moving.qpos_adr
