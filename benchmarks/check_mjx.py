@@ -10,7 +10,8 @@ Needs MJX and JAX, which treemission does not depend on::
 
     uv run --with mujoco-mjx --with 'jax[cpu]' python benchmarks/check_mjx.py [FOLDER] [--scene NAME ...]
 
-FOLDER defaults to ``models/sm465``; scenes default to ``scene_mjx.xml`` and ``scene.xml``.
+FOLDER defaults to ``models/sm465``; scenes default to ``scene_mjx.xml`` and ``scene.xml``;
+``--batch N`` measures a step ``jax.vmap``-ed over N worlds instead.
 """
 
 from __future__ import annotations
@@ -45,8 +46,9 @@ def _watch(limit: int, peak: list[int]) -> None:
         time.sleep(0.05)
 
 
-def measure(scene: Path, limit: int) -> dict[str, object]:
-    """Measure one scene in this process (run by the subprocess)."""
+def measure(scene: Path, limit: int, batch: int = 0) -> dict[str, object]:
+    """Measure one scene in this process (run by the subprocess); with ``batch`` > 0 the
+    jitted step is ``jax.vmap``-ed over that many copies of the data (a batch of worlds)."""
     peak = [0]
     threading.Thread(target=_watch, args=(limit, peak), daemon=True).start()
     import jax
@@ -68,6 +70,10 @@ def measure(scene: Path, limit: int) -> dict[str, object]:
     out["peak_after_put_model_gb"] = max(peak[0], _rss()) / GB
     out["contact_slots"] = int(dx._impl.contact.dist.shape[0]) if hasattr(dx, "_impl") else int(dx.ncon)
     step = jax.jit(mjx.step)
+    if batch:
+        dx = jax.tree_util.tree_map(lambda x: jax.numpy.stack([x] * batch), dx)
+        step = jax.jit(jax.vmap(mjx.step, in_axes=(None, 0)))
+    out["batch"] = batch
     t0 = time.perf_counter()
     dx = step(mx, dx)
     jax.block_until_ready(dx)
@@ -85,17 +91,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("folder", nargs="?", type=Path, default=Path("models/sm465"))
     parser.add_argument("--scene", action="append", help="scene file in the folder (repeatable)")
     parser.add_argument("--limit-gb", type=float, default=8.0, help="stop a measurement above this resident memory")
+    parser.add_argument("--batch", type=int, default=0, help="vmap the step over this many worlds (0: no vmap)")
     parser.add_argument("--one", type=Path, help=argparse.SUPPRESS)  # the subprocess's own scene
     args = parser.parse_args(argv)
     limit = int(args.limit_gb * GB)
     if args.one:
-        print(json.dumps(measure(args.one, limit)), flush=True)
+        print(json.dumps(measure(args.one, limit, args.batch)), flush=True)
         return 0
     failed = False
     for name in args.scene or ["scene_mjx.xml", "scene.xml"]:
         scene = args.folder / name
-        proc = subprocess.run([sys.executable, __file__, "--one", str(scene), "--limit-gb", str(args.limit_gb)],
-                              capture_output=True, text=True)
+        proc = subprocess.run([sys.executable, __file__, "--one", str(scene), "--limit-gb", str(args.limit_gb),
+                               "--batch", str(args.batch)], capture_output=True, text=True)
         lines = [line for line in proc.stdout.splitlines() if line.startswith("{")]
         if proc.returncode or not lines:
             failed = True
@@ -103,7 +110,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}: failed ({detail})")
             continue
         r = json.loads(lines[-1])
-        print(f"{name}: {r['ngeom']} geoms, {r['npair']} explicit pairs, {r['contact_slots']} contact slots; "
+        worlds = f", a vmapped batch of {r['batch']}" if r["batch"] else ""
+        print(f"{name}{worlds}: {r['ngeom']} geoms, {r['npair']} explicit pairs, {r['contact_slots']} contact slots; "
               f"put_model {r['put_model_s']:.2f} s (peak {r['peak_after_put_model_gb']:.2f} GB); first jitted step "
               f"{r['first_step_s']:.1f} s, second {r['second_step_s'] * 1e3:.1f} ms; "
               f"peak resident {r['peak_gb']:.2f} GB")

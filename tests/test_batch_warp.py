@@ -119,3 +119,38 @@ def test_warp_settings_refuse_an_empty_batch() -> None:
         batch.WarpSettings(worlds=0)
     with pytest.raises(InputError, match="contacts_per_world"):
         batch.WarpSettings(contacts_per_world=0)
+
+
+@pytest.mark.slow
+def test_verify_on_warp_from_the_command_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``treemission verify --backend warp`` gives the C replay's verdict and says in its
+    report what replayed the frames."""
+    import json
+
+    from treemission.cli import main
+
+    problem = str(PEG)
+    assert main(["plan", "--problem", problem, "--seed", "1", "--out-dir", str(tmp_path), "-q"]) == 0
+    path = str(tmp_path / "path.json")
+    reports = {}
+    for backend in ("c", "warp"):
+        out = tmp_path / f"{backend}.json"
+        assert main(["verify", path, "--backend", backend, "--out", str(out)]) == 0
+        assert "verified in MuJoCo" in capsys.readouterr().out
+        reports[backend] = json.loads(out.read_text())
+    assert reports["c"]["backend"] == "c" and reports["warp"]["backend"] == "warp:cpu"
+    for key in ("verdict", "frames", "penetrating_frames", "capped_frames", "first_unproven_gap_frame"):
+        assert reports["warp"][key] == reports["c"][key], key
+
+
+def test_verify_on_warp_without_it_is_refused_before_any_work(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                              capsys: pytest.CaptureFixture[str]) -> None:
+    from treemission.cli import main
+
+    for name in ("warp", "mujoco_warp"):
+        monkeypatch.setitem(sys.modules, name, None)
+    missing = tmp_path / "no_such_path.json"  # not read: the backend is checked first
+    assert main(["verify", str(missing), "--backend", "warp"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "optional extra 'warp'" in err and len(err.splitlines()) == 1
+    assert not list(tmp_path.iterdir())

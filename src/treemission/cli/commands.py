@@ -375,6 +375,10 @@ def cmd_verify(args: argparse.Namespace) -> int:
     from ..workflow import check_replay, verify
     from .progress import ProgressLine, bar
 
+    if args.backend == "warp":  # before any work
+        from ..sim.batch import check_warp
+
+        check_warp()
     path = load_path(args.path_json)
     out = args.out or args.path_json.with_name(VERIFICATION_FILE)
     check_outputs("--out", files=[out], inputs=[args.path_json])
@@ -391,7 +395,8 @@ def cmd_verify(args: argparse.Namespace) -> int:
     line = ProgressLine()
     try:
         report = verify(problem, path.plan, settings,
-                        progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"))
+                        progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"),
+                        backend=args.backend)
     finally:
         line.done()
     write_verification(report, out, path)

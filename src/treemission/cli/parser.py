@@ -200,6 +200,9 @@ def build_parser() -> argparse.ArgumentParser:
                              "clearance the path keeps when that is less)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
+    verify.add_argument("--backend", choices=["c", "warp"], default="c",
+                        help="replay on MuJoCo's C library frame by frame (default) or on MuJoCo Warp's CPU device "
+                             "in batches of worlds (optional extra 'warp')")
     render = sub.add_parser("render", help="render a path as an MP4 video and a still")
     render.add_argument("path_json", type=_path, metavar="PATH_JSON")
     render.add_argument("--out", type=_path, default=None, help="MP4 file (default: removal.mp4 next to the path)")

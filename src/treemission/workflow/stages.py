@@ -152,16 +152,32 @@ def fitted_replay(problem: Problem, plan: Plan, settings: ReplaySettings,
     return settings
 
 
+VERIFY_BACKENDS = ("c", "warp")
+"""What :func:`verify` replays on: MuJoCo's C library frame by frame, or MuJoCo Warp's CPU
+device in batches of worlds (:mod:`treemission.sim.batch`, the optional extra ``warp``)."""
+
+
 def verify(problem: Problem, plan: Plan, settings: ReplaySettings | None = None,
-           progress: ProgressFn | None = None) -> VerificationReport:
+           progress: ProgressFn | None = None, backend: str = "c") -> VerificationReport:
     """Replay ``plan``'s smoothed path in the problem's MuJoCo model: penetration and
-    clearance, and the verdict (see :mod:`treemission.sim.replay`)."""
+    clearance, and the verdict (see :mod:`treemission.sim.replay`), on ``backend`` (one
+    of :data:`VERIFY_BACKENDS`; Warp reports no progress)."""
     from ..sim.replay import verify_path
 
+    if backend not in VERIFY_BACKENDS:
+        raise InputError(f"unknown replay backend {backend!r}; choose one of {', '.join(VERIFY_BACKENDS)}")
     settings = settings or ReplaySettings()
     check_replay(problem, plan, settings)
-    report = verify_path(plan.smoothed, problem.space, problem.model, settings, progress,
-                         decomposition_error_mm=problem.decomposition_error)
+    if backend == "warp":
+        from ..sim.batch import check_warp
+        from ..sim.batch import verify_path as verify_on_warp
+
+        check_warp()
+        report = verify_on_warp(plan.smoothed, problem.space, problem.model, settings,
+                                decomposition_error_mm=problem.decomposition_error)
+    else:
+        report = verify_path(plan.smoothed, problem.space, problem.model, settings, progress,
+                             decomposition_error_mm=problem.decomposition_error)
     return dataclasses.replace(report, meshes=problem.meshes)
 
 
@@ -340,5 +356,5 @@ def write_page(problem: Problem, planned: Plan, sink: RunSink, report: Verificat
     return PAGE_FILE
 
 
-__all__ = ["TIMING_KEYS", "VOLUME_TOLERANCE", "RunObserver", "RunResult", "RunSink", "check_film", "check_plan",
-           "check_replay", "draw", "film", "fitted_replay", "plan", "run", "verify", "write_page"]
+__all__ = ["TIMING_KEYS", "VERIFY_BACKENDS", "VOLUME_TOLERANCE", "RunObserver", "RunResult", "RunSink", "check_film",
+           "check_plan", "check_replay", "draw", "film", "fitted_replay", "plan", "run", "verify", "write_page"]

@@ -16,6 +16,6 @@ imported when first used, and its absence is an :class:`~treemission.errors.Inpu
 
 from __future__ import annotations
 
-from .warp import WarpReplay, WarpSettings, verify_path, verify_states, warp_available
+from .warp import WarpReplay, WarpSettings, check_warp, verify_path, verify_states, warp_available
 
-__all__ = ["WarpReplay", "WarpSettings", "verify_path", "verify_states", "warp_available"]
+__all__ = ["WarpReplay", "WarpSettings", "check_warp", "verify_path", "verify_states", "warp_available"]

@@ -10,7 +10,9 @@ anything else give what the C replay finds with ``mj_collision`` and
 distance below the cutoff (the clearance) with its geom pair. Frames go to the device
 ``worlds`` at a time (the last batch padded with its own last frame); a batch whose
 contacts or candidate pairs overflow the contact buffer is run again with a larger one,
-so no contact is ever dropped.
+(as is one that overflows Warp's own buffers of candidate pairs and CCD contacts), so
+no contact is dropped; one that overflows a buffer of fixed size (EPA's horizon) is an
+error.
 
 The penetrating contacts and the verdict's inputs are the same as the C replay's, but the
 numbers are Warp's: it computes in single precision, and the distance it reports for two
@@ -55,6 +57,12 @@ def _modules() -> tuple[Any, Any]:
     wp.config.quiet = True  # no banner
     wp.config.log_level = wp.LOG_WARNING  # no line per kernel module loaded
     return wp, mjw
+
+
+def check_warp() -> None:
+    """:class:`InputError` (one line, naming the extra to install) unless MuJoCo Warp can
+    be imported."""
+    _modules()
 
 
 def warp_available() -> bool:
@@ -119,6 +127,9 @@ class WarpReplay:
         with self._wp.ScopedDevice(self._device):
             self._m = self._mjw.put_model(host)
         self._per_world = self.settings.contacts_per_world
+        kinds = self._mjw.OverflowType
+        self._growable = int(kinds.BROADPHASE | kinds.NARROWPHASE | kinds.CCD)
+        self._fixed = int(kinds.EPA_HORIZON | kinds.HFIELD)
         self._data: Any = None
         self._qpos = np.tile(host.qpos0, (self.settings.worlds, 1))
 
@@ -143,11 +154,17 @@ class WarpReplay:
             d = self._data
             with self._wp.ScopedDevice(self._device):
                 d.qpos.assign(self._qpos.astype(np.float32))
+                d.overflow.zero_()
                 self._mjw.kinematics(self._m, d)
                 self._mjw.collision(self._m, d)
                 found = int(d.nacon.numpy()[0])
                 candidates = int(d.ncollision.numpy()[0])
-            if max(found, candidates) <= d.naconmax:
+                flags = int(np.bitwise_or.reduce(d.overflow.numpy()))
+            if flags & self._fixed:
+                raise ModelError(f"MuJoCo Warp's collision detection overflowed a buffer of fixed size "
+                                 f"({self._mjw.OverflowType(flags & self._fixed).name}); its contacts are not "
+                                 "complete: use the C replay")
+            if max(found, candidates) <= d.naconmax and not flags & self._growable:
                 break
             need = max(found, candidates) / self.settings.worlds
             self._per_world = int(np.ceil(max(need * GROWTH, 2 * self._per_world)))
@@ -202,7 +219,7 @@ def verify_states(states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
     start = time.perf_counter()
     found = replay.frames(replay.moving.qpos(space, states))
     return report_of(found, states, space, model, settings, time.perf_counter() - start, decomposition_error_mm,
-                     replay.moving.name)
+                     replay.moving.name, backend=f"warp:{replay.settings.device}")
 
 
 def verify_path(waypoints: Array, space: MotionSpace, model: mujoco.MjModel,
@@ -218,4 +235,4 @@ def verify_path(waypoints: Array, space: MotionSpace, model: mujoco.MjModel,
     return verify_states(states, space, model, settings, decomposition_error_mm, moving.name, warp)
 
 
-__all__ = ["EXTRA", "WarpReplay", "WarpSettings", "verify_path", "verify_states", "warp_available"]
+__all__ = ["EXTRA", "WarpReplay", "WarpSettings", "check_warp", "verify_path", "verify_states", "warp_available"]

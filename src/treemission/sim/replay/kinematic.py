@@ -25,6 +25,7 @@ False either way.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -152,6 +153,9 @@ class VerificationReport:
     meshes: tuple[tuple[str, str, str], ...] = field(default=(), compare=False)
     """Per part (name, what its collision mesh holds, what a collision check guarantees
     for it): closed solids are solid, open surfaces are surfaces only."""
+    backend: str = "c"
+    """What replayed the frames: ``"c"`` (MuJoCo's C library, frame by frame) or
+    ``"warp:DEVICE"`` (MuJoCo Warp, batches of worlds, :mod:`treemission.sim.batch`)."""
 
     @property
     def clearance_capped(self) -> NDArray[np.bool_]:
@@ -321,6 +325,7 @@ class VerificationReport:
             "capped_frames": int(np.count_nonzero(capped)),
             "elapsed_s": self.elapsed,
             "frames_per_second": self.frames_per_second,
+            "backend": self.backend,
             "meshes": [{"part": name, "holds": holds, "guarantee": guarantee}
                        for name, holds, guarantee in self.meshes],
             "nearest_pairs": [list(p) for p in self.nearest_pairs],
@@ -510,9 +515,10 @@ class FrameResults:
 
 def report_of(frames: FrameResults, states: ArrayLike, space: MotionSpace, model: mujoco.MjModel,
               settings: ReplaySettings, elapsed: float, decomposition_error_mm: float = 0.0,
-              body: str | None = None) -> VerificationReport:
+              body: str | None = None, backend: str = "c") -> VerificationReport:
     """The report (and so the verdict) of a replay of ``states`` (n, dim) that found
-    ``frames``; ``elapsed`` (s) is the replay's wall time."""
+    ``frames``; ``elapsed`` (s) is the replay's wall time, ``backend`` what replayed it
+    (:attr:`VerificationReport.backend`)."""
     error = _check_error(decomposition_error_mm)
     states = np.asarray(states, dtype=np.float64)
     moving = MovingBody.of(model, body)
@@ -520,8 +526,9 @@ def report_of(frames: FrameResults, states: ArrayLike, space: MotionSpace, model
     for i in sorted(frames.hits):
         _record(tally, model, i, space.to_poses(states[i:i + 1])[0], frames.hits[i])
     travel, turn = arc_lengths(space, states)
-    return _report(model, tally, m_to_mm(np.asarray(frames.clearance, dtype=np.float64)), list(frames.nearest),
-                   settings, elapsed, error=error, space=space, moving=moving, travel=travel, turn=turn)
+    report = _report(model, tally, m_to_mm(np.asarray(frames.clearance, dtype=np.float64)), list(frames.nearest),
+                     settings, elapsed, error=error, space=space, moving=moving, travel=travel, turn=turn)
+    return dataclasses.replace(report, backend=backend)
 
 
 def _report(model: mujoco.MjModel, tally: _Tally, profile: Array, closest: list[tuple[int, int] | None],
