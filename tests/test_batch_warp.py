@@ -154,3 +154,9 @@ def test_verify_on_warp_without_it_is_refused_before_any_work(tmp_path: Path, mo
     err = capsys.readouterr().err.strip()
     assert "optional extra 'warp'" in err and len(err.splitlines()) == 1
     assert not list(tmp_path.iterdir())
+
+
+def test_a_device_warp_does_not_have_is_a_one_line_input_error(peg: Problem) -> None:
+    with pytest.raises(InputError, match="no device 'cuda:7'") as info:
+        batch.WarpReplay(peg.model, 25.0, settings=batch.WarpSettings(device="cuda:7"))
+    assert "\n" not in str(info.value)
