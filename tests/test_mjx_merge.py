@@ -183,3 +183,32 @@ def test_the_mjx_variant_collides_with_a_host_as_the_readme_says(sm465: Assembly
     assert bodies == {("world", f"a_{sm465.moving.name}")}
     if mode == "pairs":
         np.testing.assert_allclose(np.asarray([c.solref for c in contacts]), [CONTACT_SOLREF] * data.ncon)
+
+
+# (d) pieces that are one shape moved share one mesh, and stay where they were -----------
+
+
+def test_d_mjx_pieces_of_one_shape_share_a_mesh_and_keep_their_place(sm465: Assembly) -> None:
+    """MJX compiles a collision function per pair of distinct meshes: the SM-465's MJX
+    variant has mesh pieces that are one shape moved, and they take one mesh, each geom
+    still placing every vertex where its own piece has it."""
+    model = build_spec(sm465, {}, mjx=True).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    meshes = [g for g in range(model.ngeom)
+              if model.geom_group[g] == 3 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+    assert len({int(model.geom_dataid[g]) for g in meshes}) < len(meshes)
+    for part in [*sm465.static, sm465.moving]:
+        body = model.body(part.name).id
+        place = part.placement if part is not sm465.moving else sm465.start
+        for piece in model_pieces(part, True).pieces:
+            if piece.is_box:
+                continue
+            g = model.geom(piece.name).id
+            k = int(model.geom_dataid[g])
+            local = model.mesh_vert[model.mesh_vertadr[k]:model.mesh_vertadr[k] + model.mesh_vertnum[k]]
+            world = data.geom_xpos[g] + local.astype(np.float64) @ data.geom_xmat[g].reshape(3, 3).T
+            hull = piece.mesh.convex_hull
+            expected = (np.asarray(hull.vertices) @ place.rotation().T + np.asarray(place.position)) / 1000.0
+            assert model.geom_bodyid[g] == body
+            np.testing.assert_allclose(np.sort(world, axis=0), np.sort(expected, axis=0), atol=1e-6, err_msg=piece.name)

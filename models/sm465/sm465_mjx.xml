@@ -27,7 +27,6 @@
     <mesh name="mjx_countershaft_02" content_type="model/stl" file="assets/mjx_countershaft_02.stl"/>
     <mesh name="mjx_countershaft_03" content_type="model/stl" file="assets/mjx_countershaft_03.stl"/>
     <mesh name="mjx_countershaft_04" content_type="model/stl" file="assets/mjx_countershaft_04.stl"/>
-    <mesh name="mjx_countershaft_05" content_type="model/stl" file="assets/mjx_countershaft_05.stl"/>
     <mesh name="case_visual" content_type="model/stl" file="assets/case_visual.stl"/>
     <mesh name="mainshaft_visual" content_type="model/stl" file="assets/mainshaft_visual.stl"/>
     <mesh name="mjx_mainshaft_00" content_type="model/stl" file="assets/mjx_mainshaft_00.stl"/>
@@ -37,7 +36,6 @@
     <mesh name="mjx_mainshaft_04" content_type="model/stl" file="assets/mjx_mainshaft_04.stl"/>
     <mesh name="mjx_mainshaft_05" content_type="model/stl" file="assets/mjx_mainshaft_05.stl"/>
     <mesh name="mjx_mainshaft_06" content_type="model/stl" file="assets/mjx_mainshaft_06.stl"/>
-    <mesh name="mjx_mainshaft_07" content_type="model/stl" file="assets/mjx_mainshaft_07.stl"/>
     <mesh name="mjx_mainshaft_08" content_type="model/stl" file="assets/mjx_mainshaft_08.stl"/>
   </asset>
 
@@ -53,7 +51,7 @@
         <geom name="mjx_countershaft_02" class="sm465_collision" pos="0 0 -0.0515" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_02"/>
         <geom name="mjx_countershaft_03" class="sm465_collision" pos="0 -0.0003 -0.0185" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_03"/>
         <geom name="mjx_countershaft_04" class="sm465_collision" pos="-0.0005 -0.0004 0.0065" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_04"/>
-        <geom name="mjx_countershaft_05" class="sm465_collision" pos="-0.0005 -0.0004 0.1225" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_05"/>
+        <geom name="mjx_countershaft_05" class="sm465_collision" pos="-0.0005 -0.0004 0.1225" quat="1 0 0 0" type="mesh" mesh="mjx_countershaft_04"/>
       </body>
       <body name="case">
         <inertial pos="0.00583836 0 0.144044" quat="0.036091 -0.036091 -0.706185 -0.706185" mass="57.1044" diaginertia="0.980747 1.07623 1.36271"/>
@@ -153,7 +151,7 @@
         <geom name="mjx_mainshaft_04" class="sm465_collision" pos="0 0 -0.0615" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_04"/>
         <geom name="mjx_mainshaft_05" class="sm465_collision" pos="-0.0005 -0.0001 -0.045" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_05"/>
         <geom name="mjx_mainshaft_06" class="sm465_collision" pos="-0.0004 0 -0.0135" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_06"/>
-        <geom name="mjx_mainshaft_07" class="sm465_collision" pos="-0.0005 -0.0001 0.018" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_07"/>
+        <geom name="mjx_mainshaft_07" class="sm465_collision" pos="-0.0005 -0.0001 0.018" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_05"/>
         <geom name="mjx_mainshaft_08" class="sm465_collision" pos="-0.0003 -0.0002 0.0345" quat="1 0 0 0" type="mesh" mesh="mjx_mainshaft_08"/>
       </body>
     </frame>

@@ -190,6 +190,9 @@ def readme_text(model: mujoco.MjModel, mjx_model: mujoco.MjModel, assembly: Asse
                 for part in parts]
     moving_pieces = model_pieces(moving, True).pieces[0].name.rsplit("_", 1)[0] + "_"
     mjx_error = max(piece_errors(assembly, mjx=True).values())
+    mesh_pieces = [g for g in range(mjx_model.ngeom) if mjx_model.geom_group[g] == COLLISION_GROUP
+                   and mjx_model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+    mjx_pieces, mjx_meshes = len(mesh_pieces), len({int(mjx_model.geom_dataid[g]) for g in mesh_pieces})
     drop = drop_test(assembly)
     mjx_file = model_file(assembly, True)
     at_start = ", ".join(f"`{key_name(assembly, k)}`" for k, v in keyframes.items() if v == assembly.start) or "none"
@@ -359,7 +362,9 @@ bound (its own pieces' error, plus the largest bound of a merged hull's surface 
 union of the original pieces, plus the overshoot), measured as the two-sided surface distance
 of the README's other errors (so a pocket enclosed inside the part that a merged hull filled
 would not count). It is for simulation, not for proofs; a part made only of boxes
-keeps them, since MJX compiles one collision function for every box against a given mesh.
+keeps them, since MJX compiles one collision function for every box against a given mesh,
+and pieces of one part that are one shape moved share one mesh ({mjx_meshes} meshes for
+{mjx_pieces} mesh pieces), since it compiles one for every pair of distinct meshes.
 Its collision geoms have no contype/conaffinity bits; explicit `<pair>`s of class
 `{collision_class}` join each collision geom of `{moving.name}` to each of every static part
 and the floor ({int(mjx_model.npair)} pairs). A pair takes no setting from its geoms, so the class

@@ -257,13 +257,36 @@ def box_frame(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return frame[:3, 3].copy(), extents / 2.0, quat
 
 
+def _shape_key(mesh: trimesh.Trimesh) -> bytes:
+    """A mesh's vertices relative to its bounding-box centre and its faces, as bytes: equal
+    for two meshes that are one shape moved (not turned) and listed in the same order."""
+    vertices = np.asarray(mesh.vertices, dtype=np.float64) - mesh.bounds.mean(axis=0)
+    key: bytes = np.round(vertices, 9).tobytes() + np.asarray(mesh.faces, dtype=np.int64).tobytes()
+    return key
+
+
 def _part_geoms(spec: mujoco.MjSpec, body: mujoco.MjsBody, part: StaticPart | MovingPart,
-                pieces: tuple[ConvexPiece, ...], classes: _Classes) -> None:
-    """The visual geom ``{name}_visual`` (material ``name``) and the collision pieces."""
+                pieces: tuple[ConvexPiece, ...], classes: _Classes, share: bool = False) -> None:
+    """The visual geom ``{name}_visual`` (material ``name``) and the collision pieces.
+    With ``share`` (the MJX variant) a mesh piece that is an earlier piece's shape moved
+    takes that piece's mesh, placed by its geom's ``pos``: MJX compiles a collision
+    function per pair of distinct meshes, so every mesh shared is functions saved."""
     visual = part.visual if part.visual is not None else part.collision
     _mesh_geom(spec, body, classes.visual, f"{part.name}{VISUAL_SUFFIX}", visual, material=part.name)
+    shapes: dict[bytes, tuple[str, np.ndarray]] = {}
     for piece in pieces:
-        _piece_geom(spec, body, classes.collision, piece)
+        if not share or piece.is_box:
+            _piece_geom(spec, body, classes.collision, piece)
+            continue
+        key, centre = _shape_key(piece.mesh), piece.mesh.bounds.mean(axis=0)
+        if key not in shapes:
+            shapes[key] = (piece.name, centre)
+            _piece_geom(spec, body, classes.collision, piece)
+            continue
+        first, first_centre = shapes[key]
+        pos = _reference_point(next(p.mesh for p in pieces if p.name == first)) + (centre - first_centre)
+        body.add_geom(classes.collision, name=piece.name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=first,
+                      pos=mm_to_m(pos))
 
 
 def _placement_pos_quat(placement: Placement) -> tuple[np.ndarray, np.ndarray]:
@@ -336,7 +359,7 @@ def _add_static(spec: mujoco.MjSpec, root: mujoco.MjsFrame, part: StaticPart, cl
     to the world, so the mass matters only to whoever frees it)."""
     body = _add_body(spec, root, part.name, part.placement)
     _set_inertial(body, static_mass(part, density))
-    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes, share=mjx)
 
 
 def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, classes: _Classes,
@@ -346,7 +369,7 @@ def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, 
     body = _add_body(spec, root, part.name, assembly.start)
     _set_inertial(body, part.mass)
     body.add_freejoint(name=free_joint_name(assembly))
-    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes, share=mjx)
 
 
 def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes) -> None:
