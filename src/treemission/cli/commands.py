@@ -311,6 +311,10 @@ def cmd_verify(args: argparse.Namespace) -> int:
     from ..workflow import check_replay, verify
     from .progress import ProgressLine, bar
 
+    if args.backend == "warp":  # before any work
+        from ..sim.batch import check_warp
+
+        check_warp()
     if _is_sequence(args.path_json):
         from .sequence import cmd_verify_sequence
 
@@ -331,7 +335,8 @@ def cmd_verify(args: argparse.Namespace) -> int:
     line = ProgressLine()
     try:
         report = verify(problem, path.plan, settings,
-                        progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"))
+                        progress=lambda i, n: line.update(f"verifying {bar(i, n)} frame {i}/{n}"),
+                        backend=args.backend)
     finally:
         line.done()
     write_verification(report, out, path)

@@ -227,6 +227,9 @@ def build_parser() -> argparse.ArgumentParser:
                              "clearance the path keeps when that is less)")
     verify.add_argument("--out", type=_path, default=None,
                         help="report file (default: verification.json next to the path)")
+    verify.add_argument("--backend", choices=["c", "warp"], default="c",
+                        help="replay on MuJoCo's C library frame by frame (default) or on MuJoCo Warp's CPU device "
+                             "in batches of worlds (optional extra 'warp')")
     drive = sub.add_parser("drive", help="play a path dynamically in MuJoCo, pulled by the driver (a mocap body welded "
                                          "to the part), and report tracking error and penetration; writes drive.json")
     drive.add_argument("--path", type=_path, default=None, metavar="PATH_JSON",

@@ -170,6 +170,8 @@ def cmd_verify_sequence(args: argparse.Namespace) -> int:
 
     if args.out is not None:
         raise InputError("a sequence file's reports are written next to it, one per step; drop --out")
+    if getattr(args, "backend", "c") != "c":
+        raise InputError("a sequence file's steps are replayed by MuJoCo's C library; drop --backend")
     sequence = load_sequence(args.path_json)
     folder = args.path_json.parent
     outputs = [folder / f"{step_name(i, s.part)}_verification.json" for i, s in enumerate(sequence.steps)]

@@ -228,13 +228,20 @@ def compile_files(files: ModelFiles, scene: str = SCENE_FILE) -> mujoco.MjModel:
 
 
 def build_model(assembly: Assembly, keyframes: Mapping[str, Placement] | None = None,
-                driven: bool = False) -> mujoco.MjModel:
+                driven: bool = False, mjx: bool = False) -> mujoco.MjModel:
     """The scene model (``scene.xml``; with ``driven`` the driven scene
-    ``scene_driven.xml``) compiled in memory; equal to loading the folder. ``keyframes``
-    default: :func:`default_keyframes`."""
+    ``scene_driven.xml``, with ``mjx`` the MJX variant's ``scene_mjx.xml``) compiled in
+    memory; equal to loading the folder. ``keyframes`` default: :func:`default_keyframes`."""
+    if driven and mjx:
+        raise ValueError("a scene is the driven one or the MJX variant, not both")
     keys = default_keyframes(assembly) if keyframes is None else keyframes
-    files = model_files(assembly, keys, mjx=False, driven=driven)
-    return compile_files(files, scene_file(driven=driven))
+    if not mjx:
+        return compile_files(model_files(assembly, keys, mjx=False, driven=driven), scene_file(driven=driven))
+    spec = build_spec(assembly, keys, mjx=True)
+    files = {model_file(assembly, True): spec_xml(spec).encode("utf-8"),
+             MJX_SCENE_FILE: scene_xml(assembly, True).encode("utf-8"),
+             **{path: bytes(data) for path, data in spec.assets.items()}}
+    return compile_files(ModelFiles(files), MJX_SCENE_FILE)
 
 
 __all__ = [

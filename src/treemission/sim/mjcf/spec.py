@@ -267,13 +267,36 @@ def box_frame(mesh: trimesh.Trimesh) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return frame[:3, 3].copy(), extents / 2.0, quat
 
 
+def _shape_key(mesh: trimesh.Trimesh) -> bytes:
+    """A mesh's vertices relative to its bounding-box centre and its faces, as bytes: equal
+    for two meshes that are one shape moved (not turned) and listed in the same order."""
+    vertices = np.asarray(mesh.vertices, dtype=np.float64) - mesh.bounds.mean(axis=0)
+    key: bytes = np.round(vertices, 9).tobytes() + np.asarray(mesh.faces, dtype=np.int64).tobytes()
+    return key
+
+
 def _part_geoms(spec: mujoco.MjSpec, body: mujoco.MjsBody, part: StaticPart | MovingPart,
-                pieces: tuple[ConvexPiece, ...], classes: _Classes) -> None:
-    """The visual geom ``{name}_visual`` (material ``name``) and the collision pieces."""
+                pieces: tuple[ConvexPiece, ...], classes: _Classes, share: bool = False) -> None:
+    """The visual geom ``{name}_visual`` (material ``name``) and the collision pieces.
+    With ``share`` (the MJX variant) a mesh piece that is an earlier piece's shape moved
+    takes that piece's mesh, placed by its geom's ``pos``: MJX compiles a collision
+    function per pair of distinct meshes, so every mesh shared is functions saved."""
     visual = part.visual if part.visual is not None else part.collision
     _mesh_geom(spec, body, classes.visual, f"{part.name}{VISUAL_SUFFIX}", visual, material=part.name)
+    shapes: dict[bytes, tuple[str, np.ndarray]] = {}
     for piece in pieces:
-        _piece_geom(spec, body, classes.collision, piece)
+        if not share or piece.is_box:
+            _piece_geom(spec, body, classes.collision, piece)
+            continue
+        key, centre = _shape_key(piece.mesh), piece.mesh.bounds.mean(axis=0)
+        if key not in shapes:
+            shapes[key] = (piece.name, centre)
+            _piece_geom(spec, body, classes.collision, piece)
+            continue
+        first, first_centre = shapes[key]
+        pos = _reference_point(next(p.mesh for p in pieces if p.name == first)) + (centre - first_centre)
+        body.add_geom(classes.collision, name=piece.name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=first,
+                      pos=mm_to_m(pos))
 
 
 def _placement_pos_quat(placement: Placement) -> tuple[np.ndarray, np.ndarray]:
@@ -300,6 +323,16 @@ def model_pieces(part: StaticPart | MovingPart, mjx: bool = False) -> Decomposit
         return pieces
     merged = merge_pieces(part.collision, pieces, MJX_TOLERANCE, f"{MJX_PREFIX}{part.name}")
     return simplify_pieces(merged, MJX_FACE_ANGLE, MJX_FACE_VERTICES)
+
+
+def piece_errors(assembly: Assembly, mjx: bool = False) -> dict[str, float]:
+    """Each part's stated collision-piece error (mm; 0 for exact pieces) by part name, the
+    moving part last: of the model's pieces, or with ``mjx`` of the MJX variant's
+    (:func:`model_pieces`). A contact between two parts' pieces may therefore reach at
+    most the sum of their two errors into the meshes' gap."""
+    parts: list[StaticPart | MovingPart] = [*assembly.static, assembly.moving]
+    return {part.name: (0.0 if d.exact else float(d.error_mm))
+            for part, d in ((part, model_pieces(part, mjx)) for part in parts)}
 
 
 def static_mass(part: StaticPart, density: float = STATIC_DENSITY) -> MassProperties:
@@ -336,7 +369,7 @@ def _add_static(spec: mujoco.MjSpec, root: mujoco.MjsFrame, part: StaticPart, cl
     to the world, so the mass matters only to whoever frees it)."""
     body = _add_body(spec, root, part.name, part.placement)
     _set_inertial(body, static_mass(part, density))
-    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes, share=mjx)
 
 
 def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, classes: _Classes,
@@ -346,7 +379,7 @@ def _add_moving(spec: mujoco.MjSpec, root: mujoco.MjsFrame, assembly: Assembly, 
     body = _add_body(spec, root, part.name, assembly.start)
     _set_inertial(body, part.mass)
     body.add_freejoint(name=free_joint_name(assembly))
-    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes)
+    _part_geoms(spec, body, part, model_pieces(part, mjx).pieces, classes, share=mjx)
 
 
 def _add_pairs(spec: mujoco.MjSpec, assembly: Assembly, classes: _Classes) -> None:
@@ -518,6 +551,7 @@ __all__ = [
     "free_joint_name",
     "key_name",
     "model_pieces",
+    "piece_errors",
     "placement_qpos",
     "spec_xml",
     "static_densities",

@@ -8,6 +8,8 @@
   its report.
 - :mod:`.dynamic`: :func:`drive_path`, the driven replay (the part pulled along the path
   by the driven scene's mocap body, with gravity and contacts) and its report.
+- :mod:`.kinematic` also gives :func:`report_of`, the report of any backend's
+  :class:`FrameResults`.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from .body import MovingBody, body_reach_mm, state_qpos
 from .dynamic import DriveReport, DriveSettings, drive_path
 from .kinematic import (
     REPORT_FORMAT,
+    FrameResults,
     Penetration,
     ReplaySettings,
     VerificationReport,
@@ -24,10 +27,11 @@ from .kinematic import (
     replay_frames,
     replay_space,
     replay_states,
+    report_of,
     verify_path,
     verify_states,
 )
 
-__all__ = ["REPORT_FORMAT", "DriveReport", "DriveSettings", "MovingBody", "Penetration", "ReplaySettings",
-           "VerificationReport", "body_reach_mm", "check_budget", "decomposition_text", "drive_path",
-           "replay_frames", "replay_space", "replay_states", "state_qpos", "verify_path", "verify_states"]
+__all__ = ["REPORT_FORMAT", "DriveReport", "DriveSettings", "FrameResults", "MovingBody", "Penetration",
+           "ReplaySettings", "VerificationReport", "body_reach_mm", "check_budget", "decomposition_text", "drive_path",
+           "replay_frames", "replay_space", "replay_states", "report_of", "state_qpos", "verify_path", "verify_states"]
