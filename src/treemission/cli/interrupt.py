@@ -71,7 +71,7 @@ class InterruptGuard:
     def _handle(self, signum: int, frame: FrameType | None) -> None:
         if self.signum is None:
             self.signum = signum
-        if self._armed:
+        if self._armed and not _in_import_machinery(frame):
             raise KeyboardInterrupt
 
     def check(self) -> None:
@@ -92,6 +92,14 @@ class InterruptGuard:
                 signal.signal(sig, signal.SIG_IGN)
             else:
                 signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+
+
+def _in_import_machinery(frame: FrameType | None) -> bool:
+    """True when the signal arrived inside importlib's own frames (a module lock's weakref
+    callback among them): an exception raised there is printed as "Exception ignored"
+    with its traceback and then dropped. The signal is only recorded then; the next
+    :meth:`InterruptGuard.check` ends the command."""
+    return frame is not None and frame.f_code.co_filename.startswith("<frozen importlib")
 
 
 def forget_handled_interrupt() -> None:
