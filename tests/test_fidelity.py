@@ -425,3 +425,35 @@ def test_flat_pieces_and_bad_tolerances_are_refused() -> None:
     with pytest.raises(InputError, match="at least one"):
         hausdorff_bound(box, [], tolerance=0.1)
     assert not prove_exact(box, []).exact
+
+
+def test_the_decomposition_error_of_a_problem_adds_the_moving_parts_to_the_largest_static_one() -> None:
+    """Both parts' pieces may reach towards each other: MuJoCo's distance between them may
+    be short of the meshes' by the sum of their errors, not the larger one alone."""
+    import trimesh
+
+    from treemission.geometry.pieces import decomposition_error
+    from treemission.model.assembly import (
+        Assembly,
+        Box,
+        ConvexPiece,
+        Decomposition,
+        MassProperties,
+        MovingPart,
+        Placement,
+        StaticPart,
+    )
+
+    def part_box(size: float) -> trimesh.Trimesh:
+        return trimesh.creation.box(extents=(size, size, size))
+
+    def pieces(error: float) -> Decomposition:
+        return Decomposition((ConvexPiece("p", part_box(1.0)),), exact=False, error_mm=error)
+
+    statics = (StaticPart("a", part_box(1.0), Placement((10.0, 0.0, 0.0)), pieces=pieces(0.3)),
+               StaticPart("b", part_box(1.0), Placement((-10.0, 0.0, 0.0)), pieces=pieces(0.7)))
+    moving = MovingPart("m", part_box(1.0), MassProperties(1.0, (0.0, 0.0, 0.0), (1e-3, 1e-3, 1e-3)),
+                        pieces=pieces(0.2))
+    assembly = Assembly("x", statics, moving, Placement((0.0, 0.0, 0.0)), Placement((0.0, 0.0, 5.0)),
+                        Box((-20.0, -20.0, -20.0), (20.0, 20.0, 20.0)))
+    assert decomposition_error(assembly) == pytest.approx(0.9)

@@ -297,9 +297,13 @@ def decomposition_errors(assembly: Assembly, options: Options | None = None) -> 
 
 
 def decomposition_error(assembly: Assembly, options: Options | None = None) -> float:
-    """The largest decomposition error (mm) over the assembly's parts; 0 when every part's
-    pieces are exact. Decomposes (and caches) the parts that bring no pieces."""
-    return max(decomposition_errors(assembly, options).values(), default=0.0)
+    """How far (mm) MuJoCo's distance between the moving part's pieces and an obstacle's
+    may differ from the distance between their meshes: the moving part's error plus the
+    largest static part's (both may err towards each other); 0 when every part's pieces
+    are exact. Decomposes (and caches) the parts that bring no pieces."""
+    errors = decomposition_errors(assembly, options)
+    moving = errors.pop(assembly.moving.name, 0.0)
+    return moving + max(errors.values(), default=0.0)
 
 
 def _touching(vertices: list[Array], hulls: list[ConvexHull], alive: list[int], i: int, tol: float) -> list[int]:
