@@ -2,9 +2,8 @@
 item 2): a path treemission plans and the main model's replay verifies is replayed,
 frame for frame, in the MJX variant (``scene_mjx.xml``: merged pieces, contacts through
 explicit pairs only), and penetrates nowhere deeper than the MJX variant's stated piece
-error. The maze is left out: its plan takes minutes (tests/test_problem_analogs.py marks
-it slow for that), and its witness path is OMPL's, not one treemission proved. Each
-problem plans and replays twice, a few seconds or more: slow."""
+error. The maze's plan takes minutes, so the path treemission proved for it is committed
+and replayed here. Each problem plans and replays twice, a few seconds or more: slow."""
 
 from __future__ import annotations
 
@@ -50,6 +49,30 @@ def test_the_mjx_variant_replays_a_proven_path_within_its_stated_piece_error(nam
     file = FILES[name]
     problem = load_problem(AssemblySource(builtin=name) if file is None else problem_source(PROBLEMS / file))
     path, settings, main = _proven(problem)
+    _replays_within_its_error(problem, path, settings, main)
+
+
+@pytest.mark.slow
+def test_the_mjx_variant_replays_the_maze_path_treemission_proved() -> None:
+    """The maze's plan takes minutes, so its proven path is committed
+    (``tests/data/maze_proven_path.json``, seed 1, 268 050 iterations): the main model
+    verifies it here, and the MJX variant replays it within its stated error."""
+    import dataclasses
+
+    from treemission.io.pathfile import load_path
+
+    recorded = load_path(Path(__file__).parent / "data" / "maze_proven_path.json").plan
+    # the file names the problem where it was planned; its bytes and meshes are checked here
+    source = dataclasses.replace(recorded.source, problem=PROBLEMS / "maze" / "maze.toml")
+    problem = load_problem(source)
+    settings = ReplaySettings(resolution=replay_resolution(recorded.clearance))
+    main = verify(problem, dataclasses.replace(recorded, source=problem.source), settings)
+    assert main.ok, main.failure_message()
+    _replays_within_its_error(problem, np.asarray(recorded.smoothed, dtype=np.float64), settings, main)
+
+
+def _replays_within_its_error(problem: Problem, path: np.ndarray, settings: ReplaySettings,
+                              main: VerificationReport) -> None:
     model = problem.mjx_model
     assert model.npair > 0 and not np.any(model.geom_contype | model.geom_conaffinity)  # pairs only
     errors = problem.mjx_piece_errors
