@@ -136,7 +136,9 @@ def test_verify_on_warp_from_the_command_line(tmp_path: Path, capsys: pytest.Cap
     for backend in ("c", "warp"):
         out = tmp_path / f"{backend}.json"
         assert main(["verify", path, "--backend", backend, "--out", str(out)]) == 0
-        assert "verified in MuJoCo" in capsys.readouterr().out
+        printed = capsys.readouterr().out
+        assert "verified in MuJoCo" in printed
+        assert ("not bounded, so this is a cross-check" in printed) == (backend == "warp")
         reports[backend] = json.loads(out.read_text())
     assert reports["c"]["backend"] == "c" and reports["warp"]["backend"] == "warp:cpu"
     for key in ("verdict", "frames", "penetrating_frames", "capped_frames", "first_unproven_gap_frame"):

@@ -228,7 +228,15 @@ class VerificationReport:
 
     def summary_line(self) -> str:
         """One line, e.g. 'verified in MuJoCo: 1563 frames, 0 penetrating contacts, min
-        clearance 2.00 mm; collision pieces within 0.6 mm of the meshes (13012 frames/s)'."""
+        clearance 2.00 mm; collision pieces within 0.6 mm of the meshes (13012 frames/s)';
+        a replay on another backend than MuJoCo's C library says so at its end."""
+        line = self._summary()
+        if self.backend == "c":
+            return line
+        return (f"{line} [replayed on {self.backend}: its distances come from its own collision detection and are not "
+                f"bounded, so this is a cross-check; the C replay's verdict is the one of record]")
+
+    def _summary(self) -> str:
         pieces = decomposition_text(self.decomposition_error)
         if self.within_piece_error:
             assert self.deepest is not None
