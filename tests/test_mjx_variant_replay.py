@@ -74,7 +74,11 @@ def test_the_mjx_variant_replays_the_maze_path_treemission_proved() -> None:
 def _replays_within_its_error(problem: Problem, path: np.ndarray, settings: ReplaySettings,
                               main: VerificationReport) -> None:
     model = problem.mjx_model
-    assert model.npair > 0 and not np.any(model.geom_contype | model.geom_conaffinity)  # pairs only
+    assert not np.any(model.geom_contype | model.geom_conaffinity)  # pairs only
+    if not problem.assembly.static and problem.assembly.floor is None:
+        assert model.npair == 0  # the last step of a sequence with nothing left: nothing to collide with
+        return
+    assert model.npair > 0
     errors = problem.mjx_piece_errors
     stated = max(errors.values())
     states = replay_states(path, problem.space, problem.model, settings.resolution)
@@ -93,3 +97,23 @@ def _replays_within_its_error(problem: Problem, path: np.ndarray, settings: Repl
     bound = errors[moving] + max(v for k, v in errors.items() if k != moving) + 2.0 * problem.decomposition_error
     both = ~(mjx.clearance_capped | main.clearance_capped)
     assert np.all(np.abs(mjx.clearance_profile[both] - main.clearance_profile[both]) <= bound + 1e-6)
+
+
+SEQUENCES = ("box_lid_peg", "pin_brackets", "ring_stack", "burr")
+"""The committed problems with several removable parts: every step of their sequence."""
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SEQUENCES)
+def test_the_mjx_variant_replays_every_step_of_a_committed_sequence(name: str) -> None:
+    from treemission.workflow.sequence import load_disassembly, plan_sequence
+
+    dp = load_disassembly(problem_source(PROBLEMS / name / f"{name}.toml"))
+    result = plan_sequence(dp, 1, blocking=False)
+    assert result.complete
+    for step in result.steps:
+        problem = dp.stage(step.part, step.present)
+        settings = ReplaySettings(resolution=replay_resolution(problem.collision_settings().clearance))
+        main = verify(problem, step.plan, settings)
+        assert main.ok, f"{step.part}: {main.failure_message()}"
+        _replays_within_its_error(problem, np.asarray(step.plan.smoothed, dtype=np.float64), settings, main)
