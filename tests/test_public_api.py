@@ -14,7 +14,9 @@ MODULES = ["treemission.assemblies", "treemission.assemblies.sm465", "treemissio
            "treemission.sim.mjcf", "treemission.viz.video", "treemission.viz.figures", "treemission.sim.replay",
            "treemission.files", "treemission.io.manifest", "treemission.limits", "treemission.workflow.endpoints",
            "treemission.io.drive", "treemission.sim.replay.dynamic", "treemission.sim.mjcf.driver",
-           "treemission.workflow"]
+           "treemission.workflow", "treemission.workflow.sequence", "treemission.workflow.teardown",
+           "treemission.io.sequencefile", "treemission.io.sequencefolder", "treemission.collision.blocking",
+           "treemission.bench.sequences", "treemission.model.disassembly", "treemission.spaces.r3"]
 
 
 @pytest.mark.parametrize("name", MODULES)
