@@ -13,10 +13,13 @@ import numpy as np
 
 from ...files import Sink
 from .encode import mp4_writer
-from .overlay import Caption, Painter
+from .overlay import Caption, Painter, text_band
 
 TITLE_DIM = 0.45
 """Brightness of the still behind a title card."""
+TITLE_BAND_DIM = 0.05
+"""Further brightness of the caption band behind the title (the step's own first caption
+stays there otherwise)."""
 
 
 @dataclass(frozen=True)
@@ -26,6 +29,15 @@ class Chapter:
 
     mp4: Path
     title: tuple[str, ...]
+
+
+def _title_card(painter: Painter, frame: np.ndarray, title: tuple[str, ...]) -> np.ndarray:
+    """``frame`` dimmed, its caption band (where the step's own caption is) darkened to
+    black, with ``title`` over it."""
+    card = frame.astype(np.float32) * TITLE_DIM
+    band = int(np.ceil(text_band(frame.shape[0]) * frame.shape[0]))
+    card[:band] *= TITLE_BAND_DIM
+    return painter.draw(card.astype(np.uint8), Caption(title))
 
 
 def join_chapters(sink: Sink, name: str, chapters: Sequence[Chapter], fps: int, crf: int,
@@ -46,8 +58,7 @@ def join_chapters(sink: Sink, name: str, chapters: Sequence[Chapter], fps: int, 
                     if (painter.width, painter.height) != (image.shape[1], image.shape[0]):
                         raise ValueError(f"{chapter.mp4.name} is {image.shape[1]} x {image.shape[0]} px, the "
                                          f"teardown video {painter.width} x {painter.height}")
-                    card = painter.draw((image.astype(np.float32) * TITLE_DIM).astype(np.uint8),
-                                        Caption(chapter.title))
+                    card = _title_card(painter, image, chapter.title)
                     for _ in range(hold):
                         append(card)
                     written += hold
