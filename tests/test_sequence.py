@@ -340,7 +340,9 @@ def test_the_sequence_bench_compares_the_problems_order_with_a_random_one() -> N
     first = [r for r in rows if r.strategy == "first"]
     assert all(r.attempts == 3 and r.failed_attempts == 1 for r in first)  # the cube is tried first, and waits
     summary = summarize_sequences(rows)
-    assert summary["first"]["complete"] == 3 and summary["random"]["ratio_to_baseline"] == 1.0
+    assert summary["first"]["complete"] == 3
+    assert summary["first"]["ratio_to_baseline"] == pytest.approx(summary["first"]["median_seconds"]
+                                                                  / summary["random"]["median_seconds"])
     assert "first" in sequence_table(summary)
 
 

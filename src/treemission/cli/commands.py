@@ -148,18 +148,11 @@ def _check_video(problem: Problem, settings: RenderSettings) -> None:
     advised(lambda: check_image_size(problem.model, settings.width, settings.height), "lower --width/--height")
 
 
-def cmd_plan(args: argparse.Namespace) -> int:
-    """``plan``: plan and smooth; write ``path.json``."""
-    from ..io.runfolder import RunFolder
+def _plan_shown(args: argparse.Namespace, problem: Problem) -> Plan:
+    """Plan ``problem`` with the arguments' settings and seed, saying the seed, showing
+    the search's progress and the path found."""
     from ..workflow import plan
 
-    out_dir: Path = args.out_dir
-    outputs = [out_dir / PATH_FILE, out_dir / MANIFEST_NAME]
-    check_outputs("--out-dir", out_dir, outputs)
-    check_manifest_slot(out_dir)
-    problem = load(args)
-    inputs = problem_inputs(problem.source)
-    check_outputs("--out-dir", out_dir, outputs, inputs)
     settings = plan_settings(args, problem)
     seed = seed_of(args)
     explain(args, problem)
@@ -170,6 +163,22 @@ def cmd_plan(args: argparse.Namespace) -> int:
     finally:
         done()
     say(args, plan_line(planned))
+    return planned
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    """``plan``: plan and smooth; write ``path.json``."""
+    from ..io.runfolder import RunFolder
+
+    out_dir: Path = args.out_dir
+    outputs = [out_dir / PATH_FILE, out_dir / MANIFEST_NAME]
+    check_outputs("--out-dir", out_dir, outputs)
+    check_manifest_slot(out_dir)
+    problem = load(args)
+    inputs = problem_inputs(problem.source)
+    check_outputs("--out-dir", out_dir, outputs, inputs)
+    planned = _plan_shown(args, problem)
+    seed = planned.seed
     folder = RunFolder(out_dir, seed, keep=inputs)
     folder.plan(planned)
     folder.finish()
@@ -366,20 +375,10 @@ def _drive_plan(args: argparse.Namespace, outputs: Sequence[Path]) -> tuple[Prob
         path = load_path(args.path)
         check_outputs("--out-dir", files=outputs, inputs=[args.path])
         return _path_problem(path, "--out-dir", outputs, {DRIVE_FILE}), path.plan, path
-    from ..workflow import plan
 
     problem = load(args)
     check_outputs("--out-dir", files=outputs, inputs=problem_inputs(problem.source), own={DRIVE_FILE})
-    settings = plan_settings(args, problem)
-    seed = seed_of(args)
-    explain(args, problem)
-    say(args, f"seed {seed}")
-    progress, done = planning_progress(args)
-    try:
-        planned = plan(problem, seed, settings, progress=progress)
-    finally:
-        done()
-    say(args, plan_line(planned))
+    planned = _plan_shown(args, problem)
     return problem, planned, None
 
 

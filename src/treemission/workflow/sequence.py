@@ -20,6 +20,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..assemblies.source import read_disassembly
+from ..collision import CollisionSettings
 from ..collision.blocking import Blocking, blocking_relation
 from ..collision.world import obstacle_meshes, placed
 from ..errors import InputError, PlanningFailedError, PoseInCollisionError
@@ -193,22 +194,24 @@ def attempt_seed(seed: int, stage: int, index: int) -> int:
     return int(state[0] >> np.uint64(1))
 
 
-def _touched(problem: Problem, error: PlanningFailedError, rng: np.random.Generator, probes: int) -> list[tuple[str,
-                                                                                                         int]]:
+def _touched(problem: Problem, error: PlanningFailedError, rng: np.random.Generator, probes: int,
+             collision: CollisionSettings | None = None) -> list[tuple[str, int]]:
     """Per obstacle, how often motions from the failed search's start tree towards random
-    states first touch it (the part itself, no margin)."""
+    states first touch it (the part itself, no margin); sampled at the attempt's own
+    ``collision`` settings (None: the problem's)."""
     from ..planning.protocol import PlannerGraph
 
     graph = error.graph
     if probes == 0 or not isinstance(graph, PlannerGraph) or len(graph.vertices) == 0:
         return []
     space = problem.space
-    checker = problem.checker()
+    collision = collision or problem.collision_settings()
+    checker = problem.checker(collision)
     start = space.from_placement(problem.assembly.start)
     own = int(graph.component[int(np.argmin(space.distances(graph.vertices, start)))])
     nodes = graph.vertices[graph.component == own]
     counts: dict[str, int] = {}
-    spacing = max(problem.collision_settings().clearance, 0.25 * problem.collision_settings().resolution)
+    spacing = max(collision.clearance, 0.25 * collision.resolution)
     for _ in range(probes):
         a = nodes[int(rng.integers(len(nodes)))]
         b = space.sample(rng)
@@ -268,7 +271,8 @@ def plan_sequence(dp: DisassemblyProblem, seed: int, settings: SequenceSettings 
                 planned = plan(problem, step_seed, settings.plan)
             except (PlanningFailedError, PoseInCollisionError) as exc:
                 rng = np.random.default_rng(step_seed)
-                touched = _touched(problem, exc, rng, settings.probes) if isinstance(exc, PlanningFailedError) else []
+                touched = (_touched(problem, exc, rng, settings.probes, settings.plan.collision)
+                           if isinstance(exc, PlanningFailedError) else [])
                 iterations = int(getattr(exc.stats, "iterations", 0)) if isinstance(exc, PlanningFailedError) else 0
                 a = Attempt(stage, name, others, step_seed, False, time.perf_counter() - started, iterations,
                             str(exc), tuple(touched))

@@ -42,6 +42,7 @@ from .clearance import GeomSets, frame_clearance, geom_sets, schedule
 from .kinematic import (
     Penetration,
     PenetrationTally,
+    check_search_settings,
     decomposition_text,
     frame_penetrations,
     record_penetrations,
@@ -84,12 +85,7 @@ class DriveSettings:
                              f"{self.speed}")
         if not (math.isfinite(self.settle) and self.settle >= 0.0):
             raise InputError(f"the drive's settling time must be a finite number of s, at least 0, got {self.settle}")
-        if not self.clearance_cutoff > 0:
-            raise InputError(f"clearance cutoff must be > 0 mm, got {self.clearance_cutoff}")
-        if not self.block_motion > 0:
-            raise InputError(f"block motion must be > 0 mm, got {self.block_motion}")
-        if self.progress_every < 1:
-            raise InputError(f"progress_every must be >= 1, got {self.progress_every}")
+        check_search_settings(self.clearance_cutoff, self.block_motion, self.progress_every)
         if isinstance(self.max_steps, bool) or not isinstance(self.max_steps, int) or self.max_steps < 1:
             raise InputError(f"the drive's max_steps must be a whole number of at least 1, got {self.max_steps!r}")
 

@@ -58,6 +58,18 @@ PER_FRAME_NOTE = (
 )
 
 
+def check_search_settings(clearance_cutoff: float, block_motion: float, progress_every: int) -> None:
+    """:class:`InputError` unless the clearance search's cutoff and block motion (mm) are
+    above 0 and progress comes every ``progress_every`` >= 1 frames (a replay's settings,
+    kinematic or driven)."""
+    if not clearance_cutoff > 0:
+        raise InputError(f"clearance cutoff must be > 0 mm, got {clearance_cutoff}")
+    if not block_motion > 0:
+        raise InputError(f"block motion must be > 0 mm, got {block_motion}")
+    if progress_every < 1:
+        raise InputError(f"progress_every must be >= 1, got {progress_every}")
+
+
 @dataclass(frozen=True)
 class ReplaySettings:
     """``resolution``: bound (mm) on the largest displacement of any point of the moving
@@ -77,12 +89,7 @@ class ReplaySettings:
     def __post_init__(self) -> None:
         if not self.resolution > 0:
             raise InputError(f"replay resolution must be > 0 mm, got {self.resolution}")
-        if not self.clearance_cutoff > 0:
-            raise InputError(f"clearance cutoff must be > 0 mm, got {self.clearance_cutoff}")
-        if not self.block_motion > 0:
-            raise InputError(f"block motion must be > 0 mm, got {self.block_motion}")
-        if self.progress_every < 1:
-            raise InputError(f"progress_every must be >= 1, got {self.progress_every}")
+        check_search_settings(self.clearance_cutoff, self.block_motion, self.progress_every)
         if isinstance(self.max_frames, bool) or not isinstance(self.max_frames, int) or self.max_frames < 1:
             raise InputError(f"replay max_frames must be a whole number of at least 1, got {self.max_frames!r}")
 
@@ -567,6 +574,23 @@ def geom_part(model: mujoco.MjModel, geom: int) -> str:
     return name
 
 
-__all__ = ["REPORT_FORMAT", "FrameResults", "Penetration", "PenetrationTally", "ReplaySettings", "VerificationReport",
-           "check_budget", "decomposition_text", "frame_penetrations", "geom_part", "record_penetrations",
-           "replay_frames", "replay_space", "replay_states", "report_of", "verify_path", "verify_states"]
+__all__ = [
+    "REPORT_FORMAT",
+    "FrameResults",
+    "Penetration",
+    "PenetrationTally",
+    "ReplaySettings",
+    "VerificationReport",
+    "check_budget",
+    "check_search_settings",
+    "decomposition_text",
+    "frame_penetrations",
+    "geom_part",
+    "record_penetrations",
+    "replay_frames",
+    "replay_space",
+    "replay_states",
+    "report_of",
+    "verify_path",
+    "verify_states",
+]
