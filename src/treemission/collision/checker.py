@@ -41,6 +41,7 @@ from ..errors import InputError
 from ..geometry.solids import MeshSolid, Nesting
 from ..model.assembly import Assembly, MovingPart, Region
 from ..spaces import MAX_MOTION_TURN, MotionSpace, sweep_bound
+from .anchors import Anchors
 from .cylinders import CylinderStack, enclosing_stack
 from .separation import MAY, SURE, PieceSet, hull_vertices
 from .world import FLOOR, obstacle_meshes, placed
@@ -149,6 +150,9 @@ class CheckCounters:
     segments: int = 0
     exact: int = 0
     """Queries the cylinder pre-check could not settle, judged by FCL."""
+    inferred: int = 0
+    """Motion samples known to pass from the clearances measured nearby on the same
+    motion, so not queried (:mod:`treemission.collision.anchors`)."""
 
 
 def _bvh(mesh: trimesh.Trimesh) -> fcl.BVHModel:
@@ -255,6 +259,10 @@ class AssemblyChecker:
         self._distance_request = fcl.DistanceRequest()
         self._orders: dict[int, NDArray[np.int64]] = {}
         self.reach = space.reach
+        self._anchored = part.grow is None and self._pieces is None
+        """Every margin is tested as exact FCL distances to every obstacle (no grown copy,
+        no pre-check), so a sample that passes has a known clearance: the samples near it
+        on the same motion can be judged from it (:mod:`~treemission.collision.anchors`)."""
 
     def fresh(self) -> AssemblyChecker:
         """A checker on the same prepared geometry with counters of its own.
@@ -300,12 +308,17 @@ class AssemblyChecker:
         axes = self.space.world_axes(states, probe.stack.axis)
         return self._pieces.classify_many(probe.stack, states[:, :3], axes, self._floor_top)[0]
 
-    def _first_hit(self, probe: _Probe, states: Array) -> int:
+    def _first_hit(self, probe: _Probe, states: Array, ts: Array | None = None, anchors: Anchors | None = None
+                   ) -> int:
         """Index of the first of ``states`` (n, dim) at which ``probe`` touches anything,
         in order, or -1. States after it are not tested. The pre-check runs over the
-        states in one call until it meets one it cannot settle."""
+        states in one call until it meets one it cannot settle. With ``anchors``, the
+        states lie on the anchors' motion at parameters ``ts`` (n,)."""
         if probe.stack is None or self._pieces is None:
             turns = self.space.rotations(states)  # one batch, not a call per state
+            if anchors is not None and ts is not None:
+                return next((k for k, q in enumerate(states)
+                             if self._tested(probe, q, float(ts[k]), anchors, turns[k])), -1)
             return next((k for k, q in enumerate(states) if self._hits(probe, q, rotation=turns[k])), -1)
         axes = self.space.world_axes(states, probe.stack.axis)
         k = 0
@@ -358,6 +371,30 @@ class AssemblyChecker:
             test = probe.nesting.get(name)
             if test is not None and test.nested(rotation, q[:3]):
                 return True
+        return False
+
+    def _test(self, probe: _Probe, q: Array, t: float, anchors: Anchors | None) -> bool:
+        """:meth:`_hits`, judged from ``anchors`` where they settle it (``q``: the state
+        at parameter ``t`` of their motion)."""
+        return self._hits(probe, q) if anchors is None else self._tested(probe, q, t, anchors)
+
+    def _tested(self, probe: _Probe, q: Array, t: float, anchors: Anchors, rotation: Array | None = None) -> bool:
+        """Does ``probe`` at ``q`` (parameter ``t`` of the anchors' motion) touch
+        anything? Not queried when the clearances measured on the motion prove that it
+        keeps more than the probe's margin; when queried and free, its clearance joins
+        the anchors."""
+        if anchors.passes(t, probe.margin):
+            self.counters.inferred += 1
+            return False
+        rotation = self.space.rotation(q) if rotation is None else rotation
+        if self._hits(probe, q, rotation=rotation):
+            return True
+        if probe.margin > 0.0:  # every obstacle was measured: the state's clearance is known
+            key = q.tobytes()
+            clearance = min((self._memo[(key, name)] for name in self._queried_names), default=math.inf)
+            if self._floor_top is not None:
+                clearance = min(clearance, self._true.lowest(rotation, float(q[2])) - self._floor_top)
+            anchors.add(t, clearance)
         return False
 
     def _distance(self, probe: _Probe, q: Array, rotation: Array, name: str) -> float:
@@ -464,23 +501,25 @@ class AssemblyChecker:
             return False  # SLERP turns no defined way between (nearly) opposite orientations
         sweep = sweep_bound(space, a, b)
         n = self._coarse_samples(sweep)
-        states = space.interpolate(a, b, np.arange(n + 1) / n)
+        ts = np.arange(n + 1) / n
+        states = space.interpolate(a, b, ts)
         c.poses += n + 1
         levels = self._levels
         deepest, first = self._probe(levels[-1]), self._probe(levels[0])
+        anchors = Anchors(sweep) if self._anchored else None
         near = np.zeros(n + 1, dtype=bool)  # the sample comes within the first level's margin
         rest = self._order(n)
         while len(rest):
-            k = self._first_hit(first, states[rest])
+            k = self._first_hit(first, states[rest], ts[rest], anchors)
             if k < 0:
                 break
             i = int(rest[k])
-            if self._hits(deepest, states[i]):
+            if self._test(deepest, states[i], float(ts[i]), anchors):
                 return False
             near[i] = True
             rest = rest[k + 1:]
-        near[0] = self._hits(first, states[0])
-        if near[0] and self._hits(deepest, states[0]):
+        near[0] = self._test(first, states[0], 0.0, anchors)
+        if near[0] and self._test(deepest, states[0], 0.0, anchors):
             # ``a`` need not be a checked state (smoothing cuts segments anywhere), and
             # the stretch next to it is certified by its own samples only.
             return False
@@ -489,39 +528,41 @@ class AssemblyChecker:
         known = np.where(near, len(levels) - 1, 0)  # the first level each sample is known to pass
         for j in np.flatnonzero(near[:-1] | near[1:]).tolist():
             ends = (states[j], states[j + 1]), (int(known[j]), int(known[j + 1]))
-            if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends):
+            if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends, anchors):
                 return False
         return True
 
     def _refine(self, a: Array, b: Array, t0: float, t1: float, length: float, level: int,
-                ends: tuple[Array, Array], known: tuple[int, int]) -> bool:
+                ends: tuple[Array, Array], known: tuple[int, int], anchors: Anchors | None = None) -> bool:
         """Prove the stretch t0..t1 of the motion a -> b free, its samples tested at the
         margin of ``level`` (``length``: the stretch's bound on point travel, mm).
         ``ends``: its end states; ``known``: the first level each end is known to pass
         (both pass the last). False when a sample comes nearer than the last level's
-        margin."""
+        margin. ``anchors``: the clearances measured on the motion, when the checker
+        keeps them."""
         levels = self._levels
         last = len(levels) - 1
         margin = levels[level]
         per = max(1, math.ceil(length / (2.0 * margin)))
-        inner = self.space.interpolate(a, b, t0 + (t1 - t0) * np.arange(1, per) / per)
+        ts = t0 + (t1 - t0) * np.arange(1, per) / per
+        inner = self.space.interpolate(a, b, ts)
         self.counters.poses += len(inner)
         probe = self._probe(margin)
         if level == last:
-            return not (len(inner) and self._first_hit(probe, inner) >= 0)
+            return not (len(inner) and self._first_hit(probe, inner, ts, anchors) >= 0)
         deepest = self._probe(levels[-1])
         points = [ends[0], *inner, ends[1]]
         passes = [known[0], *([level] * len(inner)), known[1]]
-        for k in (0, len(points) - 1):
-            if passes[k] > level and not self._hits(probe, points[k]):
+        for k, t in ((0, t0), (len(points) - 1, t1)):
+            if passes[k] > level and not self._test(probe, points[k], t, anchors):
                 passes[k] = level
         rest = np.arange(len(inner), dtype=np.int64)
         while len(rest):
-            k = self._first_hit(probe, inner[rest])
+            k = self._first_hit(probe, inner[rest], ts[rest], anchors)
             if k < 0:
                 break
             i = int(rest[k])
-            if self._hits(deepest, inner[i]):
+            if self._test(deepest, inner[i], float(ts[i]), anchors):
                 return False
             passes[i + 1] = last
             rest = rest[k + 1:]
@@ -529,7 +570,7 @@ class AssemblyChecker:
             if passes[j] > level or passes[j + 1] > level:
                 span = (t0 + (t1 - t0) * j / per, t0 + (t1 - t0) * (j + 1) / per)
                 if not self._refine(a, b, *span, length / per, level + 1, (points[j], points[j + 1]),
-                                    (passes[j], passes[j + 1])):
+                                    (passes[j], passes[j + 1]), anchors):
                     return False
         return True
 
