@@ -501,12 +501,14 @@ class AssemblyChecker:
             return False  # SLERP turns no defined way between (nearly) opposite orientations
         sweep = sweep_bound(space, a, b)
         n = self._coarse_samples(sweep)
+        c.poses += n + 1
+        if self._anchored:
+            return self._anchored_motion(a, b, sweep, n)
         ts = np.arange(n + 1) / n
         states = space.interpolate(a, b, ts)
-        c.poses += n + 1
         levels = self._levels
         deepest, first = self._probe(levels[-1]), self._probe(levels[0])
-        anchors = Anchors(sweep) if self._anchored else None
+        anchors = None
         near = np.zeros(n + 1, dtype=bool)  # the sample comes within the first level's margin
         rest = self._order(n)
         while len(rest):
@@ -530,6 +532,43 @@ class AssemblyChecker:
             ends = (states[j], states[j + 1]), (int(known[j]), int(known[j + 1]))
             if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends, anchors):
                 return False
+        return True
+
+    def _anchored_motion(self, a: Array, b: Array, sweep: float, n: int) -> bool:
+        """:meth:`is_motion_valid` of an anchored checker, over its ``n`` first samples
+        (``sweep``: mm, the motion's bound on point travel): the same samples in the same
+        order, judged the same way, but a sample is made (interpolated and turned) only
+        when the clearances measured so far do not settle it."""
+        levels = self._levels
+        deepest, first = self._probe(levels[-1]), self._probe(levels[0])
+        anchors = Anchors(sweep)
+        made: dict[int, Array] = {}
+
+        def state(i: int) -> Array:
+            q = made.get(i)
+            if q is None:
+                q = made[i] = a if i == 0 else b if i == n else self.space.interpolate(a, b, i / n)
+            return q
+
+        near = [False] * (n + 1)  # the sample comes within the first level's margin
+        for i in self._order(n).tolist():
+            t = i / n
+            if anchors.passes(t, first.margin):
+                self.counters.inferred += 1
+                continue
+            if self._tested(first, state(i), t, anchors):
+                if self._tested(deepest, state(i), t, anchors):
+                    return False
+                near[i] = True
+        near[0] = self._tested(first, a, 0.0, anchors)
+        if near[0] and self._tested(deepest, a, 0.0, anchors):
+            return False  # as in is_motion_valid: ``a`` need not be a checked state
+        last = len(levels) - 1
+        for j in range(n):
+            if near[j] or near[j + 1]:
+                ends = (state(j), state(j + 1)), (last if near[j] else 0, last if near[j + 1] else 0)
+                if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends, anchors):
+                    return False
         return True
 
     def _refine(self, a: Array, b: Array, t0: float, t1: float, length: float, level: int,
