@@ -23,7 +23,9 @@ wholly inside the other (:mod:`treemission.geometry.solids`: a closed component 
 mesh is a solid, by winding number, so overlapping shells are one solid; an open surface
 is only a surface). A margin is tested either on a grown
 copy of the part (exact, from the part's own grower, when it has one) or, for any other
-mesh, as FCL's exact mesh-to-mesh distance.
+mesh, as FCL's exact mesh-to-mesh distance. Measured distances bound the clearance of
+the motion's other samples (:mod:`treemission.collision.anchors`): a sample they prove
+beyond its margin is not queried, so the verdicts are those of querying every one.
 """
 
 from __future__ import annotations
