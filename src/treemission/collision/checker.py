@@ -493,7 +493,8 @@ class AssemblyChecker:
         The first samples (``resolution`` apart) are checked in bisection order (a
         blocked motion fails early); the stretches next to a sample that comes within
         the first level's margin are sampled again, level by level (see the module
-        docstring).
+        docstring). An anchored checker makes and queries only the samples its measured
+        clearances do not settle (:meth:`_anchored_motion`).
         """
         self._memo = {}
         c = self.counters
@@ -506,24 +507,22 @@ class AssemblyChecker:
         c.poses += n + 1
         if self._anchored:
             return self._anchored_motion(a, b, sweep, n)
-        ts = np.arange(n + 1) / n
-        states = space.interpolate(a, b, ts)
+        states = space.interpolate(a, b, np.arange(n + 1) / n)
         levels = self._levels
         deepest, first = self._probe(levels[-1]), self._probe(levels[0])
-        anchors = None
         near = np.zeros(n + 1, dtype=bool)  # the sample comes within the first level's margin
         rest = self._order(n)
         while len(rest):
-            k = self._first_hit(first, states[rest], ts[rest], anchors)
+            k = self._first_hit(first, states[rest])
             if k < 0:
                 break
             i = int(rest[k])
-            if self._test(deepest, states[i], float(ts[i]), anchors):
+            if self._hits(deepest, states[i]):
                 return False
             near[i] = True
             rest = rest[k + 1:]
-        near[0] = self._test(first, states[0], 0.0, anchors)
-        if near[0] and self._test(deepest, states[0], 0.0, anchors):
+        near[0] = self._hits(first, states[0])
+        if near[0] and self._hits(deepest, states[0]):
             # ``a`` need not be a checked state (smoothing cuts segments anywhere), and
             # the stretch next to it is certified by its own samples only.
             return False
@@ -532,7 +531,7 @@ class AssemblyChecker:
         known = np.where(near, len(levels) - 1, 0)  # the first level each sample is known to pass
         for j in np.flatnonzero(near[:-1] | near[1:]).tolist():
             ends = (states[j], states[j + 1]), (int(known[j]), int(known[j + 1]))
-            if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends, anchors):
+            if not self._refine(a, b, j / n, (j + 1) / n, sweep / n, 1, *ends):
                 return False
         return True
 
