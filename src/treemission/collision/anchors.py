@@ -10,7 +10,10 @@ the state at t keeps at least ``max_k (c_k - sweep * |t - t_k|)``.
 
 The checker asks this bound before it measures a sample against a margin: where the
 bound already exceeds the margin, the measurement could only have said "passes", so it
-is skipped. The verdicts are those of measuring every sample; only the work is less.
+is skipped. Where the bound is above 0, the part touches nothing on the stretch back to
+the measured state, which lay inside nothing: so it lies inside nothing either, and
+FCL's distance alone measures it. The verdicts are those of measuring every sample in
+full; only the work is less.
 """
 
 from __future__ import annotations
@@ -49,7 +52,12 @@ class Anchors:
 
     def passes(self, t: float, margin: float) -> bool:
         """True when the state at ``t`` is known to keep more than ``margin`` mm."""
-        return bool(self._ts) and self.bound(t) > margin + SLACK * (margin + self.sweep)
+        return bool(self._ts) and self.proves(self.bound(t), margin)
+
+    def proves(self, low: float, margin: float) -> bool:
+        """True when a lower bound ``low`` (mm, from :meth:`bound`) proves a clearance
+        of more than ``margin`` mm."""
+        return low > margin + SLACK * (margin + self.sweep)
 
     def __len__(self) -> int:
         return len(self._ts)

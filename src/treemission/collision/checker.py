@@ -336,10 +336,11 @@ class AssemblyChecker:
         return -1
 
     def _hits(self, probe: _Probe, q: Array, answers: NDArray[np.int8] | None = None,
-              rotation: Array | None = None) -> bool:
+              rotation: Array | None = None, apart: bool = False) -> bool:
         """Does the copy ``probe`` at ``q`` touch anything? ``answers``: the pre-check's
         row for ``q`` (made here when None and the part has one); ``rotation``: the
-        state's rotation (3, 3), when the caller has it already."""
+        state's rotation (3, 3), when the caller has it already; ``apart``: the part
+        itself is proved to touch nothing at ``q`` (see :meth:`_distance`)."""
         self.counters.fcl += 1
         if answers is None and probe.stack is not None and self._pieces is not None:
             batch = self._answers(probe, q[None, :])
@@ -364,7 +365,7 @@ class AssemblyChecker:
         obj = probe.obj
         obj.setTransform(fcl.Transform(rotation, q[:3]))
         if probe.margin > 0.0:  # the part's own mesh at a distance: exact distances, kept per state
-            return any(self._distance(probe, q, rotation, name) < probe.margin for name in names)
+            return any(self._distance(probe, q, rotation, name, apart) < probe.margin for name in names)
         req = self._request
         for name in names:
             if fcl.collide(obj, self._queried[name], req, fcl.CollisionResult()):
@@ -385,11 +386,12 @@ class AssemblyChecker:
         anything? Not queried when the clearances measured on the motion prove that it
         keeps more than the probe's margin; when queried and free, its clearance joins
         the anchors."""
-        if anchors.passes(t, probe.margin):
+        low = anchors.bound(t)
+        if anchors.proves(low, probe.margin):
             self.counters.inferred += 1
             return False
         rotation = self.space.rotation(q) if rotation is None else rotation
-        if self._hits(probe, q, rotation=rotation):
+        if self._hits(probe, q, rotation=rotation, apart=low > 0.0):
             return True
         if probe.margin > 0.0:  # every obstacle was measured: the state's clearance is known
             key = q.tobytes()
@@ -399,10 +401,18 @@ class AssemblyChecker:
             anchors.add(t, clearance)
         return False
 
-    def _distance(self, probe: _Probe, q: Array, rotation: Array, name: str) -> float:
+    def _distance(self, probe: _Probe, q: Array, rotation: Array, name: str, apart: bool = False) -> float:
         """The part's distance (mm) from obstacle ``name`` at ``q`` (0 when they touch or
         one lies inside the other), with ``probe`` (the part's own mesh) placed there.
-        Kept for the motion being checked: its levels test a state at several margins."""
+        Kept for the motion being checked: its levels test a state at several margins.
+
+        ``apart``: the part is proved to touch nothing at ``q``, and to be joined to a
+        state where it lay inside nothing by a stretch of motion on which it touches
+        nothing (a measured clearance on the same motion proves both,
+        :mod:`~treemission.collision.anchors`). A solid cannot pass into or around
+        another without their surfaces meeting, so neither lies inside the other here
+        either: FCL's distance alone answers, without its collide or the containment
+        test."""
         key = (q.tobytes(), name)
         found = self._memo.get(key)
         if found is not None:
@@ -413,7 +423,9 @@ class AssemblyChecker:
             self._memo[key] = found
             return found
         obstacle = self._queried[name]
-        if fcl.collide(probe.obj, obstacle, self._request, fcl.CollisionResult()):
+        if apart:
+            found = float(fcl.distance(probe.obj, obstacle, self._distance_request, fcl.DistanceResult()))
+        elif fcl.collide(probe.obj, obstacle, self._request, fcl.CollisionResult()):
             found = 0.0
         else:
             test = probe.nesting.get(name)
