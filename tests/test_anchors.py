@@ -3,13 +3,11 @@ checker that judges samples from them gives the verdicts of one that measures th
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 import fcl
 import numpy as np
 import pytest
-import trimesh
 
 from treemission.assemblies.source import problem_source
 from treemission.collision.anchors import Anchors
@@ -26,14 +24,14 @@ def _problem(name: str) -> Problem:
 
 def test_the_bound_is_the_best_measured_clearance_less_the_travel() -> None:
     anchors = Anchors(sweep=100.0)
-    assert anchors.bound(0.5) == -np.inf and not anchors.passes(0.5, 0.0)
+    assert anchors.bound(0.5) == -np.inf and not anchors.proves(anchors.bound(0.5), 0.0)
     anchors.add(0.0, 30.0)
     anchors.add(1.0, 5.0)
     anchors.add(0.5, 0.0)  # touching: bounds nothing
     assert len(anchors) == 2
     assert anchors.bound(0.1) == pytest.approx(20.0)
     assert anchors.bound(0.9) == pytest.approx(max(30.0 - 90.0, 5.0 - 10.0))
-    assert anchors.passes(0.2, 9.9) and not anchors.passes(0.2, 10.0)
+    assert anchors.proves(anchors.bound(0.2), 9.9) and not anchors.proves(anchors.bound(0.2), 10.0)
 
 
 def _clearance(problem: Problem, q: np.ndarray) -> float:
@@ -106,59 +104,3 @@ def test_a_part_with_a_grower_is_not_judged_from_anchors(sm465_problem) -> None:
     """The SM-465's mainshaft tests margins on grown copies, which measure no distance."""
     assert not sm465_problem.checker(sm465_problem.collision_settings())._anchored
 
-
-def test_a_motion_wholly_inside_a_closed_solid_is_refused(tmp_path: Path) -> None:
-    """Inside a closed box the part touches no surface, so FCL's distance alone says it
-    is apart; the containment test says inside. Anchors skip that test only next to a
-    state measured outside every solid, so every motion in the box is refused, however
-    its samples are ordered, and the same motions outside it pass."""
-    box = trimesh_box((-100, -100, -100), (100, 100, 100))
-    cube = trimesh_box((-3, -3, -3), (3, 3, 3))
-    box.export(tmp_path / "box.stl")
-    cube.export(tmp_path / "cube.stl")
-    (tmp_path / "inside.toml").write_text(INSIDE_TOML)
-    problem = load_problem(problem_source(tmp_path / "inside.toml"))
-    checker = problem.checker(problem.collision_settings())
-    assert checker._anchored
-    turn = (1.0, 0.0, 0.0, 0.0)
-    inside = [np.array([x, y, z, *turn]) for x, y, z in ((-60, 0, 0), (60, 0, 0), (0, 60, 40), (0, -60, -40))]
-    outside = [np.array([x, 250.0, z, *turn]) for x, _, z in ((-60, 0, 0), (60, 0, 0), (0, 0, 40), (0, 0, -40))]
-    for a, b in itertools.pairwise(inside):
-        assert not checker.is_free(a) and not checker.is_motion_valid(a, b)
-    for a, b in itertools.pairwise(outside):
-        assert checker.is_motion_valid(a, b)
-    assert checker.counters.inferred > 0
-    assert problem.space.name == "SE3"
-
-
-def trimesh_box(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> trimesh.Trimesh:
-    return trimesh.creation.box(bounds=(lo, hi))
-
-
-INSIDE_TOML = """[problem]
-name = "inside"
-unit = "mm"
-
-[[static]]
-name = "box"
-mesh = "box.stl"
-
-[moving]
-name = "cube"
-mesh = "cube.stl"
-density = 7850
-
-[start]
-position = [0, 250, 0]
-
-[goal]
-position = [0, 260, 0]
-
-[volume]
-lower = [-300, -300, -300]
-upper = [300, 300, 300]
-
-[planning]
-resolution = 2
-clearance = 0.1
-"""

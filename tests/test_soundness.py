@@ -6,6 +6,7 @@ does not fit) or that the motion it accepts is one motion for every reader."""
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -100,6 +101,27 @@ def test_a_cube_inside_two_overlapping_closed_boxes_is_in_collision(tmp_path: Pa
     with pytest.raises(PoseInCollisionError, match=r"start pose .* is in collision with the obstacle"):
         plan(load_problem(problem_source(path)), 1)
 
+
+def test_a_motion_wholly_inside_a_closed_solid_is_refused(tmp_path: Path) -> None:
+    """Inside a closed box the part touches no surface, so FCL's distance alone says it
+    is apart; the containment test says inside. The motion check skips that test only
+    next to a state measured outside every solid (collision/anchors.py), so every motion
+    in the box is refused, however its samples are ordered, and the same motions beside
+    it pass."""
+    path = _problem(tmp_path, _box((-100, -100, -100), (100, 100, 100)), _box((-3, -3, -3), (3, 3, 3)),
+                    (0, 150, 0), (0, 160, 0))
+    problem = load_problem(problem_source(path))
+    checker = problem.checker(problem.collision_settings())
+    assert checker._anchored and problem.space.name == "SE3"
+    turn = (1.0, 0.0, 0.0, 0.0)
+    corners = ((-60, 0, 0), (60, 0, 0), (0, 60, 40), (0, -60, -40))
+    inside = [np.array([x, y, z, *turn], dtype=float) for x, y, z in corners]
+    beside = [np.array([x, 150.0, z, *turn], dtype=float) for x, _, z in corners]
+    for a, b in itertools.pairwise(inside):
+        assert not checker.is_free(a) and not checker.is_motion_valid(a, b)
+    for a, b in itertools.pairwise(beside):
+        assert checker.is_motion_valid(a, b)
+    assert checker.counters.inferred > 0
 
 def test_a_rod_declared_round_is_planned_as_what_it_sweeps_when_it_spins(tmp_path: Path) -> None:
     """An octagonal rod (circumradius 20 mm) declared symmetric about its axis: R3xS2 has

@@ -50,10 +50,6 @@ class Anchors:
                 best = low
         return best
 
-    def passes(self, t: float, margin: float) -> bool:
-        """True when the state at ``t`` is known to keep more than ``margin`` mm."""
-        return bool(self._ts) and self.proves(self.bound(t), margin)
-
     def proves(self, low: float, margin: float) -> bool:
         """True when a lower bound ``low`` (mm, from :meth:`bound`) proves a clearance
         of more than ``margin`` mm."""

@@ -381,12 +381,13 @@ class AssemblyChecker:
         at parameter ``t`` of their motion)."""
         return self._hits(probe, q) if anchors is None else self._tested(probe, q, t, anchors)
 
-    def _tested(self, probe: _Probe, q: Array, t: float, anchors: Anchors, rotation: Array | None = None) -> bool:
+    def _tested(self, probe: _Probe, q: Array, t: float, anchors: Anchors, rotation: Array | None = None,
+                low: float | None = None) -> bool:
         """Does ``probe`` at ``q`` (parameter ``t`` of the anchors' motion) touch
         anything? Not queried when the clearances measured on the motion prove that it
         keeps more than the probe's margin; when queried and free, its clearance joins
-        the anchors."""
-        low = anchors.bound(t)
+        the anchors. ``low``: the anchors' bound at ``t``, when the caller has it."""
+        low = anchors.bound(t) if low is None else low
         if anchors.proves(low, probe.margin):
             self.counters.inferred += 1
             return False
@@ -566,10 +567,11 @@ class AssemblyChecker:
         near = [False] * (n + 1)  # the sample comes within the first level's margin
         for i in self._order(n).tolist():
             t = i / n
-            if anchors.passes(t, first.margin):
+            low = anchors.bound(t)
+            if anchors.proves(low, first.margin):  # settled before the sample is even made
                 self.counters.inferred += 1
                 continue
-            if self._tested(first, state(i), t, anchors):
+            if self._tested(first, state(i), t, anchors, low=low):
                 if self._tested(deepest, state(i), t, anchors):
                     return False
                 near[i] = True
