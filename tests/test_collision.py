@@ -147,6 +147,24 @@ def test_resolution_is_bounded_by_the_geometry() -> None:
         Checker(CollisionSettings(resolution=1000.0))
 
 
+@pytest.mark.parametrize("name", ["bent_rod", "window", "cubicles"])
+def test_the_finest_resolution_a_message_prints_is_accepted(name: str) -> None:
+    """The refusal prints the bound to three digits; that figure must itself pass (the
+    bent rod's thousandth of its reach is 0.0373005 mm: 0.0373 was refused)."""
+    from pathlib import Path
+
+    from treemission.assemblies.source import problem_source
+    from treemission.workflow import load_problem
+
+    problem = load_problem(problem_source(Path(__file__).parent.parent / "problems" / name / f"{name}.cfg"))
+    part = problem.assembly.moving
+    with pytest.raises(InputError, match="at least") as refused:
+        problem.collision_settings(part.reach * 1e-4)
+    printed = float(str(refused.value).split("at least ")[1].split(" mm")[0])
+    assert printed >= part.reach * 1e-3
+    assert problem.collision_settings(printed).resolution == printed
+
+
 def test_the_floor_is_an_obstacle(checker: AssemblyChecker) -> None:
     assert checker.obstacle_names == ("countershaft", "case", "floor")
     beside = q(0.0, 400.0, 72.5, np.pi / 2, 0.0)  # lying beside the case, 7.5 mm above the floor

@@ -126,8 +126,13 @@ def max_resolution(part: MovingPart) -> float:
 
 def min_resolution(part: MovingPart) -> float:
     """The smallest collision resolution (mm) the checker accepts for this part:
-    :data:`MIN_RESOLUTION_FRACTION` of its reach."""
-    return MIN_RESOLUTION_FRACTION * part.reach
+    :data:`MIN_RESOLUTION_FRACTION` of its reach, rounded up to three significant digits,
+    so that the figure a message prints (``:.3g``) is itself accepted."""
+    exact = MIN_RESOLUTION_FRACTION * part.reach
+    if not exact > 0:
+        return exact
+    unit = 10.0 ** (math.floor(math.log10(exact)) - 2)
+    return float(f"{math.ceil(exact / unit - 1e-9) * unit:.3g}")
 
 
 def check_resolution(resolution: float, part: MovingPart) -> None:
