@@ -17,8 +17,8 @@ or until nothing more is reachable, or ``--limit`` states were visited.
 What it shows and what it does not: states alone are checked, not the motions between
 them, and only in one plane; so "clear above" is evidence that a removal in the plane
 exists (the planner must still find and certify one), and a search that ends without it
-says that no removal exists in this plane at this lattice step, not that none exists at
-all. It prints the extremes the start's component reached, which say where it is held.
+says only that this lattice, at this step and in this plane, holds no way out: not that
+none exists. It prints the extremes the start's component reached, which say where it is held.
 Needs a part with an axis (an R3xS2 problem).
 """
 
