@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from treemission.assemblies.source import problem_source
-from treemission.geometry import rotations
+from treemission.collision.world import placed
 from treemission.model.source import AssemblySource
 from treemission.workflow import load_problem
 from treemission.workflow.problem import Problem
@@ -75,8 +75,7 @@ def planar_reach(problem: Problem, step: float = 0.5, turn: float = 0.2, tilts: 
         raise ValueError("the start's axis is vertical, so it fixes no plane")
     heading /= np.linalg.norm(heading)
     base_tilt = math.atan2(-axis[2], math.hypot(axis[0], axis[1]))
-    top = max(float((rotations.matrix_one(*part.placement.quat) @ part.collision.vertices.T)[2].max()
-                    + part.placement.position[2]) for part in assembly.static)
+    top = max(float(placed(part.collision, part.placement).bounds[1][2]) for part in assembly.static)
     vertices = np.asarray(assembly.moving.collision.vertices)
     lower, upper = np.asarray(space.settings.lower), np.asarray(space.settings.upper)
     z0 = float(start[2])

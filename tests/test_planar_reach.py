@@ -10,6 +10,7 @@ import pytest
 from benchmarks.planar_reach import main, planar_reach
 
 from treemission.assemblies.source import problem_source
+from treemission.collision.world import placed
 from treemission.model.source import AssemblySource
 from treemission.workflow import load_problem
 
@@ -26,9 +27,10 @@ def test_with_the_standard_bearing_the_shaft_gets_clear_above_the_case() -> None
     assert reach.clear is not None and not reach.exhausted
     checker = problem.checker(problem.collision_settings())
     assert checker.is_valid(reach.clear)
-    # wholly above the case: its lowest point above the walls' top (312.5 mm)
+    # wholly above the case and the countershaft: its lowest point above their highest
+    top = max(float(placed(part.collision, part.placement).bounds[1][2]) for part in problem.assembly.static)
     lowest = float((problem.space.rotation(reach.clear) @ problem.assembly.moving.collision.vertices.T)[2].min())
-    assert lowest + reach.clear[2] > 312.5
+    assert lowest + reach.clear[2] > top >= 312.5
     # it had to slide out of the +x bearing and tilt on the way
     assert reach.s[0] < -60 and reach.tilt[1] > 20
 
