@@ -4,15 +4,16 @@ lattice of its states there, with the problem's own validity check.
     uv run python benchmarks/planar_reach.py [--set bearing_radius=24] [--problem FILE]
         [--step 0.5] [--turn 0.2] [--limit 20000000]
 
-The plane is the vertical one through the start that holds the start's axis. A lattice
-state is (s, z, tilt): the part's frame origin moved ``s`` mm along the axis's horizontal
-direction and raised to ``z`` mm, its axis turned ``tilt`` degrees in the plane (positive
-turns the axis's far end down); the offset across the plane and the axis's heading stay
-the start's, and the frame origin stays in the working volume. Neighbours differ by one
-step in one coordinate (``--step`` mm, ``--turn`` degrees). A state is kept when the
-checker finds it valid (it keeps the clearance the planner keeps); the search grows from
-the start until the part lies wholly above every static part (printed with the state),
-or until nothing more is reachable, or ``--limit`` states were visited.
+The plane is the vertical one through the start that holds the start's axis (the x-z one
+when the axis stands upright). A lattice state is (s, z, tilt): the part's frame origin
+moved ``s`` mm along the axis's horizontal direction and raised to ``z`` mm, its axis
+turned ``tilt`` degrees in the plane (positive turns the axis's far end down); the
+offset across the plane and the axis's heading stay the start's, and the frame origin
+stays in the working volume. Neighbours differ by one step in one coordinate (``--step``
+mm, ``--turn`` degrees). A state is kept when the checker finds it valid (it keeps the
+clearance the planner keeps); the search grows from the start until the part lies wholly
+above every static part (printed with the state), or until nothing more is reachable, or
+``--limit`` states were visited.
 
 What it shows and what it does not: states alone are checked, not the motions between
 them, and only in one plane; so "clear above" is evidence that a removal in the plane
@@ -63,7 +64,7 @@ def planar_reach(problem: Problem, step: float = 0.5, turn: float = 0.2, tilts: 
                  ) -> Reach:
     """Breadth-first over the lattice of the module docstring (``step`` mm, ``turn``
     degrees, tilts in ``tilts`` degrees, at most ``limit`` states). Raises ValueError for
-    a part with no axis or an axis that stands upright at the start."""
+    a part with no axis."""
     space, assembly = problem.space, problem.assembly
     if space.name != "R3xS2":
         raise ValueError(f"needs a part with an axis (an R3xS2 problem), not {space.name}")
@@ -71,9 +72,8 @@ def planar_reach(problem: Problem, step: float = 0.5, turn: float = 0.2, tilts: 
     start = space.from_placement(assembly.start)
     axis = start[3:6] / np.linalg.norm(start[3:6])
     heading = np.array([axis[0], axis[1], 0.0])
-    if np.linalg.norm(heading) < 1e-6:
-        raise ValueError("the start's axis is vertical, so it fixes no plane")
-    heading /= np.linalg.norm(heading)
+    # An upright axis fixes no plane: the x-z one through the start is taken.
+    heading = np.array([1.0, 0.0, 0.0]) if np.linalg.norm(heading) < 1e-6 else heading / np.linalg.norm(heading)
     base_tilt = math.atan2(-axis[2], math.hypot(axis[0], axis[1]))
     top = max(float(placed(part.collision, part.placement).bounds[1][2]) for part in assembly.static)
     vertices = np.asarray(assembly.moving.collision.vertices)

@@ -45,6 +45,15 @@ def test_with_a_24_mm_bearing_the_tail_stays_in_the_wall_at_this_lattice() -> No
     assert tail_end > 165
 
 
+def test_an_upright_part_from_a_problem_file_is_searched_in_the_x_z_plane() -> None:
+    """The peg stands upright in its hole (STL meshes, a TOML problem): it comes straight out."""
+    problem = load_problem(problem_source(ROOT / "problems" / "peg_in_hole" / "peg.toml"))
+    reach = planar_reach(problem, step=1.0, turn=1.0)
+    assert reach.clear is not None
+    assert problem.checker(problem.collision_settings()).is_valid(reach.clear)
+    assert reach.clear[2] > problem.space.from_placement(problem.assembly.start)[2]
+
+
 def test_a_part_with_no_axis_is_refused() -> None:
     problem = load_problem(problem_source(ROOT / "problems" / "window" / "window.cfg"))
     with pytest.raises(ValueError, match="needs a part with an axis"):
